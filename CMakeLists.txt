@@ -1,0 +1,53 @@
+# CharToon: design and animate 2D cartoon faces — the SDK, its first-party plugins, the programs and the tests.
+cmake_minimum_required(VERSION 3.25)
+project(CharToon VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Plugins and the SDK export only what they mean to.
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+include(GNUInstallDirs)
+
+# The build tree mirrors the installed layout (bin/, lib/, lib/chartoon/plugins/) so the
+# SDK finds its plugins beside itself in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CHARTOON_PLUGIN_SUBDIR chartoon/plugins)
+set(CHARTOON_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/${CHARTOON_PLUGIN_SUBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Warnings for project code only; -Werror is left to developers who ask for it.
+add_library(chartoon_warnings INTERFACE)
+target_compile_options(chartoon_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+option(CHARTOON_WERROR "Treat warnings as errors" OFF)
+if(CHARTOON_WERROR)
+  target_compile_options(chartoon_warnings INTERFACE -Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(GDKPIXBUF REQUIRED IMPORTED_TARGET gdk-pixbuf-2.0)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+include(cmake/CharToonPlugin.cmake)
+
+add_subdirectory(sdk)
+add_subdirectory(components)
+add_subdirectory(host)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+
+include(cmake/Install.cmake)

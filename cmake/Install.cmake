@@ -1,0 +1,11 @@
+# Installs the CMake package that lets a plugin be built out of tree:
+#   find_package(CharToon) + target_link_libraries(p PRIVATE CharToon::sdk)
+include(CMakePackageConfigHelpers)
+set(CHARTOON_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/CharToon)
+install(EXPORT CharToonTargets NAMESPACE CharToon:: DESTINATION ${CHARTOON_CMAKE_DIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/CharToonConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/CharToonConfig.cmake INSTALL_DESTINATION ${CHARTOON_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/CharToonConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/CharToonConfig.cmake ${CMAKE_BINARY_DIR}/CharToonConfigVersion.cmake
+  DESTINATION ${CHARTOON_CMAKE_DIR})

@@ -1,0 +1,103 @@
+#include "contour_component.hpp"
+
+#include <chartoon/error.hpp>
+#include <chartoon/pose.hpp>
+#include <chartoon/xml.hpp>
+
+namespace chartoon::components {
+
+ContourComponent::ContourComponent(bool closed) : closed_(closed) {
+    style.filled = closed;
+    style.strokeWidth = 2;
+}
+
+int ContourComponent::segmentCount() const {
+    int n = static_cast<int>(points.size());
+    if (n < 2) return 0;
+    return closed_ ? n : n - 1;
+}
+
+void ContourComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
+    const XmlReader& r = ctx.reader;
+    auto ranges = [&](const char* key, IndexRanges& out) {
+        const std::string* v = e.attribute(key);
+        if (!v) return;
+        auto parsed = IndexRanges::parse(*v);
+        if (!parsed) r.fail(e, std::string("attribute '") + key + "' must list segment numbers like \"0-3,5\", not '" + *v + "'");
+        out = *parsed;
+    };
+    ranges("smooth", smooth);
+    ranges("invisible", invisible);
+    for (const auto& c : e.children)
+        if (c.name != "style" && c.name != "points" && c.name != "behaviours")
+            r.fail(c, "unknown element <" + c.name + "> in a " + typeId() + " component");
+}
+
+void ContourComponent::save(XmlElement& e, const SaveContext&) const {
+    if (!smooth.empty()) e.set("smooth", smooth.toString());
+    if (!invisible.empty()) e.set("invisible", invisible.toString());
+}
+
+void ContourComponent::check(const XmlReader& r, Diagnostics& out) const {
+    const std::size_t needed = closed_ ? 3 : 2;
+    const std::string who = "component '" + id + "'";
+    if (points.size() < needed)
+        out.add(r.file(), line, who + ": a " + std::string(closed_ ? "polygon" : "polyline") + " needs at least " +
+                                    std::to_string(needed) + " points, it has " + std::to_string(points.size()));
+    const int segs = segmentCount();
+    if (smooth.maxIndex() >= segs)
+        out.add(r.file(), line, who + ": smooth segment " + std::to_string(smooth.maxIndex()) + " does not exist (it has " + std::to_string(segs) + " segments, 0–" + std::to_string(segs - 1) + ")");
+    if (invisible.maxIndex() >= segs)
+        out.add(r.file(), line, who + ": invisible segment " + std::to_string(invisible.maxIndex()) + " does not exist (it has " + std::to_string(segs) + " segments, 0–" + std::to_string(segs - 1) + ")");
+}
+
+void ContourComponent::pose(const PoseContext&, std::span<const Point> pts, PosedComponent& out) const {
+    ContourPaths paths = buildContour(pts, closed_, smooth, invisible);
+    Drawable& d = out.drawables.emplace_back();
+    d.fill = std::move(paths.fill);
+    d.stroke = std::move(paths.stroke);
+    d.style = style;
+}
+
+std::optional<std::string> ContourComponent::property(std::string_view key) const {
+    if (key == "smooth") return smooth.toString();
+    if (key == "invisible") return invisible.toString();
+    return Component::property(key);
+}
+
+bool ContourComponent::setProperty(std::string_view key, std::string_view value) {
+    if (key == "smooth" || key == "invisible") {
+        auto r = IndexRanges::parse(value);
+        if (!r) return false;
+        (key == "smooth" ? smooth : invisible) = *r;
+        return true;
+    }
+    return Component::setProperty(key, value);
+}
+
+namespace {
+
+ComponentType contourType(bool closed) {
+    using K = PropertySpec::Kind;
+    ComponentType t;
+    t.id = closed ? "chartoon.polygon" : "chartoon.polyline";
+    t.version = 1;
+    t.displayName = closed ? "Polygon" : "Polyline";
+    t.category = "Contour";
+    t.icon = closed ? "polygon" : "polyline";
+    t.description = closed ? "A closed outline of points, filled or empty; runs can be smoothed by a spline"
+                           : "An open line through points; runs can be smoothed by a spline";
+    t.properties = {
+        {"smooth", "Spline segments", K::Text, 0, 0, {}, "Segment numbers drawn as a smooth curve, e.g. 0-3,5"},
+        {"invisible", "Invisible segments", K::Text, 0, 0, {}, "Segment numbers not stroked, e.g. 4"},
+    };
+    t.create = [closed]() -> Component* { return new ContourComponent(closed); };
+    return t;
+}
+
+} // namespace
+
+ComponentType polylineType() { return contourType(false); }
+ComponentType polygonType() { return contourType(true); }
+
+} // namespace chartoon::components

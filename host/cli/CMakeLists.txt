@@ -1,0 +1,12 @@
+# The `chartoon` command: render, pose, profile, validate and plugins, over the SDK.
+add_executable(chartoon
+  main.cpp
+  cli_support.cpp
+  render_command.cpp
+  pose_command.cpp
+  profile_command.cpp
+  validate_command.cpp
+  plugins_command.cpp)
+target_link_libraries(chartoon PRIVATE chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json chartoon_warnings)
+target_compile_definitions(chartoon PRIVATE CHARTOON_VERSION="${PROJECT_VERSION}")
+install(TARGETS chartoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,61 @@
+#include "cli_support.hpp"
+
+#include <chartoon/plugin_loader.hpp>
+#include <chartoon/xml.hpp>
+
+#include <iostream>
+
+namespace chartoon::cli {
+
+Registry& registry(bool quiet) {
+    static Registry r = [quiet] {
+        Registry reg;
+        loadPlugins(reg, defaultPluginDirectories());
+        if (!quiet)
+            for (const auto& rej : reg.rejectedPlugins())
+                std::cerr << "chartoon: warning: plugin " << rej.file << " was not loaded: " << rej.reason << "\n";
+        return reg;
+    }();
+    return r;
+}
+
+void applyAssignments(const Face& face, ParameterValues& values, const std::vector<std::string>& sets) {
+    for (const auto& s : sets) {
+        auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw UserError("--set takes ID=VALUE, not '" + s + "'");
+        std::string id = s.substr(0, eq);
+        auto v = parseNumber(std::string_view(s).substr(eq + 1));
+        if (!v) throw UserError("--set " + id + ": '" + s.substr(eq + 1) + "' is not a number");
+        const Parameter* p = face.profile.find(id);
+        if (!p) throw UserError("--set: the face has no parameter '" + id + "' (`chartoon profile FACE` lists them)");
+        if (*v < p->min || *v > p->max)
+            std::cerr << "chartoon: warning: " << id << "=" << formatNumber(*v) << " is outside [" << formatNumber(p->min)
+                      << ", " << formatNumber(p->max) << "]; clamped to " << formatNumber(p->clamp(*v)) << "\n";
+        values.set(id, *v);
+    }
+}
+
+std::pair<int, int> parseSize(const std::string& text) {
+    auto x = text.find_first_of("xX");
+    auto w = x == std::string::npos ? std::nullopt : parseNumber(std::string_view(text).substr(0, x));
+    auto h = x == std::string::npos ? std::nullopt : parseNumber(std::string_view(text).substr(x + 1));
+    if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != static_cast<int>(*w) || *h != static_cast<int>(*h))
+        throw UserError("--size takes WIDTHxHEIGHT in whole pixels from 1 to 16384, like 640x480, not '" + text + "'");
+    return {static_cast<int>(*w), static_cast<int>(*h)};
+}
+
+std::optional<Colour> parseBackground(const std::string& text) {
+    auto c = Colour::parse(text);
+    if (!c) throw UserError("--background takes a colour like #ffffff, or none, not '" + text + "'");
+    if (c->transparent()) return std::nullopt;
+    return c;
+}
+
+void addSetOption(CLI::App& cmd, std::vector<std::string>& sets) {
+    cmd.add_option("--set", sets, "Set a parameter, ID=VALUE (repeatable); others stay at their neutral")
+        ->type_name("ID=VALUE")
+        ->allow_extra_args(false);
+}
+
+} // namespace chartoon::cli

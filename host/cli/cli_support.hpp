@@ -1,0 +1,39 @@
+// What the subcommands share: the plugin registry, loading a face with its --set values,
+// and reading sizes and colours from the command line.
+#pragma once
+
+#include <chartoon/face.hpp>
+#include <chartoon/parameter.hpp>
+#include <chartoon/registry.hpp>
+#include <chartoon/style.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chartoon::cli {
+
+// A failure that is the user's to fix: printed as it is, exit status 1.
+struct UserError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The registry with every plugin of the default search path; rejected plugins are
+// mentioned on stderr once, so that a missing type is not a mystery.
+Registry& registry(bool quiet = false);
+
+// Applies "ID=VALUE" assignments; unknown ids and non-numbers are UserErrors, values outside
+// the range are clamped with a warning.
+void applyAssignments(const Face& face, ParameterValues& values, const std::vector<std::string>& sets);
+
+// "640x480"
+std::pair<int, int> parseSize(const std::string& text);
+// A colour, or "none" for transparent.
+std::optional<Colour> parseBackground(const std::string& text);
+
+// Adds the --set option to a subcommand.
+void addSetOption(CLI::App& cmd, std::vector<std::string>& sets);
+
+} // namespace chartoon::cli

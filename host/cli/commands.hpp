@@ -1,0 +1,19 @@
+// The subcommands of `chartoon`: each adds itself to the app and runs when chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace chartoon::cli {
+
+// Returns the action to run when the subcommand was chosen; it returns the exit status.
+using Action = std::function<int()>;
+
+Action addRenderCommand(CLI::App& app);
+Action addPoseCommand(CLI::App& app);
+Action addProfileCommand(CLI::App& app);
+Action addValidateCommand(CLI::App& app);
+Action addPluginsCommand(CLI::App& app);
+
+} // namespace chartoon::cli

@@ -1,0 +1,49 @@
+// chartoon: the command-line face renderer and file tool.
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include <chartoon/error.hpp>
+
+#include <iostream>
+#include <utility>
+#include <vector>
+
+int main(int argc, char** argv) {
+    using namespace chartoon::cli;
+    CLI::App app{"chartoon — render, pose and check CharToon faces"};
+    app.set_version_flag("--version", std::string("chartoon ") + CHARTOON_VERSION);
+    app.require_subcommand(1, 1);
+    app.fallthrough(false);
+
+    std::vector<std::pair<CLI::App*, Action>> commands;
+    auto add = [&](Action (*make)(CLI::App&)) {
+        std::size_t before = app.get_subcommands({}).size();
+        Action a = make(app);
+        commands.emplace_back(app.get_subcommands({})[before], std::move(a));
+    };
+    add(addRenderCommand);
+    add(addPoseCommand);
+    add(addProfileCommand);
+    add(addValidateCommand);
+    add(addPluginsCommand);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        for (auto& [cmd, action] : commands)
+            if (cmd->parsed()) return action();
+    } catch (const chartoon::Error& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    } catch (const UserError& e) {
+        std::cerr << "chartoon: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "chartoon: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,36 @@
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include <chartoon/plugin_loader.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace chartoon::cli {
+
+Action addPluginsCommand(CLI::App& app) {
+    CLI::App* cmd = app.add_subcommand("plugins", "List the loaded plugins and the types they register, and every rejected plugin with its reason");
+    (void)cmd;
+    return [] {
+        Registry& reg = registry(true);
+        std::cout << "Plugin folders:\n";
+        for (const auto& d : defaultPluginDirectories()) std::cout << "  " << d.string() << "\n";
+        std::cout << "Loaded plugins:\n";
+        if (reg.loadedPlugins().empty()) std::cout << "  (none)\n";
+        for (const auto& p : reg.loadedPlugins()) {
+            std::cout << "  " << p.id << " " << p.version << "  " << p.file << "\n";
+            for (const auto& t : p.types) {
+                const ComponentType* ct = reg.componentType(t);
+                std::cout << "    component type " << t << " v" << (ct ? ct->version : 0) << "  "
+                          << (ct ? ct->displayName : std::string()) << "\n";
+            }
+        }
+        if (!reg.rejectedPlugins().empty()) {
+            std::cout << "Rejected plugins:\n";
+            for (const auto& r : reg.rejectedPlugins()) std::cout << "  " << r.file << ": " << r.reason << "\n";
+        }
+        return 0;
+    };
+}
+
+} // namespace chartoon::cli

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Quick start (1): set up, build, and run the main job on the bundled repertoire.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh
+mkdir -p out
+./build/bin/chartoon render repertoire/faces/default.ctface -o out/default.png
+./build/bin/chartoon render repertoire/faces/default.ctface \
+  --set brow.left.y=1 --set brow.right.y=1 --set mouth.smile=1 --set mouth.open=0.8 \
+  -o out/default-surprised.png
+echo "Rendered the default face: $(pwd)/out/default.png (neutral) and $(pwd)/out/default-surprised.png"

@@ -1,0 +1,40 @@
+# libchartoon-sdk: the model and the extension points — geometry, parameters, points, components and their registry, faces and their files, posing, the renderers, the plugin loader.
+add_library(chartoon-sdk SHARED
+  src/error.cpp
+  src/xml.cpp
+  src/geometry.cpp
+  src/path.cpp
+  src/style.cpp
+  src/parameter.cpp
+  src/layer_and_points.cpp
+  src/component.cpp
+  src/component_io.cpp
+  src/registry.cpp
+  src/face.cpp
+  src/face_io.cpp
+  src/pose.cpp
+  src/contour.cpp
+  src/raster_image.cpp
+  src/renderer.cpp
+  src/cairo_renderer.cpp
+  src/svg_renderer.cpp
+  src/plugin_loader.cpp
+)
+add_library(CharToon::sdk ALIAS chartoon-sdk)
+target_include_directories(chartoon-sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(chartoon-sdk PRIVATE CHARTOON_SDK_BUILDING BOOST_DLL_USE_STD_FS)
+target_compile_features(chartoon-sdk PUBLIC cxx_std_20)
+# Boost headers are public (plugin.hpp uses Boost.DLL's alias); Cairo and gdk-pixbuf are not.
+target_link_libraries(chartoon-sdk
+  PUBLIC Boost::headers
+  PRIVATE PkgConfig::CAIRO PkgConfig::GDKPIXBUF ${CMAKE_DL_LIBS} chartoon_warnings)
+set_target_properties(chartoon-sdk PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  OUTPUT_NAME chartoon-sdk)
+
+install(TARGETS chartoon-sdk EXPORT CharToonTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/chartoon DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

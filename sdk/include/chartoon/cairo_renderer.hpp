@@ -1,0 +1,89 @@
+// The Cairo renderer, an image canvas to draw into and write PNGs from, and the frame
+// painter a player uses to draw the static background once.
+#pragma once
+
+#include <chartoon/export.hpp>
+#include <chartoon/renderer.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+// Cairo stays out of the SDK's public dependencies: only the handle type is named.
+typedef struct _cairo cairo_t;
+typedef struct _cairo_surface cairo_surface_t;
+
+namespace chartoon {
+
+class Face;
+struct Pose;
+
+class CHARTOON_API CairoRenderer final : public Renderer {
+public:
+    explicit CairoRenderer(cairo_t* cr); // does not take ownership
+    void save() override;
+    void restore() override;
+    void transform(const Affine& m) override;
+    void fillPath(const Path& path, Colour colour, double opacity) override;
+    void strokePath(const Path& path, Colour colour, double width, double opacity) override;
+    void drawImage(const RasterImage& image, const Affine& imageToDrawing, double opacity) override;
+
+private:
+    void addPath(const Path& path);
+    cairo_t* cr_;
+};
+
+// A premultiplied ARGB32 image surface.
+class CHARTOON_API RasterCanvas {
+public:
+    RasterCanvas(int width, int height);
+    ~RasterCanvas();
+    RasterCanvas(RasterCanvas&& o) noexcept;
+    RasterCanvas& operator=(RasterCanvas&& o) noexcept;
+    RasterCanvas(const RasterCanvas&) = delete;
+    RasterCanvas& operator=(const RasterCanvas&) = delete;
+
+    // Throws chartoon::Error when the file is missing or not a PNG.
+    static RasterCanvas readPng(const std::filesystem::path& file);
+    // Atomic: written beside the target, then renamed over it.
+    void writePng(const std::filesystem::path& file) const;
+
+    int width() const noexcept { return width_; }
+    int height() const noexcept { return height_; }
+    int stride() const;
+    const unsigned char* data() const;
+    unsigned char* data();
+    cairo_surface_t* surface() const noexcept { return surface_; }
+    // Clears to the colour (or to transparent).
+    void clear(std::optional<Colour> colour);
+    // Straight (not premultiplied) colour of a pixel.
+    Colour pixel(int x, int y) const;
+    void copyFrom(const RasterCanvas& other); // same size required
+
+private:
+    RasterCanvas() = default;
+    cairo_surface_t* surface_ = nullptr;
+    int width_ = 0, height_ = 0;
+};
+
+// Draws a whole pose onto a canvas under a view transform.
+CHARTOON_API void renderPose(const Pose& pose, RasterCanvas& canvas, const Affine& view,
+                             std::optional<Colour> background,
+                             LayerSelection which = LayerSelection::All);
+
+// For players: renders the background layers of a face once (they are static), then paints
+// each frame as that cached image plus the posed foreground.
+class CHARTOON_API FramePainter {
+public:
+    FramePainter(const Face& face, int width, int height, std::optional<Colour> background);
+    const Affine& view() const noexcept { return view_; }
+    const RasterCanvas& background() const noexcept { return background_; }
+    // `foreground` needs only the foreground layers (pose(face, values, false, true)).
+    void paint(const Pose& foreground, RasterCanvas& target) const;
+
+private:
+    Affine view_;
+    RasterCanvas background_;
+};
+
+} // namespace chartoon

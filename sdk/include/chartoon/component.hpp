@@ -1,0 +1,103 @@
+// The Component interface that every component type implements, in the SDK or a plugin.
+#pragma once
+
+#include <chartoon/behaviours.hpp>
+#include <chartoon/export.hpp>
+#include <chartoon/layer.hpp>
+#include <chartoon/point.hpp>
+#include <chartoon/style.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace chartoon {
+
+class Component;
+class Diagnostics;
+class Face;
+class XmlReader;
+struct ComponentType;
+struct PoseContext;
+struct PosedComponent;
+struct XmlElement;
+
+// Components are shared pointers whose deleter keeps the plugin that made them loaded
+// until they are gone.
+using ComponentPtr = std::shared_ptr<Component>;
+
+struct CHARTOON_API LoadContext {
+    const XmlReader& reader;
+    std::filesystem::path baseDirectory; // of the file being read, for relative paths
+};
+
+struct CHARTOON_API SaveContext {
+    std::filesystem::path baseDirectory; // of the file being written
+};
+
+class CHARTOON_API Component {
+public:
+    virtual ~Component();
+
+    const ComponentType& type() const { return *type_; }
+    const std::string& typeId() const;
+    int typeVersion() const;
+
+    // The type-specific part of the file. The SDK reads and writes what every component has
+    // (id, layer, style, points, behaviours); a type reads its own attributes and children.
+    // `version` is the type version the file was written with.
+    virtual void load(const XmlElement& element, const LoadContext& ctx, int version) = 0;
+    virtual void save(XmlElement& element, const SaveContext& ctx) const = 0;
+    // Type-specific rules (e.g. how many points); reported with the component's line.
+    virtual void check(const XmlReader& reader, Diagnostics& out) const;
+
+    // Builds the posed drawables from the posed points (before behaviours; the SDK applies
+    // the behaviour transform to the result). Must not change the component.
+    virtual void pose(const PoseContext& ctx, std::span<const Point> posedPoints,
+                      PosedComponent& out) const = 0;
+
+    // Animated: something in it is driven by a parameter. Such components may not live in a
+    // background layer.
+    virtual bool animated() const;
+
+    // Generic property access for editors; the base class handles the style keys.
+    virtual std::optional<std::string> property(std::string_view key) const;
+    virtual bool setProperty(std::string_view key, std::string_view value);
+
+    std::string id;
+    Layer layer;
+    Style style;
+    std::vector<ControlPoint> points;
+    Behaviours behaviours;
+    int line = 0; // where it was read from, for messages; not part of the document
+
+    const ControlPoint* findPoint(std::string_view pointId) const;
+    int indexOfPoint(std::string_view pointId) const;
+
+protected:
+    Component() = default;
+    Component(const Component&) = default;
+    Component& operator=(const Component&) = default;
+    virtual Component* cloneRaw() const = 0;
+
+private:
+    friend class Registry;
+    friend CHARTOON_API ComponentPtr clone(const Component& c);
+    std::shared_ptr<const ComponentType> type_;
+};
+
+// A deep copy made by the same type (and keeping the same plugin loaded).
+CHARTOON_API ComponentPtr clone(const Component& c);
+
+// Implements cloneRaw() for a concrete type.
+template <class Derived>
+class ComponentBase : public Component {
+protected:
+    Component* cloneRaw() const override { return new Derived(static_cast<const Derived&>(*this)); }
+};
+
+} // namespace chartoon

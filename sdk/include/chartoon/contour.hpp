@@ -1,0 +1,46 @@
+// Building the paths of a contour — a polyline or polygon whose chosen runs are smoothed by
+// a spline through the points and whose chosen segments are not stroked.
+#pragma once
+
+#include <chartoon/export.hpp>
+#include <chartoon/path.hpp>
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace chartoon {
+
+// A set of indices written as ranges: "0-3,5,7-8".
+class CHARTOON_API IndexRanges {
+public:
+    static std::optional<IndexRanges> parse(std::string_view text);
+    std::string toString() const;
+    bool contains(int i) const;
+    bool empty() const { return ranges_.empty(); }
+    void add(int first, int last); // merges
+    void remove(int i);
+    int maxIndex() const; // -1 when empty
+    friend bool operator==(const IndexRanges&, const IndexRanges&) = default;
+
+private:
+    std::vector<std::pair<int, int>> ranges_; // sorted, disjoint, not touching
+};
+
+// Segment i joins point i to point i+1 (for a closed contour the last joins back to 0).
+// Smooth segments are Catmull–Rom curves through the points, turned into cubic Béziers;
+// at the ends of a smooth run the tangent comes from the run alone, so straight segments
+// beside it stay straight.
+struct CHARTOON_API ContourPaths {
+    Path fill;
+    Path stroke;
+};
+
+CHARTOON_API ContourPaths buildContour(std::span<const Point> points, bool closed,
+                                       const IndexRanges& smoothSegments,
+                                       const IndexRanges& invisibleSegments);
+
+} // namespace chartoon

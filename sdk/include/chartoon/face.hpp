@@ -1,0 +1,59 @@
+// The Face document: canvas, parameters and components in 10 background and 10
+// foreground layers.
+#pragma once
+
+#include <chartoon/component.hpp>
+#include <chartoon/export.hpp>
+#include <chartoon/parameter.hpp>
+#include <chartoon/style.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace chartoon {
+
+class CHARTOON_API Face {
+public:
+    Face() = default;
+    Face(const Face& other); // deep: every component is cloned
+    Face& operator=(const Face& other);
+    Face(Face&&) noexcept = default;
+    Face& operator=(Face&&) noexcept = default;
+
+    std::string name;
+    double width = 400, height = 500;  // the canvas, in drawing units
+    std::optional<Colour> background;  // none: transparent
+    Profile profile;
+    std::string sourceFile;            // where it was read from, for messages
+
+    const std::vector<ComponentPtr>& components() const noexcept { return components_; }
+    // Adds at the end of its layer's drawing order. Call bind() after changes.
+    void add(ComponentPtr c);
+    void insert(std::size_t index, ComponentPtr c);
+    ComponentPtr removeAt(std::size_t index);
+    const Component* find(std::string_view id) const;
+    Component* find(std::string_view id);
+    int indexOf(std::string_view id) const;
+
+    // Checks every rule of DESIGN §3 — unique ids, parameters that exist, ranges that
+    // contain their rest values, slaves with masters, no animated component in a background
+    // layer, each type's own rules — and resolves references for posing. Throws Error (or
+    // ErrorList) naming sourceFile and the lines; on failure the face may not be posed.
+    void bind();
+    // The same checks without throwing.
+    void check(Diagnostics& out);
+    bool bound() const noexcept { return bound_; }
+
+    // Component indices in drawing order: background 0–9, foreground 0–9, insertion order
+    // within a layer.
+    const std::vector<int>& drawingOrder() const noexcept { return order_; }
+
+private:
+    std::vector<ComponentPtr> components_;
+    std::vector<int> order_;
+    bool bound_ = false;
+};
+
+} // namespace chartoon

@@ -1,0 +1,48 @@
+// A path of move, line, cubic and close commands: what components pose into and what
+// every renderer draws.
+#pragma once
+
+#include <chartoon/export.hpp>
+#include <chartoon/geometry.hpp>
+
+#include <string>
+#include <vector>
+
+namespace chartoon {
+
+class CHARTOON_API Path {
+public:
+    enum class Op : unsigned char { Move, Line, Cubic, Close };
+
+    void moveTo(Point p);
+    void lineTo(Point p);
+    void cubicTo(Point c1, Point c2, Point p);
+    void close();
+    void clear() { ops_.clear(); points_.clear(); }
+    void append(const Path& other);
+
+    bool empty() const { return ops_.empty(); }
+    const std::vector<Op>& ops() const { return ops_; }
+    // Move and Line take one point, Cubic three, Close none.
+    const std::vector<Point>& points() const { return points_; }
+
+    void transform(const Affine& m);
+    Path transformed(const Affine& m) const;
+    Bounds bounds() const; // exact for cubics
+    // Polylines approximating each subpath; `closedOut` says which were closed.
+    std::vector<std::vector<Point>> flatten(double tolerance, std::vector<bool>* closedOut = nullptr) const;
+    // Inside the fill (even-odd, open subpaths closed implicitly).
+    bool fillContains(Point p, double tolerance = 0.25) const;
+    // Within `radius` of the outline.
+    bool strokeContains(Point p, double radius, double tolerance = 0.25) const;
+    // SVG path data with numbers in shortest round-trip form.
+    std::string toSvg() const;
+
+    friend bool operator==(const Path&, const Path&) = default;
+
+private:
+    std::vector<Op> ops_;
+    std::vector<Point> points_;
+};
+
+} // namespace chartoon

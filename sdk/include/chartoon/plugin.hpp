@@ -1,0 +1,44 @@
+// What a plugin exports: one Boost.DLL alias returning a manifest, checked by the host
+// before anything else in the plugin runs (DESIGN §4).
+//
+//     static void registerTypes(chartoon::Registry& r) { r.addComponentType(...); }
+//     CHARTOON_PLUGIN("org.example.stars", "1.0.0", registerTypes)
+#pragma once
+
+#include <chartoon/registry.hpp>
+
+#include <boost/dll/alias.hpp>
+
+#include <cstdint>
+
+#define CHARTOON_ABI_MAJOR 1
+#define CHARTOON_ABI_MINOR 0
+
+namespace chartoon {
+
+// Fields are only ever appended; manifestSize tells the host how much of this struct a
+// plugin was built with.
+struct PluginManifest {
+    std::uint32_t abiMajor;
+    std::uint32_t abiMinor;
+    std::uint32_t manifestSize;
+    const char* id;
+    const char* version;
+    void (*registerPlugin)(Registry& registry);
+};
+
+using PluginEntry = const PluginManifest*();
+
+} // namespace chartoon
+
+// The name of the exported alias, as the host looks it up.
+#define CHARTOON_PLUGIN_ENTRY "chartoon_plugin_manifest"
+
+#define CHARTOON_PLUGIN(ID, VERSION, REGISTER)                                                  \
+    namespace {                                                                                 \
+    const ::chartoon::PluginManifest chartoonPluginManifest{                                    \
+        CHARTOON_ABI_MAJOR, CHARTOON_ABI_MINOR,                                                 \
+        static_cast<std::uint32_t>(sizeof(::chartoon::PluginManifest)), ID, VERSION, REGISTER}; \
+    const ::chartoon::PluginManifest* chartoonPluginEntry() { return &chartoonPluginManifest; } \
+    }                                                                                           \
+    BOOST_DLL_ALIAS(chartoonPluginEntry, chartoon_plugin_manifest)

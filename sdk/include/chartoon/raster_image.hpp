@@ -1,0 +1,34 @@
+// Decoded raster images (PNG, JPEG, GIF through gdk-pixbuf), held as premultiplied ARGB32
+// pixels, the layout Cairo draws from.
+#pragma once
+
+#include <chartoon/export.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace chartoon {
+
+class CHARTOON_API RasterImage {
+public:
+    RasterImage(int width, int height); // transparent
+    // Throws chartoon::Error naming the file when it is missing or cannot be decoded.
+    static std::shared_ptr<const RasterImage> load(const std::filesystem::path& file);
+
+    int width() const noexcept { return width_; }
+    int height() const noexcept { return height_; }
+    int stride() const noexcept { return width_ * 4; }
+    const std::uint32_t* pixels() const noexcept { return pixels_.data(); }
+    std::uint32_t* pixels() noexcept { return pixels_.data(); }
+    // The image as a PNG file's bytes (for SVG embedding).
+    std::string encodePng() const;
+
+private:
+    int width_, height_;
+    std::vector<std::uint32_t> pixels_; // premultiplied ARGB, native endian
+};
+
+} // namespace chartoon

@@ -1,0 +1,76 @@
+// The registry of everything plugins provide: component types (and, later, operators and
+// formats), with stable string ids and per-type versions (DESIGN §4).
+#pragma once
+
+#include <chartoon/component.hpp>
+#include <chartoon/export.hpp>
+#include <chartoon/property.hpp>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace chartoon {
+
+struct CHARTOON_API ComponentType {
+    // Set by the host when the type came from a plugin. Declared first so that it is
+    // destroyed last: `create` holds code that lives in the plugin.
+    std::shared_ptr<const void> library;
+    std::string pluginId;
+
+    std::string id;       // stable, e.g. "chartoon.polygon"
+    int version = 1;      // written into files; older versions keep loading
+    std::string displayName;
+    std::string category; // e.g. "Contour", "Skeleton"
+    std::string icon;     // a name from the host's icon set
+    std::string description;
+    std::vector<PropertySpec> properties; // type-specific, after styleProperties()
+    std::function<Component*()> create;
+};
+
+struct CHARTOON_API LoadedPlugin {
+    std::string id, version, file;
+    std::vector<std::string> types;
+};
+
+struct CHARTOON_API RejectedPlugin {
+    std::string file, reason;
+};
+
+class CHARTOON_API Registry {
+public:
+    Registry();
+    ~Registry();
+    Registry(Registry&&) noexcept;
+    Registry& operator=(Registry&&) noexcept;
+    Registry(const Registry&) = delete;
+    Registry& operator=(const Registry&) = delete;
+
+    // Throws chartoon::Error on an empty or duplicate id, a missing factory or version < 1.
+    void addComponentType(ComponentType type);
+    const ComponentType* componentType(std::string_view id) const;
+    std::vector<const ComponentType*> componentTypes() const; // sorted by id
+
+    // Throws chartoon::Error for an unknown type or a factory that fails.
+    ComponentPtr create(std::string_view typeId) const;
+
+    // Moves everything `staged` holds into this registry, all or nothing: throws
+    // chartoon::Error (and changes nothing) when an id is already taken.
+    void merge(Registry&& staged, const std::string& pluginId,
+               const std::shared_ptr<const void>& library);
+
+    const std::vector<LoadedPlugin>& loadedPlugins() const noexcept { return loaded_; }
+    const std::vector<RejectedPlugin>& rejectedPlugins() const noexcept { return rejected_; }
+    void recordLoaded(LoadedPlugin p) { loaded_.push_back(std::move(p)); }
+    void recordRejected(RejectedPlugin p) { rejected_.push_back(std::move(p)); }
+
+private:
+    std::vector<LoadedPlugin> loaded_;
+    std::vector<RejectedPlugin> rejected_;
+    std::map<std::string, std::shared_ptr<ComponentType>, std::less<>> componentTypes_;
+};
+
+} // namespace chartoon

@@ -1,0 +1,133 @@
+#include <chartoon/contour.hpp>
+
+#include <algorithm>
+#include <charconv>
+
+namespace chartoon {
+
+std::optional<IndexRanges> IndexRanges::parse(std::string_view text) {
+    IndexRanges out;
+    auto number = [](std::string_view s, int& v) {
+        while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+        while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        return !s.empty() && ec == std::errc() && p == s.data() + s.size() && v >= 0;
+    };
+    while (!text.empty()) {
+        std::size_t comma = text.find(',');
+        std::string_view item = text.substr(0, comma);
+        text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
+        if (comma != std::string_view::npos && text.empty()) return std::nullopt; // trailing comma
+        int first = 0, last = 0;
+        if (std::size_t dash = item.find('-'); dash != std::string_view::npos) {
+            if (!number(item.substr(0, dash), first) || !number(item.substr(dash + 1), last) || last < first)
+                return std::nullopt;
+        } else {
+            if (!number(item, first)) return std::nullopt;
+            last = first;
+        }
+        out.add(first, last);
+    }
+    return out;
+}
+
+std::string IndexRanges::toString() const {
+    std::string s;
+    for (auto [a, b] : ranges_) {
+        if (!s.empty()) s += ',';
+        s += std::to_string(a);
+        if (b != a) s += "-" + std::to_string(b);
+    }
+    return s;
+}
+
+bool IndexRanges::contains(int i) const {
+    for (auto [a, b] : ranges_)
+        if (i >= a && i <= b) return true;
+    return false;
+}
+
+void IndexRanges::add(int first, int last) {
+    ranges_.emplace_back(first, last);
+    std::sort(ranges_.begin(), ranges_.end());
+    std::vector<std::pair<int, int>> merged;
+    for (auto r : ranges_) {
+        if (!merged.empty() && r.first <= merged.back().second + 1)
+            merged.back().second = std::max(merged.back().second, r.second);
+        else
+            merged.push_back(r);
+    }
+    ranges_ = std::move(merged);
+}
+
+void IndexRanges::remove(int i) {
+    std::vector<std::pair<int, int>> out;
+    for (auto [a, b] : ranges_) {
+        if (i < a || i > b) {
+            out.emplace_back(a, b);
+            continue;
+        }
+        if (a <= i - 1) out.emplace_back(a, i - 1);
+        if (i + 1 <= b) out.emplace_back(i + 1, b);
+    }
+    ranges_ = std::move(out);
+}
+
+int IndexRanges::maxIndex() const { return ranges_.empty() ? -1 : ranges_.back().second; }
+
+ContourPaths buildContour(std::span<const Point> pts, bool closed, const IndexRanges& smooth,
+                          const IndexRanges& invisible) {
+    ContourPaths out;
+    const int n = static_cast<int>(pts.size());
+    if (n == 0) return out;
+    const int segments = n < 2 ? 0 : (closed ? n : n - 1);
+    auto at = [&](int i) { return pts[static_cast<std::size_t>(((i % n) + n) % n)]; };
+    auto isSmooth = [&](int s) {
+        if (segments == 0) return false;
+        if (closed) s = ((s % segments) + segments) % segments;
+        else if (s < 0 || s >= segments) return false;
+        return smooth.contains(s);
+    };
+    // Catmull–Rom tangent at point i, one-sided where the run of smooth segments ends.
+    auto tangent = [&](int i) {
+        bool before = isSmooth(i - 1), after = isSmooth(i);
+        if (before && after) return (at(i + 1) - at(i - 1)) * 0.5;
+        if (after) return (at(i + 1) - at(i)) * 0.5;
+        return (at(i) - at(i - 1)) * 0.5;
+    };
+    auto emit = [&](Path& p, int s) {
+        Point a = at(s), b = at(s + 1);
+        if (isSmooth(s)) p.cubicTo(a + tangent(s) / 3.0, b - tangent(s + 1) / 3.0, b);
+        else p.lineTo(b);
+    };
+
+    out.fill.moveTo(at(0));
+    for (int s = 0; s < segments; ++s) emit(out.fill, s);
+    if (closed && segments > 0) out.fill.close();
+
+    bool anyInvisible = false;
+    for (int s = 0; s < segments; ++s) anyInvisible = anyInvisible || invisible.contains(s);
+    if (!anyInvisible) {
+        out.stroke = out.fill;
+        return out;
+    }
+    // Start after a hidden segment so that each visible run is one subpath with real joins.
+    int start = 0;
+    if (closed)
+        for (int s = 0; s < segments; ++s)
+            if (invisible.contains((s + segments - 1) % segments)) { start = s; break; }
+    bool drawing = false;
+    for (int k = 0; k < segments; ++k) {
+        int s = closed ? (start + k) % segments : k;
+        if (invisible.contains(s)) {
+            drawing = false;
+            continue;
+        }
+        if (!drawing) out.stroke.moveTo(at(s));
+        drawing = true;
+        emit(out.stroke, s);
+    }
+    return out;
+}
+
+} // namespace chartoon

@@ -1,0 +1,191 @@
+#include <chartoon/component_io.hpp>
+#include <chartoon/error.hpp>
+#include <chartoon/face_io.hpp>
+#include <chartoon/registry.hpp>
+
+#include <unordered_map>
+
+namespace chartoon {
+namespace {
+
+void checkFormat(const XmlElement& root, const XmlReader& r, int supported, const char* rootName) {
+    if (root.name != rootName) r.fail(root, "not a CharToon file: expected <" + std::string(rootName) + ">, found <" + root.name + ">");
+    const std::string* f = root.attribute("format");
+    if (!f) r.fail(root, "<" + root.name + "> has no format version (format=\"" + std::to_string(supported) + "\")");
+    int v = r.integer(root, "format", 0);
+    if (v < 1) r.fail(root, "format version '" + *f + "' is not valid");
+    if (v > supported)
+        r.fail(root, "format version " + *f + " is newer than this CharToon reads (" + std::to_string(supported) + "); update CharToon");
+}
+
+ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Registry& registry,
+                           const std::filesystem::path& base) {
+    const std::string& typeId = r.requireString(e, "type");
+    const ComponentType* type = registry.componentType(typeId);
+    if (!type) r.fail(e, "unknown component type '" + typeId + "' (is its plugin installed? see `chartoon plugins`)");
+    int version = r.integer(e, "version", type->version);
+    if (version < 1) r.fail(e, "component version must be 1 or more");
+    if (version > type->version)
+        r.fail(e, "component type '" + typeId + "' version " + std::to_string(version) +
+                      " is newer than the installed plugin's (" + std::to_string(type->version) + ")");
+    ComponentPtr c = registry.create(typeId);
+    c->line = e.line;
+    c->id = r.requireString(e, "id");
+    std::string layer = r.string(e, "layer", "fg0");
+    auto l = Layer::parse(layer);
+    if (!l) r.fail(e, "unknown layer '" + layer + "' (bg0–bg9 or fg0–fg9)");
+    c->layer = *l;
+    for (const auto& child : e.children) {
+        if (child.name == "style") c->style = readStyle(child, r);
+        else if (child.name == "points") c->points = readPoints(child, r);
+        else if (child.name == "behaviours") c->behaviours = readBehaviours(child, r);
+    }
+    LoadContext ctx{r, base};
+    try {
+        c->load(e, ctx, version);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& ex) {
+        r.fail(e, "component type '" + typeId + "' failed to read this component: " + ex.what());
+    }
+    return c;
+}
+
+} // namespace
+
+Parameter readParameter(const XmlElement& e, const XmlReader& r) {
+    Parameter p;
+    p.line = e.line;
+    p.id = r.requireString(e, "id");
+    p.label = r.string(e, "label");
+    p.group = r.string(e, "group");
+    p.min = r.number(e, "min", -1);
+    p.neutral = r.number(e, "neutral", 0);
+    p.max = r.number(e, "max", 1);
+    p.step = r.number(e, "step", 0);
+    if (auto why = p.problem(); !why.empty()) r.fail(e, why);
+    return p;
+}
+
+XmlElement parameterToXml(const Parameter& p) {
+    XmlElement e("parameter");
+    e.set("id", p.id);
+    if (!p.label.empty()) e.set("label", p.label);
+    if (!p.group.empty()) e.set("group", p.group);
+    e.set("min", p.min).set("neutral", p.neutral).set("max", p.max);
+    if (p.step != 0) e.set("step", p.step);
+    return e;
+}
+
+namespace {
+
+void readParameters(const XmlElement& list, const XmlReader& r, Profile& profile, Diagnostics& diag) {
+    std::unordered_map<std::string, int> lines;
+    for (const auto& pe : list.children) {
+        try {
+            if (pe.name != "parameter") r.fail(pe, "unknown element <" + pe.name + "> in <" + list.name + ">");
+            Parameter p = readParameter(pe, r);
+            if (auto [it, fresh] = lines.emplace(p.id, pe.line); !fresh)
+                r.fail(pe, "parameter '" + p.id + "' is declared twice (first at line " + std::to_string(it->second) + ")");
+            profile.add(std::move(p));
+        } catch (const Error& e) {
+            diag.add(e);
+        }
+    }
+}
+
+} // namespace
+
+Face readFace(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base) {
+    XmlReader r(doc.file);
+    const XmlElement& root = doc.root;
+    checkFormat(root, r, faceFormatVersion, "chartoon-face");
+    Face face;
+    face.sourceFile = doc.file;
+    face.name = r.string(root, "name");
+    face.width = r.number(root, "width", face.width);
+    face.height = r.number(root, "height", face.height);
+    if (!(face.width > 0) || !(face.height > 0)) r.fail(root, "width and height must be positive");
+    if (const std::string* bg = root.attribute("background")) {
+        auto c = Colour::parse(*bg);
+        if (!c) r.fail(root, "background is not a colour: '" + *bg + "'");
+        if (!c->transparent()) face.background = *c;
+    }
+    Diagnostics diag;
+    for (const auto& child : root.children) {
+        if (child.name == "parameters") {
+            readParameters(child, r, face.profile, diag);
+        } else if (child.name == "components") {
+            for (const auto& ce : child.children) {
+                try {
+                    if (ce.name != "component") r.fail(ce, "unknown element <" + ce.name + "> in <components>");
+                    face.add(readComponent(ce, r, registry, base));
+                } catch (const Error& e) {
+                    diag.add(e);
+                }
+            }
+        } else {
+            diag.add(r.error(child, "unknown element <" + child.name + "> in <chartoon-face>"));
+        }
+    }
+    // Rules across the document only make sense once every part has been read.
+    if (diag.empty()) face.check(diag);
+    diag.throwIfAny();
+    return face;
+}
+
+Face loadFace(const std::filesystem::path& file, const Registry& registry) {
+    XmlDocument doc = readXmlFile(file);
+    return readFace(doc, registry, file.parent_path());
+}
+
+XmlElement faceToXml(const Face& face, const std::filesystem::path& base) {
+    XmlElement root("chartoon-face");
+    root.set("format", faceFormatVersion);
+    if (!face.name.empty()) root.set("name", face.name);
+    root.set("width", face.width).set("height", face.height);
+    if (face.background) root.set("background", face.background->toString());
+    XmlElement& params = root.addChild("parameters");
+    for (const auto& p : face.profile.parameters()) params.add(parameterToXml(p));
+    XmlElement& comps = root.addChild("components");
+    SaveContext ctx{base};
+    for (const auto& cp : face.components()) {
+        const Component& c = *cp;
+        XmlElement& e = comps.addChild("component");
+        e.set("type", c.typeId()).set("version", c.typeVersion()).set("id", c.id).set("layer", c.layer.toString());
+        e.add(styleToXml(c.style));
+        e.add(pointsToXml(c.points));
+        if (c.behaviours != Behaviours{}) e.add(behavioursToXml(c.behaviours));
+        c.save(e, ctx);
+    }
+    return root;
+}
+
+void saveFace(const Face& face, const std::filesystem::path& file) {
+    writeXmlFile(file, faceToXml(face, std::filesystem::absolute(file).parent_path()));
+}
+
+XmlElement profileToXml(const Profile& profile, const std::string& faceName) {
+    XmlElement root("chartoon-profile");
+    root.set("format", profileFormatVersion);
+    if (!faceName.empty()) root.set("face", faceName);
+    for (const auto& p : profile.parameters()) root.add(parameterToXml(p));
+    return root;
+}
+
+void saveProfile(const Profile& profile, const std::string& faceName, const std::filesystem::path& file) {
+    writeXmlFile(file, profileToXml(profile, faceName));
+}
+
+Profile loadProfile(const std::filesystem::path& file) {
+    XmlDocument doc = readXmlFile(file);
+    XmlReader r(doc.file);
+    checkFormat(doc.root, r, profileFormatVersion, "chartoon-profile");
+    Profile profile;
+    Diagnostics diag;
+    readParameters(doc.root, r, profile, diag);
+    diag.throwIfAny();
+    return profile;
+}
+
+} // namespace chartoon

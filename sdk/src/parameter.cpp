@@ -1,0 +1,89 @@
+#include <chartoon/error.hpp>
+#include <chartoon/parameter.hpp>
+#include <chartoon/xml.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace chartoon {
+
+double Parameter::clamp(double v) const { return std::clamp(v, min, max); }
+
+double Parameter::quantize(double v) const {
+    v = clamp(v);
+    if (step > 0) v = clamp(neutral + std::round((v - neutral) / step) * step);
+    return v;
+}
+
+double Parameter::normalized(double v) const {
+    v = quantize(v);
+    if (v < neutral) return neutral > min ? (v - neutral) / (neutral - min) : 0.0;
+    if (v > neutral) return max > neutral ? (v - neutral) / (max - neutral) : 0.0;
+    return 0.0;
+}
+
+double Parameter::fromNormalized(double t) const {
+    t = std::clamp(t, -1.0, 1.0);
+    return quantize(t < 0 ? neutral + t * (neutral - min) : neutral + t * (max - neutral));
+}
+
+std::string Parameter::problem() const {
+    if (id.empty()) return "a parameter needs an id";
+    if (!(min < max)) return "parameter '" + id + "': min (" + formatNumber(min) + ") must be below max (" + formatNumber(max) + ")";
+    if (neutral < min || neutral > max)
+        return "parameter '" + id + "': neutral " + formatNumber(neutral) + " is outside [" + formatNumber(min) + ", " + formatNumber(max) + "]";
+    if (step < 0) return "parameter '" + id + "': step must not be negative";
+    return {};
+}
+
+void Profile::add(Parameter p) {
+    if (auto why = p.problem(); !why.empty()) throw Error(why);
+    if (index_.count(p.id)) throw Error("parameter '" + p.id + "' is declared twice");
+    index_.emplace(p.id, params_.size());
+    params_.push_back(std::move(p));
+}
+
+bool Profile::remove(const std::string& id) {
+    auto it = index_.find(id);
+    if (it == index_.end()) return false;
+    params_.erase(params_.begin() + static_cast<std::ptrdiff_t>(it->second));
+    reindex();
+    return true;
+}
+
+void Profile::reindex() {
+    index_.clear();
+    for (std::size_t i = 0; i < params_.size(); ++i) index_.emplace(params_[i].id, i);
+}
+
+const Parameter* Profile::find(const std::string& id) const {
+    auto it = index_.find(id);
+    return it == index_.end() ? nullptr : &params_[it->second];
+}
+
+std::optional<std::size_t> Profile::indexOf(const std::string& id) const {
+    auto it = index_.find(id);
+    if (it == index_.end()) return std::nullopt;
+    return it->second;
+}
+
+ParameterValues::ParameterValues(const Profile& profile) : profile_(&profile) { resetToNeutral(); }
+
+void ParameterValues::resetToNeutral() {
+    values_.resize(profile_->size());
+    for (std::size_t i = 0; i < values_.size(); ++i) values_[i] = (*profile_)[i].neutral;
+}
+
+void ParameterValues::set(const std::string& id, double value) {
+    auto i = profile_->indexOf(id);
+    if (!i) throw Error("the face has no parameter '" + id + "'");
+    values_[*i] = value;
+}
+
+double ParameterValues::get(const std::string& id) const {
+    auto i = profile_->indexOf(id);
+    if (!i) throw Error("the face has no parameter '" + id + "'");
+    return values_[*i];
+}
+
+} // namespace chartoon

@@ -1,0 +1,127 @@
+#include <chartoon/error.hpp>
+#include <chartoon/plugin.hpp>
+#include <chartoon/plugin_loader.hpp>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstddef>
+#include <set>
+
+namespace chartoon {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Where this SDK library itself lives: plugins sit in chartoon/plugins beside it, both in
+// the build tree and once installed.
+fs::path sdkDirectory() {
+    boost::dll::fs::error_code ec;
+    auto here = boost::dll::this_line_location(ec);
+    if (ec) return {};
+    return fs::path(here.string()).parent_path();
+}
+
+constexpr std::size_t minimumManifestSize = offsetof(PluginManifest, registerPlugin) + sizeof(void*);
+
+std::string text(const char* s) { return s ? std::string(s) : std::string(); }
+
+} // namespace
+
+std::vector<fs::path> defaultPluginDirectories() {
+    std::vector<fs::path> dirs;
+    std::error_code ec;
+    auto keep = [&](const fs::path& p) {
+        if (p.empty() || !fs::is_directory(p, ec)) return;
+        fs::path canon = fs::weakly_canonical(p, ec);
+        if (std::find(dirs.begin(), dirs.end(), canon) == dirs.end()) dirs.push_back(canon);
+    };
+    if (auto sdk = sdkDirectory(); !sdk.empty()) keep(sdk / "chartoon" / "plugins");
+    if (const char* env = std::getenv("CHARTOON_PLUGIN_PATH")) {
+        std::string_view rest(env);
+        while (!rest.empty()) {
+            auto colon = rest.find(':');
+            keep(fs::path(std::string(rest.substr(0, colon))));
+            rest = colon == std::string_view::npos ? std::string_view{} : rest.substr(colon + 1);
+        }
+    }
+    return dirs;
+}
+
+bool loadPlugin(Registry& registry, const fs::path& file) {
+    const std::string name = file.string();
+    auto reject = [&](const std::string& reason) {
+        registry.recordRejected({name, reason});
+        return false;
+    };
+    std::shared_ptr<boost::dll::shared_library> lib;
+    try {
+        lib = std::make_shared<boost::dll::shared_library>(
+            boost::dll::fs::path(name), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+    } catch (const std::exception& e) {
+        return reject(std::string("cannot be loaded: ") + e.what());
+    }
+    const char* entryName = CHARTOON_PLUGIN_ENTRY;
+    if (!lib->has(entryName)) return reject("not a CharToon plugin: it exports no '" + std::string(entryName) + "'");
+
+    const PluginManifest* m = nullptr;
+    try {
+        m = lib->get_alias<PluginEntry>(entryName)();
+    } catch (const std::exception& e) {
+        return reject(std::string("its manifest function failed: ") + e.what());
+    } catch (...) {
+        return reject("its manifest function failed");
+    }
+    if (!m) return reject("it returned no manifest");
+    if (m->abiMajor != CHARTOON_ABI_MAJOR)
+        return reject("built for CharToon ABI " + std::to_string(m->abiMajor) + "." + std::to_string(m->abiMinor) +
+                      ", this host has ABI " + std::to_string(CHARTOON_ABI_MAJOR) + "." + std::to_string(CHARTOON_ABI_MINOR));
+    if (m->abiMinor > CHARTOON_ABI_MINOR)
+        return reject("built for the newer CharToon ABI " + std::to_string(m->abiMajor) + "." + std::to_string(m->abiMinor) +
+                      "; this host has " + std::to_string(CHARTOON_ABI_MAJOR) + "." + std::to_string(CHARTOON_ABI_MINOR));
+    if (m->manifestSize > sizeof(PluginManifest))
+        return reject("its manifest (" + std::to_string(m->manifestSize) + " bytes) is larger than this host knows (" +
+                      std::to_string(sizeof(PluginManifest)) + " bytes)");
+    if (m->manifestSize < minimumManifestSize)
+        return reject("its manifest (" + std::to_string(m->manifestSize) + " bytes) is too small");
+    const std::string id = text(m->id), version = text(m->version);
+    if (id.empty()) return reject("its manifest has no plugin id");
+    if (!m->registerPlugin) return reject("plugin '" + id + "' has no register function");
+    for (const auto& other : registry.loadedPlugins())
+        if (other.id == id) return reject("plugin '" + id + "' is already loaded from " + other.file);
+
+    // Registration goes into a scratch registry first, so a plugin that throws half-way or
+    // clashes with another leaves nothing behind.
+    Registry staged;
+    try {
+        m->registerPlugin(staged);
+    } catch (const std::exception& e) {
+        return reject("plugin '" + id + "' failed while registering: " + e.what());
+    } catch (...) {
+        return reject("plugin '" + id + "' failed while registering");
+    }
+    LoadedPlugin info{id, version, name, {}};
+    for (const auto* t : staged.componentTypes()) info.types.push_back(t->id);
+    try {
+        registry.merge(std::move(staged), id, std::shared_ptr<const void>(lib, lib.get()));
+    } catch (const Error& e) {
+        return reject("plugin '" + id + "': " + e.message());
+    }
+    registry.recordLoaded(std::move(info));
+    return true;
+}
+
+void loadPlugins(Registry& registry, const std::vector<fs::path>& directories) {
+    for (const auto& dir : directories) {
+        std::error_code ec;
+        std::vector<fs::path> files;
+        for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+            if (it->path().extension() == ".so" && it->is_regular_file(ec)) files.push_back(it->path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) loadPlugin(registry, f);
+    }
+}
+
+} // namespace chartoon

@@ -1,0 +1,58 @@
+#include <chartoon/error.hpp>
+#include <chartoon/raster_image.hpp>
+
+#include <cairo.h>
+#include <gdk-pixbuf/gdk-pixbuf.h>
+
+namespace chartoon {
+
+RasterImage::RasterImage(int width, int height)
+    : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0u) {}
+
+std::shared_ptr<const RasterImage> RasterImage::load(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) throw Error("image file not found", file.string());
+    GError* err = nullptr;
+    GdkPixbuf* pb = gdk_pixbuf_new_from_file(file.c_str(), &err);
+    if (!pb) {
+        std::string why = err ? err->message : "unknown error";
+        if (err) g_error_free(err);
+        throw Error("cannot decode the image: " + why, file.string());
+    }
+    // GIFs may animate; the first frame is the image.
+    const int w = gdk_pixbuf_get_width(pb), h = gdk_pixbuf_get_height(pb);
+    const int channels = gdk_pixbuf_get_n_channels(pb), rowstride = gdk_pixbuf_get_rowstride(pb);
+    const bool alpha = gdk_pixbuf_get_has_alpha(pb);
+    const guchar* src = gdk_pixbuf_read_pixels(pb);
+    auto img = std::make_shared<RasterImage>(w, h);
+    for (int y = 0; y < h; ++y) {
+        const guchar* row = src + static_cast<std::ptrdiff_t>(y) * rowstride;
+        for (int x = 0; x < w; ++x) {
+            const guchar* p = row + x * channels;
+            unsigned a = alpha ? p[3] : 255u;
+            auto pre = [a](unsigned c) { return (c * a + 127) / 255; };
+            img->pixels_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] =
+                (a << 24) | (pre(p[0]) << 16) | (pre(p[1]) << 8) | pre(p[2]);
+        }
+    }
+    g_object_unref(pb);
+    return img;
+}
+
+std::string RasterImage::encodePng() const {
+    cairo_surface_t* s = cairo_image_surface_create_for_data(
+        reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(pixels_.data())), CAIRO_FORMAT_ARGB32,
+        width_, height_, stride());
+    std::string out;
+    cairo_surface_write_to_png_stream(
+        s,
+        [](void* closure, const unsigned char* data, unsigned int length) {
+            static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+            return CAIRO_STATUS_SUCCESS;
+        },
+        &out);
+    cairo_surface_destroy(s);
+    return out;
+}
+
+} // namespace chartoon

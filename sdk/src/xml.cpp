@@ -1,0 +1,307 @@
+#include <chartoon/xml.hpp>
+
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <system_error>
+
+namespace chartoon {
+namespace pt = boost::property_tree;
+
+namespace {
+
+// PropertyTree forgets where elements were. Before parsing, every start tag gets an extra
+// attribute holding its line, which the conversion below takes back out.
+constexpr const char* lineAttribute = "chartoon-source-line";
+
+std::string annotateLines(const std::string& in) {
+    std::string out;
+    out.reserve(in.size() + in.size() / 8);
+    int line = 1;
+    const std::size_t n = in.size();
+    auto copyUntil = [&](std::size_t& i, std::string_view end) {
+        std::size_t j = in.find(end, i);
+        std::size_t stop = j == std::string::npos ? n : j + end.size();
+        for (; i < stop; ++i) {
+            if (in[i] == '\n') ++line;
+            out += in[i];
+        }
+    };
+    for (std::size_t i = 0; i < n;) {
+        char ch = in[i];
+        if (ch != '<') {
+            if (ch == '\n') ++line;
+            out += ch;
+            ++i;
+            continue;
+        }
+        std::string_view rest(in.data() + i, n - i);
+        if (rest.starts_with("<!--")) { copyUntil(i, "-->"); continue; }
+        if (rest.starts_with("<![CDATA[")) { copyUntil(i, "]]>"); continue; }
+        if (rest.starts_with("<?")) { copyUntil(i, "?>"); continue; }
+        if (rest.starts_with("<!") || rest.starts_with("</")) { copyUntil(i, ">"); continue; }
+        // A start tag: copy the name, add the line, then copy to the end of the tag while
+        // respecting quoted attribute values.
+        out += '<';
+        ++i;
+        while (i < n && !std::isspace(static_cast<unsigned char>(in[i])) && in[i] != '>' && in[i] != '/')
+            out += in[i++];
+        out += " ";
+        out += lineAttribute;
+        out += "=\"" + std::to_string(line) + "\"";
+        char quote = 0;
+        for (; i < n; ++i) {
+            char c = in[i];
+            if (c == '\n') ++line;
+            out += c;
+            if (quote) {
+                if (c == quote) quote = 0;
+            } else if (c == '"' || c == '\'') {
+                quote = c;
+            } else if (c == '>') {
+                ++i;
+                break;
+            }
+        }
+    }
+    return out;
+}
+
+XmlElement fromTree(const std::string& name, const pt::ptree& tree, int parentLine) {
+    XmlElement e(name);
+    e.line = parentLine;
+    e.text = tree.data();
+    for (const auto& [key, child] : tree) {
+        if (key == "<xmlattr>") {
+            for (const auto& [attr, value] : child) {
+                if (attr == lineAttribute) {
+                    e.line = std::atoi(value.data().c_str());
+                } else {
+                    e.attributes.emplace_back(attr, value.data());
+                }
+            }
+        } else if (key == "<xmlcomment>") {
+            continue;
+        } else {
+            e.children.push_back(fromTree(key, child, e.line));
+        }
+    }
+    // Whitespace between child elements is not text.
+    if (!e.children.empty()) {
+        bool blank = true;
+        for (char c : e.text) blank = blank && std::isspace(static_cast<unsigned char>(c));
+        if (blank) e.text.clear();
+    }
+    return e;
+}
+
+pt::ptree toTree(const XmlElement& e) {
+    pt::ptree tree(e.text);
+    if (!e.attributes.empty()) {
+        pt::ptree& attrs = tree.put_child("<xmlattr>", pt::ptree());
+        for (const auto& [k, v] : e.attributes) attrs.add(k, v);
+    }
+    for (const auto& c : e.children) tree.add_child(c.name, toTree(c));
+    return tree;
+}
+
+} // namespace
+
+const std::string* XmlElement::attribute(std::string_view key) const {
+    for (const auto& [k, v] : attributes)
+        if (k == key) return &v;
+    return nullptr;
+}
+
+XmlElement& XmlElement::set(std::string_view key, std::string value) {
+    for (auto& [k, v] : attributes) {
+        if (k == key) {
+            v = std::move(value);
+            return *this;
+        }
+    }
+    attributes.emplace_back(std::string(key), std::move(value));
+    return *this;
+}
+
+XmlElement& XmlElement::set(std::string_view key, double value) { return set(key, formatNumber(value)); }
+XmlElement& XmlElement::set(std::string_view key, int value) { return set(key, std::to_string(value)); }
+XmlElement& XmlElement::setBool(std::string_view key, bool value) {
+    return set(key, std::string(value ? "true" : "false"));
+}
+
+XmlElement& XmlElement::add(XmlElement child) {
+    children.push_back(std::move(child));
+    return *this;
+}
+
+XmlElement& XmlElement::addChild(std::string n) {
+    children.emplace_back(std::move(n));
+    return children.back();
+}
+
+std::vector<const XmlElement*> XmlElement::childrenNamed(std::string_view n) const {
+    std::vector<const XmlElement*> out;
+    for (const auto& c : children)
+        if (c.name == n) out.push_back(&c);
+    return out;
+}
+
+const XmlElement* XmlElement::child(std::string_view n) const {
+    for (const auto& c : children)
+        if (c.name == n) return &c;
+    return nullptr;
+}
+
+XmlDocument readXmlText(const std::string& text, const std::string& fileName) {
+    std::istringstream in(annotateLines(text));
+    pt::ptree tree;
+    try {
+        pt::read_xml(in, tree, pt::xml_parser::no_comments);
+    } catch (const pt::xml_parser_error& e) {
+        throw Error("not well-formed XML: " + e.message(), fileName, static_cast<int>(e.line()));
+    }
+    int roots = 0;
+    XmlDocument doc;
+    doc.file = fileName;
+    for (const auto& [key, child] : tree) {
+        if (key == "<xmlcomment>") continue;
+        if (++roots == 1) doc.root = fromTree(key, child, 1);
+    }
+    if (roots == 0) throw Error("no XML element in the file", fileName, 1);
+    if (roots > 1) throw Error("more than one top-level XML element", fileName, 1);
+    return doc;
+}
+
+XmlDocument readXmlFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("cannot open the file", path.string());
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return readXmlText(ss.str(), path.string());
+}
+
+std::string writeXmlText(const XmlElement& root) {
+    pt::ptree tree;
+    tree.add_child(root.name, toTree(root));
+    std::ostringstream out;
+    pt::write_xml(out, tree, pt::xml_writer_make_settings<std::string>(' ', 2));
+    return out.str();
+}
+
+void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
+    namespace fs = std::filesystem;
+    fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    std::random_device rd;
+    fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw Error("cannot write a temporary file in " + dir.string(), path.string());
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        out.flush();
+        if (!out) {
+            out.close();
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw Error("writing failed (disk full?)", path.string());
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(tmp, ignored);
+        throw Error("cannot replace the file: " + ec.message(), path.string());
+    }
+}
+
+void writeXmlFile(const std::filesystem::path& path, const XmlElement& root) {
+    writeFileAtomically(path, writeXmlText(root));
+}
+
+Error XmlReader::error(const XmlElement& e, const std::string& message) const {
+    return Error(message, file_, e.line);
+}
+
+void XmlReader::fail(const XmlElement& e, const std::string& message) const { throw error(e, message); }
+
+void XmlReader::expectName(const XmlElement& e, std::string_view name) const {
+    if (e.name != name) fail(e, "expected <" + std::string(name) + ">, found <" + e.name + ">");
+}
+
+const std::string& XmlReader::requireString(const XmlElement& e, std::string_view key) const {
+    const std::string* v = e.attribute(key);
+    if (!v) fail(e, "<" + e.name + "> needs the attribute '" + std::string(key) + "'");
+    return *v;
+}
+
+std::string XmlReader::string(const XmlElement& e, std::string_view key, std::string fallback) const {
+    const std::string* v = e.attribute(key);
+    return v ? *v : fallback;
+}
+
+std::optional<double> XmlReader::optionalNumber(const XmlElement& e, std::string_view key) const {
+    const std::string* v = e.attribute(key);
+    if (!v) return std::nullopt;
+    auto d = parseNumber(*v);
+    if (!d)
+        fail(e, "<" + e.name + "> attribute '" + std::string(key) + "' must be a number, not '" + *v + "'");
+    return d;
+}
+
+double XmlReader::requireNumber(const XmlElement& e, std::string_view key) const {
+    requireString(e, key);
+    return *optionalNumber(e, key);
+}
+
+double XmlReader::number(const XmlElement& e, std::string_view key, double fallback) const {
+    return optionalNumber(e, key).value_or(fallback);
+}
+
+int XmlReader::integer(const XmlElement& e, std::string_view key, int fallback) const {
+    const std::string* v = e.attribute(key);
+    if (!v) return fallback;
+    int out = 0;
+    auto [p, ec] = std::from_chars(v->data(), v->data() + v->size(), out);
+    if (ec != std::errc() || p != v->data() + v->size())
+        fail(e, "<" + e.name + "> attribute '" + std::string(key) + "' must be a whole number, not '" + *v + "'");
+    return out;
+}
+
+int XmlReader::requireInteger(const XmlElement& e, std::string_view key) const {
+    requireString(e, key);
+    return integer(e, key, 0);
+}
+
+bool XmlReader::boolean(const XmlElement& e, std::string_view key, bool fallback) const {
+    const std::string* v = e.attribute(key);
+    if (!v) return fallback;
+    if (*v == "true" || *v == "1" || *v == "yes") return true;
+    if (*v == "false" || *v == "0" || *v == "no") return false;
+    fail(e, "<" + e.name + "> attribute '" + std::string(key) + "' must be true or false, not '" + *v + "'");
+}
+
+std::string formatNumber(double v) {
+    if (v == 0) return "0"; // also folds -0
+    char buf[32];
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, p);
+}
+
+std::optional<double> parseNumber(std::string_view s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    if (s.empty()) return std::nullopt;
+    double d = 0;
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
+    if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(d)) return std::nullopt;
+    return d;
+}
+
+} // namespace chartoon
