@@ -32,7 +32,8 @@ target_link_libraries(chartoon-sdk
   PRIVATE PkgConfig::CAIRO PkgConfig::GDKPIXBUF ${CMAKE_DL_LIBS} chartoon_warnings)
 set_target_properties(chartoon-sdk PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  OUTPUT_NAME chartoon-sdk)
+  OUTPUT_NAME chartoon-sdk
+  EXPORT_NAME sdk)
 
 install(TARGETS chartoon-sdk EXPORT CharToonTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

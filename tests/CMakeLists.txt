@@ -1,1 +1,63 @@
-# placeholder
+# CharToon's tests: Catch2 suites run through CTest, test-only plugins, golden images and the out-of-tree plugin build.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One compiled Catch2 main shared by every suite (the single header is slow to compile).
+add_library(chartoon-test-main STATIC support/catch_main.cpp support/test_support.cpp)
+target_include_directories(chartoon-test-main PUBLIC support)
+target_link_libraries(chartoon-test-main PUBLIC Catch2::Catch2 chartoon-sdk PRIVATE chartoon_warnings)
+target_compile_definitions(chartoon-test-main PUBLIC
+  CHARTOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CHARTOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CHARTOON_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  CHARTOON_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output"
+  CHARTOON_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/bad-plugins"
+  CHARTOON_CLI="$<TARGET_FILE:chartoon>"
+  CHARTOON_REALDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/realdata")
+
+function(chartoon_add_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE chartoon-test-main chartoon_warnings)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+add_subdirectory(plugins)
+
+chartoon_add_test_suite(sdk-tests
+  unit/geometry_tests.cpp
+  unit/parameter_tests.cpp
+  unit/contour_tests.cpp
+  unit/xml_tests.cpp)
+
+chartoon_add_test_suite(model-tests
+  unit/point_kind_tests.cpp
+  unit/component_pose_tests.cpp
+  unit/behaviour_tests.cpp
+  unit/face_file_tests.cpp
+  unit/malformed_file_tests.cpp)
+
+chartoon_add_test_suite(render-tests
+  unit/golden_tests.cpp
+  unit/svg_tests.cpp)
+
+chartoon_add_test_suite(plugin-tests unit/plugin_loading_tests.cpp)
+add_dependencies(plugin-tests chartoon-test-plugins)
+
+chartoon_add_test_suite(cli-tests unit/cli_tests.cpp)
+target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli-tests chartoon chartoon-test-plugins)
+
+# Every suite needs the first-party plugins built.
+foreach(suite model-tests render-tests plugin-tests cli-tests)
+  add_dependencies(${suite} chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image)
+endforeach()
+
+# Installs the build into a scratch prefix, builds tests/out-of-tree-plugin against the
+# installed SDK with find_package(CharToon), and has the installed command load it.
+add_test(NAME out-of-tree-plugin
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DPLUGIN_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree-plugin
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/out_of_tree_plugin_test.cmake)
+set_tests_properties(out-of-tree-plugin PROPERTIES TIMEOUT 600)

@@ -136,6 +136,7 @@ void RasterCanvas::writePng(const std::filesystem::path& file) const {
 int RasterCanvas::stride() const { return cairo_image_surface_get_stride(surface_); }
 const unsigned char* RasterCanvas::data() const { return cairo_image_surface_get_data(surface_); }
 unsigned char* RasterCanvas::data() { return cairo_image_surface_get_data(surface_); }
+void RasterCanvas::markDirty() { cairo_surface_mark_dirty(surface_); }
 
 void RasterCanvas::clear(std::optional<Colour> colour) {
     cairo_t* cr = cairo_create(surface_);

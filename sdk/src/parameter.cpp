@@ -11,8 +11,14 @@ double Parameter::clamp(double v) const { return std::clamp(v, min, max); }
 
 double Parameter::quantize(double v) const {
     v = clamp(v);
-    if (step > 0) v = clamp(neutral + std::round((v - neutral) / step) * step);
-    return v;
+    if (step <= 0) return v;
+    // The nearest step from the neutral that lies inside the range; a tiny slack keeps
+    // 0.1 + 3 × 0.3 (= 1.0000000000000002) inside a range ending at 1.
+    const double slack = step * 1e-9;
+    double k = std::round((v - neutral) / step);
+    if (neutral + k * step < min - slack) k = std::ceil((min - neutral) / step - 1e-9);
+    if (neutral + k * step > max + slack) k = std::floor((max - neutral) / step + 1e-9);
+    return clamp(neutral + k * step);
 }
 
 double Parameter::normalized(double v) const {

@@ -53,6 +53,8 @@ public:
     int stride() const;
     const unsigned char* data() const;
     unsigned char* data();
+    // Call after writing to data() directly.
+    void markDirty();
     cairo_surface_t* surface() const noexcept { return surface_; }
     // Clears to the colour (or to transparent).
     void clear(std::optional<Colour> colour);

@@ -1,0 +1,20 @@
+# Test-only plugins, each wrong in one way (or, for star, right), built into a folder of their own so that no real program ever loads them.
+set(CHARTOON_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/../bad-plugins)
+add_custom_target(chartoon-test-plugins)
+function(chartoon_test_plugin name)
+  add_library(${name} MODULE ${ARGN})
+  target_link_libraries(${name} PRIVATE chartoon-sdk)
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CHARTOON_TEST_PLUGIN_DIR})
+  add_dependencies(chartoon-test-plugins ${name})
+endfunction()
+
+chartoon_test_plugin(test-bad-abi bad_abi.cpp)
+chartoon_test_plugin(test-newer-minor newer_minor.cpp)
+chartoon_test_plugin(test-big-manifest big_manifest.cpp)
+chartoon_test_plugin(test-throwing throwing.cpp)
+chartoon_test_plugin(test-partial partial.cpp)
+chartoon_test_plugin(test-duplicate-type duplicate_type.cpp)
+chartoon_test_plugin(test-no-manifest no_manifest.cpp)
+chartoon_test_plugin(test-star star.cpp)
+# A file that only looks like a plugin.
+file(WRITE ${CHARTOON_TEST_PLUGIN_DIR}/test-garbage.so "this is not a shared library\n")

@@ -1,0 +1,102 @@
+#include "test_support.hpp"
+
+#include <chartoon/face_io.hpp>
+#include <chartoon/plugin_loader.hpp>
+#include <chartoon/xml.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace chartoon::test {
+
+const Registry& plugins() {
+    static Registry r = [] {
+        Registry reg;
+        loadPlugins(reg, defaultPluginDirectories());
+        return reg;
+    }();
+    return r;
+}
+
+Face faceFromText(const std::string& xml, const std::string& name, const std::filesystem::path& base) {
+    return readFace(readXmlText(xml, name), plugins(), base);
+}
+
+std::string faceXml(const std::string& parameters, const std::string& components) {
+    return "<chartoon-face format=\"1\" width=\"200\" height=\"200\">\n<parameters>" + parameters +
+           "</parameters>\n<components>\n" + components + "</components>\n</chartoon-face>\n";
+}
+
+std::filesystem::path outputDir() {
+    std::filesystem::path p(CHARTOON_TEST_OUTPUT_DIR);
+    std::filesystem::create_directories(p);
+    return p;
+}
+
+std::string readFile(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void writeFile(const std::filesystem::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out << text;
+}
+
+CommandResult runChartoon(const std::string& args) {
+    static int counter = 0;
+    auto errFile = outputDir() / ("stderr-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".txt");
+    std::string cmd = std::string("'") + CHARTOON_CLI + "' " + args + " 2>'" + errFile.string() + "'";
+    CommandResult r;
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    if (!pipe) return r;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
+    int status = ::pclose(pipe);
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.err = readFile(errFile);
+    std::filesystem::remove(errFile);
+    return r;
+}
+
+ImageDifference compareImages(const RasterCanvas& a, const RasterCanvas& b, int tolerance,
+                              const std::filesystem::path& diffOut) {
+    ImageDifference d;
+    d.width = a.width();
+    d.height = a.height();
+    if (a.width() != b.width() || a.height() != b.height()) {
+        d.sizeMismatch = true;
+        return d;
+    }
+    RasterCanvas diff(a.width(), a.height());
+    diff.clear(Colour{255, 255, 255, 255});
+    for (int y = 0; y < a.height(); ++y) {
+        const unsigned char* ra = a.data() + static_cast<std::ptrdiff_t>(y) * a.stride();
+        const unsigned char* rb = b.data() + static_cast<std::ptrdiff_t>(y) * b.stride();
+        unsigned char* rd = diff.data() + static_cast<std::ptrdiff_t>(y) * diff.stride();
+        for (int x = 0; x < a.width(); ++x) {
+            int worst = 0;
+            for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(ra[x * 4 + c] - rb[x * 4 + c]));
+            d.largest = std::max(d.largest, worst);
+            if (worst > tolerance) {
+                ++d.differing;
+                rd[x * 4 + 0] = 0; rd[x * 4 + 1] = 0; rd[x * 4 + 2] = 255; rd[x * 4 + 3] = 255; // red (BGRA)
+            } else {
+                // A faint copy of the expected image, for orientation.
+                for (int c = 0; c < 3; ++c) rd[x * 4 + c] = static_cast<unsigned char>(192 + rb[x * 4 + c] / 4);
+            }
+        }
+    }
+    if (d.differing > 0 && !diffOut.empty()) {
+        diff.markDirty();
+        diff.writePng(diffOut);
+    }
+    return d;
+}
+
+} // namespace chartoon::test

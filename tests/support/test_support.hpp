@@ -1,0 +1,44 @@
+// Helpers the suites share: the real plugin registry, faces written inline, running the
+// command, and comparing images with a tolerance.
+#pragma once
+
+#include <chartoon/cairo_renderer.hpp>
+#include <chartoon/face.hpp>
+#include <chartoon/registry.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace chartoon::test {
+
+// The first-party plugins from the build tree, loaded once.
+const Registry& plugins();
+
+// A face from XML text (inline in a test); `name` is the file name used in messages.
+Face faceFromText(const std::string& xml, const std::string& name = "inline.ctface",
+                  const std::filesystem::path& base = CHARTOON_SOURCE_DIR);
+
+// Wraps component XML in a face with the given parameters XML.
+std::string faceXml(const std::string& parameters, const std::string& components);
+
+std::filesystem::path outputDir(); // created on demand
+std::string readFile(const std::filesystem::path& p);
+void writeFile(const std::filesystem::path& p, const std::string& text);
+
+struct CommandResult {
+    int status = -1;
+    std::string out, err;
+};
+// Runs the chartoon command with the given arguments (shell-quoted by the caller).
+CommandResult runChartoon(const std::string& args);
+
+struct ImageDifference {
+    int width = 0, height = 0;
+    long differing = 0;  // pixels with any channel beyond the tolerance
+    int largest = 0;     // the largest per-channel difference
+    bool sizeMismatch = false;
+};
+ImageDifference compareImages(const RasterCanvas& a, const RasterCanvas& b, int tolerance,
+                              const std::filesystem::path& diffOut);
+
+} // namespace chartoon::test

@@ -1,0 +1,141 @@
+// The chartoon command as a user meets it: outputs, messages and exit codes.
+#include "test_support.hpp"
+
+#include <chartoon/cairo_renderer.hpp>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+using namespace chartoon;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+const fs::path face = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface";
+
+} // namespace
+
+TEST_CASE("cli: --version and --help") {
+    auto v = test::runChartoon("--version");
+    CHECK(v.status == 0);
+    CHECK_THAT(v.out, Catch::StartsWith("chartoon "));
+    for (const char* sub : {"render", "pose", "profile", "validate", "plugins"}) {
+        INFO(sub);
+        auto h = test::runChartoon(std::string(sub) + " --help");
+        CHECK(h.status == 0);
+        CHECK_THAT(h.out, Catch::Contains("Usage"));
+    }
+}
+
+TEST_CASE("cli: misuse gives a message and a non-zero exit") {
+    auto none = test::runChartoon("");
+    CHECK(none.status != 0);
+    CHECK_THAT(none.err, Catch::Contains("subcommand"));
+    CHECK(test::runChartoon("dance").status != 0);
+    auto missing = test::runChartoon("render /no/such.ctface -o x.png");
+    CHECK(missing.status != 0);
+    CHECK_THAT(missing.err, Catch::Contains("/no/such.ctface"));
+    auto ext = test::runChartoon("render " + q(face) + " -o " + q(test::outputDir() / "x.jpg"));
+    CHECK(ext.status != 0);
+    CHECK_THAT(ext.err, Catch::Contains(".png or .svg"));
+    auto unknown = test::runChartoon("render " + q(face) + " --set nose.length=1 -o " + q(test::outputDir() / "x.png"));
+    CHECK(unknown.status != 0);
+    CHECK_THAT(unknown.err, Catch::Contains("no parameter 'nose.length'"));
+    auto nan = test::runChartoon("pose " + q(face) + " --set mouth.open=wide");
+    CHECK(nan.status != 0);
+    CHECK_THAT(nan.err, Catch::Contains("'wide' is not a number"));
+    auto size = test::runChartoon("render " + q(face) + " --size big -o " + q(test::outputDir() / "x.png"));
+    CHECK(size.status != 0);
+    CHECK_THAT(size.err, Catch::Contains("WIDTHxHEIGHT"));
+    CHECK_FALSE(fs::exists(test::outputDir() / "x.png"));
+}
+
+TEST_CASE("cli: render writes PNG and SVG at the asked size") {
+    auto png = test::outputDir() / "cli-render.png";
+    fs::remove(png);
+    auto r = test::runChartoon("render " + q(face) + " --set mouth.open=1 --size 200x250 --background none -o " + q(png));
+    CHECK(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("cli-render.png"));
+    RasterCanvas c = RasterCanvas::readPng(png);
+    CHECK(c.width() == 200);
+    CHECK(c.height() == 250);
+    CHECK(c.pixel(0, 0).a == 0);      // transparent background
+    CHECK(c.pixel(100, 125).a == 255); // the face
+    auto svg = test::outputDir() / "cli-render.svg";
+    CHECK(test::runChartoon("render " + q(face) + " -o " + q(svg)).status == 0);
+    CHECK_THAT(test::readFile(svg), Catch::Contains("<svg"));
+}
+
+TEST_CASE("cli: a value outside the range is clamped with a warning") {
+    auto r = test::runChartoon("pose " + q(face) + " --set mouth.open=3");
+    CHECK(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("outside [0, 1]; clamped to 1"));
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["parameters"]["mouth.open"] == 1);
+}
+
+TEST_CASE("cli: pose prints every component in drawing order with posed points") {
+    auto r = test::runChartoon("pose " + q(face) + " --set brow.left.inner=1");
+    REQUIRE(r.status == 0);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(j["width"] == 400);
+    auto& comps = j["components"];
+    REQUIRE(comps.size() == 22);
+    CHECK(comps[0]["layer"] == "bg0");
+    for (auto& c : comps) {
+        if (c["id"] != "brow.left") continue;
+        CHECK(c["type"] == "chartoon.polyline");
+        CHECK(c["points"][2]["id"] == "inner");
+        CHECK(c["points"][2]["kind"] == "master");
+        CHECK(c["points"][2]["y"] == 180);
+        CHECK(c["visible"] == true);
+        CHECK_THAT(c["paths"][0]["stroke"].get<std::string>(), Catch::StartsWith("M 108 200 C"));
+    }
+    bool hidden = false;
+    for (auto& c : comps) hidden = hidden || (c["id"] == "mouth.inside" && c["visible"] == false);
+    CHECK(hidden);
+}
+
+TEST_CASE("cli: profile to standard output and to a file") {
+    auto r = test::runChartoon("profile " + q(face));
+    CHECK(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("<chartoon-profile format=\"1\""));
+    CHECK_THAT(r.out, Catch::Contains("id=\"mouth.smile\""));
+    auto file = test::outputDir() / "cli.ctprofile";
+    CHECK(test::runChartoon("profile " + q(face) + " -o " + q(file)).status == 0);
+    CHECK(test::runChartoon("validate " + q(file)).status == 0);
+}
+
+TEST_CASE("cli: validate reports every bad file with file:line and exits 1") {
+    auto bad1 = fs::path(CHARTOON_TEST_DATA_DIR) / "malformed/unknown-type.ctface";
+    auto bad2 = fs::path(CHARTOON_TEST_DATA_DIR) / "malformed/animated-in-background.ctface";
+    auto r = test::runChartoon("validate " + q(face) + " " + q(bad1) + " " + q(bad2) + " /no/such.ctface");
+    CHECK(r.status == 1);
+    CHECK_THAT(r.out, Catch::Contains("default.ctface: ok"));
+    CHECK_THAT(r.err, Catch::Contains(bad1.string() + ":6: unknown component type 'chartoon.nope'"));
+    CHECK_THAT(r.err, Catch::Contains(bad2.string() + ":7: component 'brow' is animated"));
+    CHECK_THAT(r.err, Catch::Contains("/no/such.ctface: no such file"));
+}
+
+TEST_CASE("cli: plugins lists the four component types") {
+    auto r = test::runChartoon("plugins");
+    CHECK(r.status == 0);
+    for (const char* t : {"chartoon.polyline", "chartoon.polygon", "chartoon.ellipse", "chartoon.image"})
+        CHECK_THAT(r.out, Catch::Contains(std::string("component type ") + t + " v1"));
+    CHECK_THAT(r.out, Catch::Contains("chartoon-polygon.so"));
+}
+
+TEST_CASE("cli: rejected plugins are listed with their reasons") {
+    auto r = test::runChartoon("plugins");
+    std::string cmd = std::string("CHARTOON_PLUGIN_PATH='") + CHARTOON_BAD_PLUGIN_DIR + "' '" + CHARTOON_CLI + "' plugins";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+    CHECK(::pclose(pipe) == 0);
+    CHECK_THAT(out, Catch::Contains("Rejected plugins:"));
+    CHECK_THAT(out, Catch::Contains("test-bad-abi.so: built for CharToon ABI 2.0"));
+    CHECK_THAT(out, Catch::Contains("test.star 2.0"));
+}
