@@ -1,2 +1,3 @@
-# The programs: the chartoon command (and, later, the wx-free editing core and the studio).
+# The programs: the wx-free editing core (host/core) and the chartoon command (host/cli).
+add_subdirectory(core)
 add_subdirectory(cli)

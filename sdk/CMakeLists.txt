@@ -19,6 +19,7 @@ add_library(chartoon-sdk SHARED
   src/cairo_renderer.cpp
   src/svg_renderer.cpp
   src/plugin_loader.cpp
+  src/part.cpp
 )
 add_library(CharToon::sdk ALIAS chartoon-sdk)
 target_include_directories(chartoon-sdk PUBLIC

@@ -1,4 +1,4 @@
-# The `chartoon` command: render, pose, profile, validate and plugins, over the SDK.
+# The `chartoon` command: render, pose, profile, validate, plugins, insert and library, over the SDK and the editing core.
 add_executable(chartoon
   main.cpp
   cli_support.cpp
@@ -6,7 +6,8 @@ add_executable(chartoon
   pose_command.cpp
   profile_command.cpp
   validate_command.cpp
-  plugins_command.cpp)
-target_link_libraries(chartoon PRIVATE chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json chartoon_warnings)
+  plugins_command.cpp
+  insert_command.cpp)
+target_link_libraries(chartoon PRIVATE chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json chartoon_warnings)
 target_compile_definitions(chartoon PRIVATE CHARTOON_VERSION="${PROJECT_VERSION}")
 install(TARGETS chartoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

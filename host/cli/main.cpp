@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
     add(addProfileCommand);
     add(addValidateCommand);
     add(addPluginsCommand);
+    add(addInsertCommand);
+    add(addLibraryCommand);
 
     try {
         app.parse(argc, argv);

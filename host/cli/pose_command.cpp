@@ -19,6 +19,14 @@ struct PoseOptions {
     std::vector<std::string> sets;
 };
 
+// The ids from the top-level component down to a node: where a part sits in composites.
+nlohmann::ordered_json ancestry(const Face& face, int node) {
+    nlohmann::ordered_json chain = nlohmann::ordered_json::array();
+    for (int n = node; n >= 0; n = face.nodes()[static_cast<std::size_t>(n)].parent)
+        chain.insert(chain.begin(), face.nodes()[static_cast<std::size_t>(n)].component->id);
+    return chain;
+}
+
 nlohmann::ordered_json toJson(const Face& face, const ParameterValues& values, const Pose& p) {
     using json = nlohmann::ordered_json;
     json params = json::object();
@@ -45,6 +53,24 @@ nlohmann::ordered_json toJson(const Face& face, const ParameterValues& values, c
             }
             paths.push_back(std::move(dj));
         }
+        json sets = json::object();
+        for (const auto& set : pc.pointSets) {
+            json list = json::array();
+            for (std::size_t i = 0; i < set.points.size(); ++i) {
+                json pt{{"x", set.points[i].x}, {"y", set.points[i].y}};
+                if (i < set.bindings.size()) {
+                    const PointBinding& b = set.bindings[i];
+                    if (b.kind == PointBinding::Kind::Point)
+                        pt["bound"] = {{"to", "point"}, {"point", b.target}, {"offset", {b.offset.x, b.offset.y}}};
+                    else if (b.kind == PointBinding::Kind::Edge)
+                        pt["bound"] = {{"to", "edge"}, {"edge", b.target}, {"r", b.r}, {"a", b.a}, {"b", b.b}};
+                    else
+                        pt["bound"] = {{"to", "nothing"}};
+                }
+                list.push_back(std::move(pt));
+            }
+            sets[set.name] = std::move(list);
+        }
         Bounds b = pc.bounds();
         json bounds = b.empty() ? json(nullptr) : json{b.minX, b.minY, b.maxX, b.maxY};
         comps.push_back(json{{"id", c.id},
@@ -53,7 +79,9 @@ nlohmann::ordered_json toJson(const Face& face, const ParameterValues& values, c
                              {"visible", pc.visible},
                              {"bounds", bounds},
                              {"points", std::move(pts)},
-                             {"paths", std::move(paths)}});
+                             {"ancestry", face.nodes().size() > static_cast<std::size_t>(pc.node) ? ancestry(face, pc.node) : json::array()},
+                             {"paths", std::move(paths)},
+                             {"pointSets", std::move(sets)}});
     }
     return json{{"face", face.name},
                 {"width", face.width},
@@ -67,7 +95,7 @@ nlohmann::ordered_json toJson(const Face& face, const ParameterValues& values, c
 Action addPoseCommand(CLI::App& app) {
     auto o = std::make_shared<PoseOptions>();
     CLI::App* cmd = app.add_subcommand(
-        "pose", "Print the posed geometry of a face as JSON: every component's id, type, layer, visibility, points and paths, in drawing order and drawing coordinates");
+        "pose", "Print the posed geometry of a face as JSON: every component's id, type, layer, visibility, points, paths and skeleton bodies with their bindings, in drawing order and drawing coordinates");
     cmd->add_option("FACE", o->face, "The .ctface file")->required()->check(CLI::ExistingFile);
     addSetOption(*cmd, o->sets);
     return [o] {

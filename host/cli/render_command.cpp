@@ -3,6 +3,7 @@
 
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/part.hpp>
 #include <chartoon/pose.hpp>
 #include <chartoon/svg_renderer.hpp>
 #include <chartoon/xml.hpp>
@@ -26,7 +27,9 @@ int runRender(const RenderOptions& o) {
     if (ext != ".png" && ext != ".svg")
         throw UserError("-o must name a .png or .svg file, not '" + o.output + "'");
 
-    Face face = loadFace(o.face, registry());
+    // A part renders on its own, on a canvas fitted round it.
+    Face face = std::filesystem::path(o.face).extension() == ".ctpart" ? partAsFace(loadPart(o.face, registry()))
+                                                                      : loadFace(o.face, registry());
     ParameterValues values(face.profile);
     applyAssignments(face, values, o.sets);
 
@@ -52,7 +55,7 @@ int runRender(const RenderOptions& o) {
 Action addRenderCommand(CLI::App& app) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* cmd = app.add_subcommand("render", "Render a face to a PNG or SVG image");
-    cmd->add_option("FACE", o->face, "The .ctface file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("FACE", o->face, "The .ctface (or a .ctpart, drawn alone)")->required()->check(CLI::ExistingFile);
     addSetOption(*cmd, o->sets);
     cmd->add_option("--size", o->size, "Output size in pixels, WIDTHxHEIGHT (default: the face's canvas)")->type_name("WxH");
     cmd->add_option("--background", o->background, "Background colour, #rrggbb or none (default: the face's)")->type_name("COLOUR");

@@ -3,6 +3,7 @@
 
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/part.hpp>
 
 #include <iostream>
 #include <memory>
@@ -12,7 +13,7 @@ namespace chartoon::cli {
 Action addValidateCommand(CLI::App& app) {
     auto files = std::make_shared<std::vector<std::string>>();
     CLI::App* cmd = app.add_subcommand(
-        "validate", "Check CharToon files (.ctface, .ctprofile); prints file:line: message for each problem, exit 1 if any");
+        "validate", "Check CharToon files (.ctface, .ctprofile, .ctpart); prints file:line: message for each problem, exit 1 if any");
     cmd->add_option("FILE", *files, "Files to check")->required();
     return [files] {
         int bad = 0;
@@ -24,7 +25,8 @@ Action addValidateCommand(CLI::App& app) {
                 std::string ext = p.extension().string();
                 if (ext == ".ctface") loadFace(p, registry());
                 else if (ext == ".ctprofile") loadProfile(p);
-                else throw Error("unknown kind of file '" + ext + "' (expected .ctface or .ctprofile)", f);
+                else if (ext == ".ctpart") loadPart(p, registry());
+                else throw Error("unknown kind of file '" + ext + "' (expected .ctface, .ctprofile or .ctpart)", f);
                 std::cout << f << ": ok\n";
             } catch (const Error& e) {
                 std::cerr << e.what() << "\n";

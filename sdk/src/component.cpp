@@ -4,6 +4,9 @@
 #include <chartoon/registry.hpp>
 #include <chartoon/xml.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace chartoon {
 
 Component::~Component() = default;
@@ -15,9 +18,74 @@ void Component::check(const XmlReader&, Diagnostics&) const {}
 
 bool Component::animated() const {
     if (behaviours.animated()) return true;
+    for (const auto& c : children())
+        if (c->animated()) return true;
     for (const auto& p : points)
         if ((p.kind == PointKind::Master && p.driven()) || p.kind == PointKind::Slave) return true;
     return false;
+}
+
+std::vector<ComponentAction> Component::actions() const { return {}; }
+bool Component::runAction(std::string_view) { return false; }
+
+std::span<const ComponentPtr> Component::children() const { return {}; }
+std::vector<ComponentPtr>* Component::mutableChildren() { return nullptr; }
+Affine Component::childTransform() const { return {}; }
+
+void Component::transformRest(const Affine& m) {
+    const bool axisAligned = m.b == 0 && m.c == 0;
+    auto mapX = [&](double x) { return m.a * x + m.e; };
+    auto mapY = [&](double y) { return m.d * y + m.f; };
+    for (auto& p : points) {
+        if (!axisAligned && p.driven())
+            throw Error("component '" + id + "' has driven points; it can be moved, scaled and flipped but not rotated or sheared");
+        p.rest = m.apply(p.rest);
+        if (p.x.active()) { p.x.atMin = mapX(p.x.atMin); p.x.atMax = mapX(p.x.atMax); }
+        if (p.y.active()) { p.y.atMin = mapY(p.y.atMin); p.y.atMax = mapY(p.y.atMax); }
+        p.step *= std::sqrt(std::abs(m.determinant()));
+    }
+    Behaviours& b = behaviours;
+    if (!axisAligned && (b.translateX.active() || b.translateY.active() || b.scaleX.active() || b.scaleY.active()))
+        throw Error("component '" + id + "' moves or scales by parameter; it can be moved, scaled and flipped but not rotated or sheared");
+    // Offsets scale with the map; scale factors are ratios and stay.
+    b.translateX.atMin *= m.a; b.translateX.atMax *= m.a;
+    b.translateY.atMin *= m.d; b.translateY.atMax *= m.d;
+    b.scaleAnchor = m.apply(b.scaleAnchor);
+}
+
+void Component::renameReferences(const Renamer& r) {
+    auto param = [&](std::string& p) {
+        if (!p.empty() && r.parameter) p = r.parameter(p);
+    };
+    for (auto& p : points) {
+        param(p.x.parameter);
+        param(p.y.parameter);
+        if (p.kind == PointKind::Slave && r.component) {
+            auto slash = p.master.find('/');
+            if (slash != std::string::npos) p.master = r.component(p.master.substr(0, slash)) + p.master.substr(slash);
+        }
+    }
+    param(behaviours.translateX.parameter);
+    param(behaviours.translateY.parameter);
+    param(behaviours.scaleX.parameter);
+    param(behaviours.scaleY.parameter);
+    param(behaviours.visibility.parameter);
+}
+
+void Component::collectParameters(std::vector<std::string>& out) const {
+    auto add = [&](const std::string& p) {
+        if (!p.empty() && std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    };
+    for (const auto& p : points) {
+        add(p.x.parameter);
+        add(p.y.parameter);
+    }
+    add(behaviours.translateX.parameter);
+    add(behaviours.translateY.parameter);
+    add(behaviours.scaleX.parameter);
+    add(behaviours.scaleY.parameter);
+    add(behaviours.visibility.parameter);
+    for (const auto& c : children()) c->collectParameters(out);
 }
 
 const ControlPoint* Component::findPoint(std::string_view pointId) const {

@@ -10,9 +10,11 @@ namespace chartoon {
 
 Face::Face(const Face& o)
     : name(o.name), width(o.width), height(o.height), background(o.background), profile(o.profile),
-      sourceFile(o.sourceFile), order_(o.order_), bound_(o.bound_) {
+      sourceFile(o.sourceFile) {
     components_.reserve(o.components_.size());
     for (const auto& c : o.components_) components_.push_back(clone(*c));
+    // The node list points into the components, so the copy binds anew.
+    if (o.bound_) bind();
 }
 
 Face& Face::operator=(const Face& o) {
@@ -43,14 +45,35 @@ int Face::indexOf(std::string_view id) const {
     return -1;
 }
 
-const Component* Face::find(std::string_view id) const {
-    int i = indexOf(id);
-    return i < 0 ? nullptr : components_[static_cast<std::size_t>(i)].get();
+namespace {
+
+const Component* findIn(const Component& c, std::string_view id) {
+    if (c.id == id) return &c;
+    for (const auto& child : c.children())
+        if (const Component* found = findIn(*child, id)) return found;
+    return nullptr;
 }
 
-Component* Face::find(std::string_view id) {
-    int i = indexOf(id);
-    return i < 0 ? nullptr : components_[static_cast<std::size_t>(i)].get();
+} // namespace
+
+const Component* Face::find(std::string_view id) const {
+    for (const auto& c : components_)
+        if (const Component* found = findIn(*c, id)) return found;
+    return nullptr;
+}
+
+Component* Face::find(std::string_view id) { return const_cast<Component*>(std::as_const(*this).find(id)); }
+
+int Face::topLevelIndexOf(std::string_view id) const {
+    for (std::size_t i = 0; i < components_.size(); ++i)
+        if (findIn(*components_[i], id)) return static_cast<int>(i);
+    return -1;
+}
+
+int Face::nodeIndex(std::string_view id) const {
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+        if (nodes_[i].component->id == id) return static_cast<int>(i);
+    return -1;
 }
 
 namespace {
@@ -59,6 +82,7 @@ struct Checker {
     Face& face;
     Diagnostics& out;
     XmlReader reader;
+    std::vector<FaceNode>& nodes;
 
     void problem(int line, const std::string& message) { out.add(face.sourceFile, line, message); }
 
@@ -75,48 +99,47 @@ struct Checker {
             problem(line, what + ": the range [" + formatNumber(d.low()) + ", " + formatNumber(d.high()) +
                               "] does not contain its rest value " + formatNumber(rest));
     }
-};
 
-} // namespace
-
-void Face::check(Diagnostics& out) {
-    bound_ = false;
-    Checker ck{*this, out, XmlReader(sourceFile)};
-    if (!(width > 0) || !(height > 0)) ck.problem(0, "the canvas needs a positive width and height");
-
-    std::unordered_map<std::string, int> firstLine;
-    for (auto& cp : components_) {
-        Component& c = *cp;
-        if (c.id.empty()) ck.problem(c.line, "a component of type '" + c.typeId() + "' has no id");
-        else if (auto [it, fresh] = firstLine.emplace(c.id, c.line); !fresh)
-            ck.problem(c.line, "duplicate component id '" + c.id + "' (first used at line " + std::to_string(it->second) + ")");
+    void flatten(Component& c, int parent, int topLevel, int depth) {
+        int self = static_cast<int>(nodes.size());
+        nodes.push_back({&c, parent, topLevel, depth});
+        if (auto* kids = c.mutableChildren())
+            for (auto& k : *kids) flatten(*k, self, topLevel, depth + 1);
     }
 
-    for (std::size_t ci = 0; ci < components_.size(); ++ci) {
-        Component& c = *components_[ci];
+    int nodeOf(const std::string& id) const {
+        for (std::size_t i = 0; i < nodes.size(); ++i)
+            if (nodes[i].component->id == id) return static_cast<int>(i);
+        return -1;
+    }
+
+    void checkPoints(Component& c) {
         const std::string who = "component '" + c.id + "'";
         std::unordered_map<std::string, int> pointLines;
         for (auto& p : c.points) {
             int line = p.line ? p.line : c.line;
             std::string what = who + " point" + (p.id.empty() ? "" : " '" + p.id + "'");
             if (!p.id.empty()) {
-                if (p.id.find('/') != std::string::npos) ck.problem(line, what + ": a point id cannot contain '/'");
+                if (p.id.find('/') != std::string::npos) problem(line, what + ": a point id cannot contain '/'");
                 if (auto [it, fresh] = pointLines.emplace(p.id, line); !fresh)
-                    ck.problem(line, "duplicate point id '" + p.id + "' in " + who + " (first at line " + std::to_string(it->second) + ")");
+                    problem(line, "duplicate point id '" + p.id + "' in " + who + " (first at line " + std::to_string(it->second) + ")");
             }
             if (p.kind != PointKind::Master && p.driven())
-                ck.problem(line, what + " is " + std::string(toString(p.kind)) + " but driven by a parameter; only a master point can be");
-            ck.resolve(p.x, line, what + " x", p.rest.x);
-            ck.resolve(p.y, line, what + " y", p.rest.y);
+                problem(line, what + " is " + std::string(toString(p.kind)) + " but driven by a parameter; only a master point can be");
+            resolve(p.x, line, what + " x", p.rest.x);
+            resolve(p.y, line, what + " y", p.rest.y);
         }
-        // Slaves, once every point id is known.
+    }
+
+    void checkSlaves(Component& c, int self) {
+        const std::string who = "component '" + c.id + "'";
         for (auto& p : c.points) {
-            p.masterComponent = p.masterPoint = -1;
+            p.masterNode = p.masterPoint = -1;
             if (p.kind != PointKind::Slave) continue;
             int line = p.line ? p.line : c.line;
             std::string what = who + " slave point" + (p.id.empty() ? "" : " '" + p.id + "'");
             if (p.master.empty()) {
-                ck.problem(line, what + " has no master");
+                problem(line, what + " has no master");
                 continue;
             }
             std::string compId = c.id, pointId = p.master;
@@ -124,55 +147,89 @@ void Face::check(Diagnostics& out) {
                 compId = p.master.substr(0, slash);
                 pointId = p.master.substr(slash + 1);
             }
-            int mc = compId == c.id ? static_cast<int>(ci) : indexOf(compId);
-            if (mc < 0) {
-                ck.problem(line, what + ": its master '" + p.master + "' names no component '" + compId + "'");
+            int mn = compId == c.id ? self : nodeOf(compId);
+            if (mn < 0) {
+                problem(line, what + ": its master '" + p.master + "' names no component '" + compId + "'");
                 continue;
             }
-            const Component& owner = *components_[static_cast<std::size_t>(mc)];
+            const Component& owner = *nodes[static_cast<std::size_t>(mn)].component;
             int mp = owner.indexOfPoint(pointId);
             if (mp < 0) {
-                ck.problem(line, what + ": its master '" + p.master + "' is not a point of component '" + compId + "'");
+                problem(line, what + ": its master '" + p.master + "' is not a point of component '" + compId + "'");
                 continue;
             }
-            if (owner.points[static_cast<std::size_t>(mp)].kind != PointKind::Master) {
-                ck.problem(line, what + ": its master '" + p.master + "' is a " +
-                                     std::string(toString(owner.points[static_cast<std::size_t>(mp)].kind)) +
-                                     " point, not a master");
+            PointKind mk = owner.points[static_cast<std::size_t>(mp)].kind;
+            if (mk != PointKind::Master) {
+                problem(line, what + ": its master '" + p.master + "' is a " + std::string(toString(mk)) + " point, not a master");
                 continue;
             }
-            p.masterComponent = mc;
+            p.masterNode = mn;
             p.masterPoint = mp;
         }
+    }
+
+    void checkBehaviours(Component& c) {
+        const std::string who = "component '" + c.id + "'";
         Behaviours& b = c.behaviours;
-        ck.resolve(b.translateX, c.line, who + " translate x", 0);
-        ck.resolve(b.translateY, c.line, who + " translate y", 0);
-        ck.resolve(b.scaleX, c.line, who + " scale x", 1);
-        ck.resolve(b.scaleY, c.line, who + " scale y", 1);
+        resolve(b.translateX, c.line, who + " translate x", 0);
+        resolve(b.translateY, c.line, who + " translate y", 0);
+        resolve(b.scaleX, c.line, who + " scale x", 1);
+        resolve(b.scaleY, c.line, who + " scale y", 1);
         b.visibility.parameterIndex = -1;
         if (b.visibility.active()) {
-            if (auto idx = profile.indexOf(b.visibility.parameter))
+            if (auto idx = face.profile.indexOf(b.visibility.parameter))
                 b.visibility.parameterIndex = static_cast<int>(*idx);
             else
-                ck.problem(c.line, who + " visibility refers to the unknown parameter '" + b.visibility.parameter + "'");
+                problem(c.line, who + " visibility refers to the unknown parameter '" + b.visibility.parameter + "'");
         }
-        if (c.layer.background() && c.animated())
-            ck.problem(c.line, who + " is animated but sits in background layer " + c.layer.toString() +
+    }
+};
+
+} // namespace
+
+void Face::check(Diagnostics& out) {
+    bound_ = false;
+    nodes_.clear();
+    Checker ck{*this, out, XmlReader(sourceFile), nodes_};
+    if (!(width > 0) || !(height > 0)) ck.problem(0, "the canvas needs a positive width and height");
+    for (std::size_t i = 0; i < components_.size(); ++i) ck.flatten(*components_[i], -1, static_cast<int>(i), 0);
+
+    std::unordered_map<std::string, int> firstLine;
+    for (const auto& n : nodes_) {
+        const Component& c = *n.component;
+        if (c.id.empty()) ck.problem(c.line, "a component of type '" + c.typeId() + "' has no id");
+        else if (c.id.find('/') != std::string::npos) ck.problem(c.line, "component id '" + c.id + "' cannot contain '/'");
+        else if (auto [it, fresh] = firstLine.emplace(c.id, c.line); !fresh)
+            ck.problem(c.line, "duplicate component id '" + c.id + "' (first used at line " + std::to_string(it->second) + ")");
+    }
+
+    for (std::size_t ni = 0; ni < nodes_.size(); ++ni) {
+        Component& c = *nodes_[ni].component;
+        ck.checkPoints(c);
+        ck.checkSlaves(c, static_cast<int>(ni));
+        ck.checkBehaviours(c);
+        if (nodes_[ni].parent < 0 && c.layer.background() && c.animated())
+            ck.problem(c.line, "component '" + c.id + "' is animated but sits in background layer " + c.layer.toString() +
                                    "; background layers hold static components only (use a foreground layer fg0–fg9)");
         try {
             c.check(ck.reader, out);
         } catch (const Error& e) {
             out.add(e);
         } catch (const std::exception& e) {
-            ck.problem(c.line, who + ": its type failed to check it: " + e.what());
+            ck.problem(c.line, "component '" + c.id + "': its type failed to check it: " + e.what());
         }
     }
 
-    order_.resize(components_.size());
-    for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
-    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) {
+    // Leaves in drawing order: top-level components by layer, each one's subtree depth first.
+    std::vector<int> tops(components_.size());
+    for (std::size_t i = 0; i < tops.size(); ++i) tops[i] = static_cast<int>(i);
+    std::stable_sort(tops.begin(), tops.end(), [&](int a, int b) {
         return components_[static_cast<std::size_t>(a)]->layer.order() < components_[static_cast<std::size_t>(b)]->layer.order();
     });
+    order_.clear();
+    for (int t : tops)
+        for (std::size_t ni = 0; ni < nodes_.size(); ++ni)
+            if (nodes_[ni].topLevel == t && nodes_[ni].component->children().empty()) order_.push_back(static_cast<int>(ni));
     bound_ = out.empty();
 }
 

@@ -19,6 +19,9 @@ void checkFormat(const XmlElement& root, const XmlReader& r, int supported, cons
 }
 
 ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Registry& registry,
+                           const std::filesystem::path& base);
+
+ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Registry& registry,
                            const std::filesystem::path& base) {
     const std::string& typeId = r.requireString(e, "type");
     const ComponentType* type = registry.componentType(typeId);
@@ -40,7 +43,10 @@ ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Regist
         else if (child.name == "points") c->points = readPoints(child, r);
         else if (child.name == "behaviours") c->behaviours = readBehaviours(child, r);
     }
-    LoadContext ctx{r, base};
+    LoadContext ctx{r, base, [&r, &registry, &base](const XmlElement& child) {
+                        if (child.name != "component") r.fail(child, "expected <component>, found <" + child.name + ">");
+                        return readComponent(child, r, registry, base);
+                    }};
     try {
         c->load(e, ctx, version);
     } catch (const Error&) {
@@ -52,6 +58,22 @@ ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Regist
 }
 
 } // namespace
+
+ComponentPtr readComponentXml(const XmlElement& e, const XmlReader& reader, const Registry& registry,
+                              const std::filesystem::path& baseDirectory) {
+    return readComponent(e, reader, registry, baseDirectory);
+}
+
+XmlElement componentToXml(const Component& c, const std::filesystem::path& base) {
+    XmlElement e("component");
+    e.set("type", c.typeId()).set("version", c.typeVersion()).set("id", c.id).set("layer", c.layer.toString());
+    e.add(styleToXml(c.style));
+    if (!c.points.empty()) e.add(pointsToXml(c.points));
+    if (c.behaviours != Behaviours{}) e.add(behavioursToXml(c.behaviours));
+    SaveContext ctx{base, [base](const Component& child) { return componentToXml(child, base); }};
+    c.save(e, ctx);
+    return e;
+}
 
 Parameter readParameter(const XmlElement& e, const XmlReader& r) {
     Parameter p;
@@ -148,16 +170,7 @@ XmlElement faceToXml(const Face& face, const std::filesystem::path& base) {
     XmlElement& params = root.addChild("parameters");
     for (const auto& p : face.profile.parameters()) params.add(parameterToXml(p));
     XmlElement& comps = root.addChild("components");
-    SaveContext ctx{base};
-    for (const auto& cp : face.components()) {
-        const Component& c = *cp;
-        XmlElement& e = comps.addChild("component");
-        e.set("type", c.typeId()).set("version", c.typeVersion()).set("id", c.id).set("layer", c.layer.toString());
-        e.add(styleToXml(c.style));
-        e.add(pointsToXml(c.points));
-        if (c.behaviours != Behaviours{}) e.add(behavioursToXml(c.behaviours));
-        c.save(e, ctx);
-    }
+    for (const auto& cp : face.components()) comps.add(componentToXml(*cp, base));
     return root;
 }
 

@@ -57,6 +57,14 @@ bool Profile::remove(const std::string& id) {
     return true;
 }
 
+void Profile::replace(std::size_t i, Parameter p) {
+    if (i >= params_.size()) throw Error("no parameter at position " + std::to_string(i));
+    if (auto why = p.problem(); !why.empty()) throw Error(why);
+    if (auto other = indexOf(p.id); other && *other != i) throw Error("parameter '" + p.id + "' already exists");
+    params_[i] = std::move(p);
+    reindex();
+}
+
 void Profile::reindex() {
     index_.clear();
     for (std::size_t i = 0; i < params_.size(); ++i) index_.emplace(params_[i].id, i);

@@ -50,15 +50,15 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
     if (&values.profile() != &face.profile && values.size() != face.profile.size())
         throw Error("the parameter values do not belong to this face's profile", face.sourceFile);
 
-    const auto& comps = face.components();
+    const auto& nodes = face.nodes();
     std::vector<double> normalized(face.profile.size());
     for (std::size_t i = 0; i < normalized.size(); ++i) normalized[i] = face.profile[i].normalized(values.at(i));
 
     // Masters first, in every component, since slaves may follow a master elsewhere.
-    std::vector<std::vector<Point>> posed(comps.size());
-    for (std::size_t ci = 0; ci < comps.size(); ++ci) {
-        const auto& pts = comps[ci]->points;
-        auto& out = posed[ci];
+    std::vector<std::vector<Point>> posed(nodes.size());
+    for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
+        const auto& pts = nodes[ni].component->points;
+        auto& out = posed[ni];
         out.resize(pts.size());
         for (std::size_t pi = 0; pi < pts.size(); ++pi) {
             const ControlPoint& p = pts[pi];
@@ -69,38 +69,55 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
             }
         }
     }
-    for (std::size_t ci = 0; ci < comps.size(); ++ci) {
-        const auto& pts = comps[ci]->points;
+    for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
+        const auto& pts = nodes[ni].component->points;
         for (std::size_t pi = 0; pi < pts.size(); ++pi) {
             const ControlPoint& p = pts[pi];
-            if (p.kind != PointKind::Slave || p.masterComponent < 0) continue;
-            const ControlPoint& m = comps[static_cast<std::size_t>(p.masterComponent)]->points[static_cast<std::size_t>(p.masterPoint)];
-            Point moved = posed[static_cast<std::size_t>(p.masterComponent)][static_cast<std::size_t>(p.masterPoint)];
-            posed[ci][pi] = p.rest + (moved - m.rest);
+            if (p.kind != PointKind::Slave || p.masterNode < 0) continue;
+            const auto mn = static_cast<std::size_t>(p.masterNode), mp = static_cast<std::size_t>(p.masterPoint);
+            posed[ni][pi] = p.rest + (posed[mn][mp] - nodes[mn].component->points[mp].rest);
         }
+    }
+
+    // Each node's transform into drawing coordinates and its visibility, parents first
+    // (nodes are in depth-first order).
+    std::vector<Affine> own(nodes.size()), inner(nodes.size());
+    std::vector<char> visible(nodes.size(), 1);
+    for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
+        const Component& c = *nodes[ni].component;
+        const Behaviours& b = c.behaviours;
+        double tx = driven(b.translateX, normalized, 0), ty = driven(b.translateY, normalized, 0);
+        double sx = driven(b.scaleX, normalized, 1), sy = driven(b.scaleY, normalized, 1);
+        Affine behaviour = Affine::translation(tx, ty) * Affine::scalingAbout(b.scaleAnchor, sx, sy);
+        const int parent = nodes[ni].parent;
+        Affine outer = parent < 0 ? Affine{} : inner[static_cast<std::size_t>(parent)];
+        own[ni] = outer * behaviour;
+        inner[ni] = own[ni] * c.childTransform();
+        bool on = parent < 0 || visible[static_cast<std::size_t>(parent)];
+        if (on && b.visibility.parameterIndex >= 0) {
+            const auto pi = static_cast<std::size_t>(b.visibility.parameterIndex);
+            double v = face.profile[pi].quantize(values.at(pi));
+            on = v >= b.visibility.from && v <= b.visibility.to;
+        }
+        visible[ni] = on;
     }
 
     PoseContext ctx{face, values, normalized};
     Pose result;
-    result.components.reserve(comps.size());
+    result.components.reserve(face.drawingOrder().size());
     for (int index : face.drawingOrder()) {
-        const Component& c = *comps[static_cast<std::size_t>(index)];
-        if (c.layer.background() ? !background : !foreground) continue;
+        const auto ni = static_cast<std::size_t>(index);
+        const Component& c = *nodes[ni].component;
+        const Layer layer = face.components()[static_cast<std::size_t>(nodes[ni].topLevel)]->layer;
+        if (layer.background() ? !background : !foreground) continue;
         PosedComponent& pc = result.components.emplace_back();
         pc.component = &c;
-        pc.componentIndex = index;
-        pc.layer = c.layer;
-        const Behaviours& b = c.behaviours;
-        if (b.visibility.parameterIndex >= 0) {
-            const Parameter& par = face.profile[static_cast<std::size_t>(b.visibility.parameterIndex)];
-            double v = par.quantize(values.at(static_cast<std::size_t>(b.visibility.parameterIndex)));
-            pc.visible = v >= b.visibility.from && v <= b.visibility.to;
-        }
-        double tx = driven(b.translateX, normalized, 0), ty = driven(b.translateY, normalized, 0);
-        double sx = driven(b.scaleX, normalized, 1), sy = driven(b.scaleY, normalized, 1);
-        pc.transform = Affine::translation(tx, ty) * Affine::scalingAbout(b.scaleAnchor, sx, sy);
+        pc.node = index;
+        pc.layer = layer;
+        pc.visible = visible[ni];
+        pc.transform = own[ni];
 
-        const auto& pts = posed[static_cast<std::size_t>(index)];
+        const auto& pts = posed[ni];
         c.pose(ctx, pts, pc);
         pc.points.resize(pts.size());
         for (std::size_t i = 0; i < pts.size(); ++i) pc.points[i] = pc.transform.apply(pts[i]);
@@ -110,6 +127,8 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
                 d.stroke.transform(pc.transform);
                 d.imageToDrawing = pc.transform * d.imageToDrawing;
             }
+            for (auto& set : pc.pointSets)
+                for (auto& p : set.points) p = pc.transform.apply(p);
         }
     }
     return result;

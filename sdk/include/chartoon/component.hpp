@@ -8,6 +8,7 @@
 #include <chartoon/style.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -33,10 +34,27 @@ using ComponentPtr = std::shared_ptr<Component>;
 struct CHARTOON_API LoadContext {
     const XmlReader& reader;
     std::filesystem::path baseDirectory; // of the file being read, for relative paths
+    // Reads a nested <component> (for types that hold other components).
+    std::function<ComponentPtr(const XmlElement&)> readComponent;
 };
 
 struct CHARTOON_API SaveContext {
     std::filesystem::path baseDirectory; // of the file being written
+    // Writes a nested component as a <component> element.
+    std::function<XmlElement(const Component&)> writeComponent;
+};
+
+// Renames what a component refers to by id: parameters, and components named by slaves'
+// masters ("component/point"). Either function may be empty (no renaming of that kind).
+struct CHARTOON_API Renamer {
+    std::function<std::string(const std::string&)> parameter;
+    std::function<std::string(const std::string&)> component;
+};
+
+// An operation a component type offers editors (a context-menu entry).
+struct CHARTOON_API ComponentAction {
+    std::string key;
+    std::string label;
 };
 
 class CHARTOON_API Component {
@@ -63,6 +81,29 @@ public:
     // Animated: something in it is driven by a parameter. Such components may not live in a
     // background layer.
     virtual bool animated() const;
+
+    // Components that hold others (composites) expose them here; the SDK poses, checks and
+    // searches the whole tree. Children's points are in the holder's local frame, which
+    // childTransform() maps into the holder's own (parent's) frame.
+    virtual std::span<const ComponentPtr> children() const;
+    virtual std::vector<ComponentPtr>* mutableChildren();
+    virtual Affine childTransform() const;
+
+    // Moves, scales or flips the rest geometry (points, ranges, behaviours) by m. Components
+    // with driven points accept only maps without rotation or shear; throws chartoon::Error
+    // otherwise. Types with more geometry override and call the base.
+    virtual void transformRest(const Affine& m);
+
+    // Renames referenced parameters and components (see Renamer); types holding more
+    // references override and call the base.
+    virtual void renameReferences(const Renamer& r);
+
+    // The type's own operations, and running one by key (false: unknown key).
+    virtual std::vector<ComponentAction> actions() const;
+    virtual bool runAction(std::string_view key);
+
+    // Every parameter this component (and its children) refers to.
+    virtual void collectParameters(std::vector<std::string>& out) const;
 
     // Generic property access for editors; the base class handles the style keys.
     virtual std::optional<std::string> property(std::string_view key) const;

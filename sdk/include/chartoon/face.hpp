@@ -14,6 +14,15 @@
 
 namespace chartoon {
 
+// One component of the tree in a bound face: top-level components and, depth first, the
+// components inside composites.
+struct CHARTOON_API FaceNode {
+    Component* component = nullptr;
+    int parent = -1;   // node index, -1 at top level
+    int topLevel = -1; // index in Face::components() of the top-level ancestor (or itself)
+    int depth = 0;
+};
+
 class CHARTOON_API Face {
 public:
     Face() = default;
@@ -33,9 +42,15 @@ public:
     void add(ComponentPtr c);
     void insert(std::size_t index, ComponentPtr c);
     ComponentPtr removeAt(std::size_t index);
+    // Anywhere in the tree (ids are unique face-wide).
     const Component* find(std::string_view id) const;
     Component* find(std::string_view id);
+    // Top level only; -1 when absent or nested.
     int indexOf(std::string_view id) const;
+    // The top-level component holding (or being) `id`; -1 when absent.
+    int topLevelIndexOf(std::string_view id) const;
+    // Nothing nested: the components a face has directly.
+    std::vector<ComponentPtr>& mutableComponents() { bound_ = false; return components_; }
 
     // Checks every rule of DESIGN §3 — unique ids, parameters that exist, ranges that
     // contain their rest values, slaves with masters, no animated component in a background
@@ -46,12 +61,16 @@ public:
     void check(Diagnostics& out);
     bool bound() const noexcept { return bound_; }
 
-    // Component indices in drawing order: background 0–9, foreground 0–9, insertion order
-    // within a layer.
+    // Node indices of the leaves in drawing order: background 0–9, foreground 0–9,
+    // insertion order within a layer, depth first inside composites.
     const std::vector<int>& drawingOrder() const noexcept { return order_; }
+    // The tree, flattened (valid after bind()).
+    const std::vector<FaceNode>& nodes() const noexcept { return nodes_; }
+    int nodeIndex(std::string_view id) const;
 
 private:
     std::vector<ComponentPtr> components_;
+    std::vector<FaceNode> nodes_;
     std::vector<int> order_;
     bool bound_ = false;
 };

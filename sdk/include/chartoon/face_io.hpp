@@ -28,6 +28,11 @@ CHARTOON_API void saveProfile(const Profile& profile, const std::string& faceNam
                               const std::filesystem::path& file);
 CHARTOON_API Profile loadProfile(const std::filesystem::path& file);
 
+// One <component> element (shared by faces, composites and parts).
+CHARTOON_API ComponentPtr readComponentXml(const XmlElement& e, const XmlReader& reader, const Registry& registry,
+                                           const std::filesystem::path& baseDirectory);
+CHARTOON_API XmlElement componentToXml(const Component& c, const std::filesystem::path& baseDirectory);
+
 // Reading parameters (shared by faces, profiles and parts).
 CHARTOON_API Parameter readParameter(const XmlElement& e, const XmlReader& reader);
 CHARTOON_API XmlElement parameterToXml(const Parameter& p);

@@ -46,6 +46,9 @@ public:
     // Throws chartoon::Error on a duplicate id or an invalid parameter.
     void add(Parameter p);
     bool remove(const std::string& id);
+    // Replaces the parameter at i (its id may change); throws chartoon::Error when invalid or
+    // when the new id is taken by another parameter.
+    void replace(std::size_t i, Parameter p);
     const Parameter* find(const std::string& id) const;
     std::optional<std::size_t> indexOf(const std::string& id) const;
     const std::vector<Parameter>& parameters() const noexcept { return params_; }

@@ -42,8 +42,8 @@ struct CHARTOON_API ControlPoint {
     std::string label;
     double step = 0;  // granularity of the displacement, in drawing units; 0 = continuous
 
-    // Resolved when the face is bound: where the master of a slave is.
-    int masterComponent = -1, masterPoint = -1;
+    // Resolved when the face is bound: where the master of a slave is (a Face::nodes() index).
+    int masterNode = -1, masterPoint = -1;
     int line = 0; // where it was read from, for messages; not part of the document
 
     bool driven() const { return x.active() || y.active(); }

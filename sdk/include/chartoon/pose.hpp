@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -30,20 +31,37 @@ struct CHARTOON_API Drawable {
     Affine imageToDrawing;                    // image pixels (0..w, 0..h) → drawing
 };
 
+// How a point of a skeleton's body (or any dependent point) follows what drives it.
+struct CHARTOON_API PointBinding {
+    enum class Kind { None, Point, Edge };
+    Kind kind = Kind::None; // None: frozen, it never moves
+    int target = -1;        // the skeleton point (Point) or the edge's first point (Edge)
+    Point offset;           // Point: the offset from the skeleton point
+    double r = 0, a = 0, b = 0; // Edge: ratio along the edge and offset in its frame
+};
+
+// A further list of posed points a component type reports (e.g. a skeleton's body).
+struct CHARTOON_API PosedPointSet {
+    std::string name;
+    std::vector<Point> points; // posed, behaviours applied
+    std::vector<PointBinding> bindings; // one per point, or empty
+};
+
 struct CHARTOON_API PosedComponent {
     const Component* component = nullptr;
-    int componentIndex = -1; // in Face::components()
+    int node = -1;           // in Face::nodes()
     Layer layer;
     bool visible = true;
     Affine transform;             // the behaviours (translate, scale) as one transform
     std::vector<Point> points;    // posed, behaviours applied, in drawing coordinates
     std::vector<Drawable> drawables;
+    std::vector<PosedPointSet> pointSets;
 
     Bounds bounds() const;
 };
 
 struct CHARTOON_API Pose {
-    std::vector<PosedComponent> components; // in drawing order
+    std::vector<PosedComponent> components; // leaves in drawing order (composites are not drawn themselves)
     const PosedComponent* find(std::string_view componentId) const;
 };
 

@@ -1,0 +1,229 @@
+#include "skeleton_component.hpp"
+
+#include <chartoon/component_io.hpp>
+#include <chartoon/error.hpp>
+#include <chartoon/xml.hpp>
+
+namespace chartoon::components {
+
+SkeletonComponent::SkeletonComponent(SkeletonKind kind) : kind_(kind) {
+    style.filled = true;
+    style.strokeWidth = 2;
+}
+
+std::vector<Point> SkeletonComponent::skeletonRest() const {
+    std::vector<Point> s;
+    s.reserve(points.size());
+    for (const auto& p : points) s.push_back(p.rest);
+    return s;
+}
+
+void SkeletonComponent::rebind() { binding = bindBody(kind_, skeletonRest(), skeletonClosed, body); }
+
+namespace {
+
+bool readShape(const XmlElement& e, const XmlReader& r, const char* key, bool fallbackClosed) {
+    std::string v = r.string(e, key, fallbackClosed ? "polygon" : "polyline");
+    if (v == "polygon") return true;
+    if (v == "polyline") return false;
+    r.fail(e, std::string("attribute '") + key + "' must be polyline or polygon, not '" + v + "'");
+}
+
+} // namespace
+
+void SkeletonComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
+    const XmlReader& r = ctx.reader;
+    skeletonClosed = readShape(e, r, "skeleton", false);
+    bodyClosed = readShape(e, r, "body", true);
+    auto ranges = [&](const char* key, IndexRanges& out) {
+        if (const std::string* v = e.attribute(key)) {
+            auto parsed = IndexRanges::parse(*v);
+            if (!parsed) r.fail(e, std::string("attribute '") + key + "' must list segment numbers like \"0-3,5\", not '" + *v + "'");
+            out = *parsed;
+        }
+    };
+    ranges("smooth", smooth);
+    ranges("invisible", invisible);
+    const XmlElement* bindingElement = nullptr;
+    for (const auto& c : e.children) {
+        if (c.name == "body") body = readPoints(c, r);
+        else if (c.name == "binding") bindingElement = &c;
+        else if (c.name != "style" && c.name != "points" && c.name != "behaviours")
+            r.fail(c, "unknown element <" + c.name + "> in a " + typeId() + " component");
+    }
+    if (!bindingElement) {
+        // A hand-written file without a binding: bind from its rest pose now.
+        rebind();
+        return;
+    }
+    binding.clear();
+    for (const auto& b : bindingElement->children) {
+        if (b.name != "bind") r.fail(b, "unknown element <" + b.name + "> in <binding>");
+        PointBinding pb;
+        if (b.has("point")) {
+            pb.kind = PointBinding::Kind::Point;
+            pb.target = r.requireInteger(b, "point");
+            pb.offset = {r.requireNumber(b, "dx"), r.requireNumber(b, "dy")};
+        } else if (b.has("edge")) {
+            pb.kind = PointBinding::Kind::Edge;
+            pb.target = r.requireInteger(b, "edge");
+            pb.r = r.requireNumber(b, "r");
+            pb.a = r.requireNumber(b, "a");
+            pb.b = r.requireNumber(b, "b");
+            if (pb.r < 0 || pb.r > 1) r.fail(b, "<bind> r must be between 0 and 1");
+        }
+        binding.push_back(pb);
+    }
+}
+
+void SkeletonComponent::save(XmlElement& e, const SaveContext&) const {
+    e.set("skeleton", std::string(skeletonClosed ? "polygon" : "polyline"));
+    e.set("body", std::string(bodyClosed ? "polygon" : "polyline"));
+    if (!smooth.empty()) e.set("smooth", smooth.toString());
+    if (!invisible.empty()) e.set("invisible", invisible.toString());
+    e.add(pointsToXml(body, "body"));
+    XmlElement& list = e.addChild("binding");
+    for (const auto& b : binding) {
+        XmlElement& be = list.addChild("bind");
+        if (b.kind == PointBinding::Kind::Point)
+            be.set("point", b.target).set("dx", b.offset.x).set("dy", b.offset.y);
+        else if (b.kind == PointBinding::Kind::Edge)
+            be.set("edge", b.target).set("r", b.r).set("a", b.a).set("b", b.b);
+    }
+}
+
+void SkeletonComponent::check(const XmlReader& r, Diagnostics& out) const {
+    const std::string who = "component '" + id + "'";
+    auto problem = [&](const std::string& m) { out.add(r.file(), line, who + ": " + m); };
+    const std::size_t needSkeleton = kind_ == SkeletonKind::Edge ? 2 : 1;
+    if (points.size() < needSkeleton)
+        problem("an " + std::string(kind_ == SkeletonKind::Edge ? "edge" : "point") + " skeleton needs at least " +
+                std::to_string(needSkeleton) + " skeleton point(s), it has " + std::to_string(points.size()));
+    for (const auto& p : points)
+        if (p.kind == PointKind::Frozen)
+            out.add(r.file(), p.line ? p.line : line, who + ": skeleton point" + (p.id.empty() ? "" : " '" + p.id + "'") +
+                                                          " is frozen; a skeleton holds control (master, slave) and fixed points");
+    const std::size_t needBody = bodyClosed ? 3 : 2;
+    if (body.size() < needBody)
+        problem("the body needs at least " + std::to_string(needBody) + " points, it has " + std::to_string(body.size()));
+    for (const auto& p : body)
+        if (p.kind != PointKind::Fixed && p.kind != PointKind::Frozen)
+            out.add(r.file(), p.line ? p.line : line, who + ": body point" + (p.id.empty() ? "" : " '" + p.id + "'") + " is " +
+                                                          std::string(toString(p.kind)) + "; a body holds fixed and frozen points (the skeleton moves them)");
+    if (binding.size() != body.size()) {
+        problem("the binding has " + std::to_string(binding.size()) + " entries for " + std::to_string(body.size()) +
+                " body points; re-bind the skeleton");
+        return;
+    }
+    const int edges = edgeCount(points.size(), skeletonClosed);
+    for (std::size_t i = 0; i < body.size(); ++i) {
+        const PointBinding& b = binding[i];
+        const bool fixed = body[i].kind == PointKind::Fixed;
+        if (fixed && b.kind == PointBinding::Kind::None) problem("fixed body point " + std::to_string(i) + " is not bound; re-bind the skeleton");
+        if (!fixed && b.kind != PointBinding::Kind::None) problem("frozen body point " + std::to_string(i) + " is bound; frozen points never move");
+        if (b.kind == PointBinding::Kind::Point && (b.target < 0 || b.target >= static_cast<int>(points.size())))
+            problem("body point " + std::to_string(i) + " is bound to skeleton point " + std::to_string(b.target) + ", which does not exist");
+        if (b.kind == PointBinding::Kind::Edge && (b.target < 0 || b.target >= edges))
+            problem("body point " + std::to_string(i) + " is bound to skeleton edge " + std::to_string(b.target) + ", which does not exist");
+        if (kind_ == SkeletonKind::Point && b.kind == PointBinding::Kind::Edge)
+            problem("a point skeleton binds body points to points, not edges; re-bind the skeleton");
+    }
+    const int segs = edgeCount(body.size(), bodyClosed);
+    if (smooth.maxIndex() >= segs) problem("smooth segment " + std::to_string(smooth.maxIndex()) + " does not exist in the body");
+    if (invisible.maxIndex() >= segs) problem("invisible segment " + std::to_string(invisible.maxIndex()) + " does not exist in the body");
+}
+
+void SkeletonComponent::pose(const PoseContext&, std::span<const Point> skeleton, PosedComponent& out) const {
+    std::vector<Point> posedBody = poseBody(skeleton, skeletonClosed, body, binding);
+    ContourPaths paths = buildContour(posedBody, bodyClosed, smooth, invisible);
+    Drawable& d = out.drawables.emplace_back();
+    d.fill = std::move(paths.fill);
+    d.stroke = std::move(paths.stroke);
+    d.style = style;
+    out.pointSets.push_back({"body", std::move(posedBody), binding});
+}
+
+void SkeletonComponent::transformRest(const Affine& m) {
+    // Offsets are re-expressed so that the transformed rest pose is exactly the transformed
+    // body: the binding survives without a re-bind.
+    const std::vector<Point> before = skeletonRest();
+    Component::transformRest(m);
+    for (auto& p : body) p.rest = m.apply(p.rest);
+    const std::vector<Point> after = skeletonRest();
+    const std::size_t n = after.size();
+    for (auto& b : binding) {
+        if (b.kind == PointBinding::Kind::Point) {
+            b.offset = m.applyToVector(b.offset);
+        } else if (b.kind == PointBinding::Kind::Edge && n >= 2) {
+            const auto t = static_cast<std::size_t>(b.target);
+            EdgeFrame f0 = edgeFrame(before[t], before[(t + 1) % n]);
+            EdgeFrame f1 = edgeFrame(after[t], after[(t + 1) % n]);
+            Point v = m.applyToVector(f0.tangent * b.a + f0.normal * b.b);
+            b.a = dot(v, f1.tangent);
+            b.b = dot(v, f1.normal);
+        }
+    }
+}
+
+std::vector<ComponentAction> SkeletonComponent::actions() const {
+    return {{"rebind", "Re-bind the body to the skeleton"}};
+}
+
+bool SkeletonComponent::runAction(std::string_view key) {
+    if (key != "rebind") return false;
+    rebind();
+    return true;
+}
+
+std::optional<std::string> SkeletonComponent::property(std::string_view key) const {
+    if (key == "smooth") return smooth.toString();
+    if (key == "invisible") return invisible.toString();
+    if (key == "skeleton") return std::string(skeletonClosed ? "polygon" : "polyline");
+    if (key == "body") return std::string(bodyClosed ? "polygon" : "polyline");
+    return Component::property(key);
+}
+
+bool SkeletonComponent::setProperty(std::string_view key, std::string_view value) {
+    if (key == "smooth" || key == "invisible") {
+        auto r = IndexRanges::parse(value);
+        if (!r) return false;
+        (key == "smooth" ? smooth : invisible) = *r;
+        return true;
+    }
+    if (key == "skeleton" || key == "body") {
+        if (value != "polygon" && value != "polyline") return false;
+        (key == "skeleton" ? skeletonClosed : bodyClosed) = value == "polygon";
+        return true;
+    }
+    return Component::setProperty(key, value);
+}
+
+namespace {
+
+ComponentType skeletonType(SkeletonKind kind) {
+    using K = PropertySpec::Kind;
+    ComponentType t;
+    const bool edge = kind == SkeletonKind::Edge;
+    t.id = edge ? "chartoon.edge-skeleton" : "chartoon.point-skeleton";
+    t.version = 1;
+    t.displayName = edge ? "Edge skeleton" : "Point skeleton";
+    t.category = "Skeleton";
+    t.icon = edge ? "edge-skeleton" : "point-skeleton";
+    t.description = edge ? "A body whose points follow the nearest edge of a skeleton, keeping their distance to it"
+                         : "A body whose points follow the nearest point of a skeleton, keeping their offset";
+    t.properties = {
+        {"skeleton", "Skeleton shape", K::Choice, 0, 0, {"polyline", "polygon"}, ""},
+        {"body", "Body shape", K::Choice, 0, 0, {"polyline", "polygon"}, ""},
+        {"smooth", "Spline segments", K::Text, 0, 0, {}, "Body segments drawn as a smooth curve"},
+        {"invisible", "Invisible segments", K::Text, 0, 0, {}, "Body segments not stroked"},
+    };
+    t.create = [kind]() -> Component* { return new SkeletonComponent(kind); };
+    return t;
+}
+
+} // namespace
+
+ComponentType pointSkeletonType() { return skeletonType(SkeletonKind::Point); }
+ComponentType edgeSkeletonType() { return skeletonType(SkeletonKind::Edge); }
+
+} // namespace chartoon::components

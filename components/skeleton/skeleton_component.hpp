@@ -1,0 +1,47 @@
+// A skeleton component: a skeleton (polyline or polygon of control and fixed points) that
+// drives a body (polyline or polygon of fixed and frozen points, filled and smoothed like a
+// contour). The binding is computed from the rest pose, stored in the file, and recomputed
+// only by rebind().
+#pragma once
+
+#include "skeleton_binding.hpp"
+
+#include <chartoon/component.hpp>
+#include <chartoon/contour.hpp>
+#include <chartoon/registry.hpp>
+
+namespace chartoon::components {
+
+class SkeletonComponent final : public ComponentBase<SkeletonComponent> {
+public:
+    explicit SkeletonComponent(SkeletonKind kind);
+
+    void load(const XmlElement& e, const LoadContext& ctx, int version) override;
+    void save(XmlElement& e, const SaveContext& ctx) const override;
+    void check(const XmlReader& reader, Diagnostics& out) const override;
+    void pose(const PoseContext& ctx, std::span<const Point> skeleton, PosedComponent& out) const override;
+    void transformRest(const Affine& m) override;
+    std::vector<ComponentAction> actions() const override;
+    bool runAction(std::string_view key) override;
+    std::optional<std::string> property(std::string_view key) const override;
+    bool setProperty(std::string_view key, std::string_view value) override;
+
+    SkeletonKind kind() const { return kind_; }
+    // Binds every fixed body point anew from the rest pose.
+    void rebind();
+    std::vector<Point> skeletonRest() const;
+
+    bool skeletonClosed = false;
+    bool bodyClosed = true;
+    std::vector<ControlPoint> body;
+    IndexRanges smooth, invisible; // body segments
+    std::vector<PointBinding> binding; // one per body point
+
+private:
+    SkeletonKind kind_;
+};
+
+ComponentType pointSkeletonType();
+ComponentType edgeSkeletonType();
+
+} // namespace chartoon::components

@@ -1,0 +1,16 @@
+# chartoon-core: the wx-free editing logic — documents, undoable commands, selection, Test Mode, parts and the part library.
+add_library(chartoon-core STATIC
+  src/face_state.cpp
+  src/history.cpp
+  src/document.cpp
+  src/commit.cpp
+  src/component_commands.cpp
+  src/point_commands.cpp
+  src/parameter_commands.cpp
+  src/part_commands.cpp
+  src/part_library.cpp
+  src/selection.cpp
+  src/test_mode.cpp)
+target_include_directories(chartoon-core PUBLIC include)
+target_link_libraries(chartoon-core PUBLIC chartoon-sdk PRIVATE chartoon_warnings)
+target_compile_definitions(chartoon-core PRIVATE CHARTOON_SOURCE_REPERTOIRE="${PROJECT_SOURCE_DIR}/repertoire")

@@ -1,0 +1,75 @@
+// Every editing operation on a face, each one undoable step with a description. They take
+// ids (unique face-wide, so a part inside a composite is reached directly) and throw
+// chartoon::Error, leaving the document as it was, when the result would be invalid.
+#pragma once
+
+#include <chartoon/core/document.hpp>
+#include <chartoon/layer.hpp>
+#include <chartoon/point.hpp>
+
+#include <string>
+#include <vector>
+
+namespace chartoon {
+class Registry;
+}
+
+namespace chartoon::core {
+
+using Ids = std::vector<std::string>;
+
+// A component id not used in the face, from `wanted` ("eye" → "eye", "eye-2", …).
+std::string uniqueComponentId(const Face& face, const std::string& wanted);
+
+// Components
+std::string addComponent(Document& doc, ComponentPtr c); // id made unique; returns it
+void removeComponents(Document& doc, const Ids& ids);
+void transformComponents(Document& doc, const Ids& ids, const Affine& m, const std::string& description,
+                         const std::string& mergeKey = {});
+void moveComponents(Document& doc, const Ids& ids, Point delta, const std::string& mergeKey = {});
+void scaleComponents(Document& doc, const Ids& ids, double sx, double sy, Point anchor, const std::string& mergeKey = {});
+// About the centre of their rest bounds.
+void flipComponents(Document& doc, const Ids& ids, bool horizontal);
+void setLayer(Document& doc, const Ids& ids, Layer layer);
+void raiseComponent(Document& doc, const std::string& id, int steps); // within its layer; negative lowers
+void setProperty(Document& doc, const std::string& id, const std::string& key, const std::string& value);
+void setBehaviours(Document& doc, const std::string& id, const Behaviours& b);
+void runAction(Document& doc, const std::string& id, const std::string& action);
+void rebindSkeleton(Document& doc, const std::string& id);
+// Groups top-level components into a new composite; returns its id.
+std::string group(Document& doc, const Ids& ids, const std::string& id, const Registry& registry);
+// Dissolves a top-level composite; its parts take its placement; returns their ids.
+Ids ungroup(Document& doc, const std::string& compositeId);
+
+// Copy and paste go through text (a .ctpart document), as a system clipboard would hold it.
+std::string copyComponents(const Document& doc, const Ids& ids);
+Ids pasteComponents(Document& doc, const std::string& clipboard, Point offset, const Registry& registry);
+Ids duplicateComponents(Document& doc, const Ids& ids, Point offset, const Registry& registry);
+Ids cutComponents(Document& doc, const Ids& ids, std::string& clipboard);
+
+// Points (index into the component's points)
+void addPoint(Document& doc, const std::string& id, std::size_t index, const ControlPoint& p);
+// Moves the rest position; a master's ranges move with it.
+void movePoint(Document& doc, const std::string& id, std::size_t index, Point rest, const std::string& mergeKey = {});
+void deletePoint(Document& doc, const std::string& id, std::size_t index);
+// To master: no drives yet; to slave: `master` names it; to frozen or fixed: drives dropped.
+void setPointKind(Document& doc, const std::string& id, std::size_t index, PointKind kind, const std::string& master = {});
+// axis 'x' or 'y'; a drive without a parameter removes it.
+void setPointDrive(Document& doc, const std::string& id, std::size_t index, char axis, const Drive& d,
+                   const std::string& mergeKey = {});
+void setPointGranularity(Document& doc, const std::string& id, std::size_t index, double step);
+void setPointLabel(Document& doc, const std::string& id, std::size_t index, const std::string& label);
+void setPointId(Document& doc, const std::string& id, std::size_t index, const std::string& pointId);
+void setSegmentSmooth(Document& doc, const std::string& id, int segment, bool on);
+void setSegmentInvisible(Document& doc, const std::string& id, int segment, bool on);
+
+// Parameters
+void addParameter(Document& doc, const Parameter& p);
+// Refused while anything still uses it.
+void removeParameter(Document& doc, const std::string& id);
+// Renames it and every reference to it.
+void renameParameter(Document& doc, const std::string& from, const std::string& to);
+void setParameterRange(Document& doc, const std::string& id, double min, double neutral, double max, double step);
+void setParameterInfo(Document& doc, const std::string& id, const std::string& label, const std::string& group);
+
+} // namespace chartoon::core

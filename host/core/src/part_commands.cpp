@@ -1,0 +1,84 @@
+#include <chartoon/core/commands.hpp>
+#include <chartoon/core/commit.hpp>
+#include <chartoon/core/parts.hpp>
+#include <chartoon/error.hpp>
+#include <chartoon/registry.hpp>
+
+#include <cctype>
+#include <functional>
+
+namespace chartoon::core {
+namespace {
+
+std::string idFromName(const std::string& name) {
+    std::string id;
+    for (char ch : name) {
+        unsigned char u = static_cast<unsigned char>(ch);
+        if (std::isalnum(u) || ch == '.' || ch == '_' || ch == '-') id += static_cast<char>(std::tolower(u));
+        else if (!id.empty() && id.back() != '-') id += '-';
+    }
+    while (!id.empty() && id.back() == '-') id.pop_back();
+    return id.empty() ? std::string("part") : id;
+}
+
+void renameIds(Component& c, const std::string& prefix) {
+    c.id = prefix + c.id;
+    if (auto* kids = c.mutableChildren())
+        for (auto& k : *kids) renameIds(*k, prefix);
+}
+
+} // namespace
+
+PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions& o, const Registry& registry) {
+    if (!(o.scale > 0)) throw Error("the scale must be positive (flip with --flip instead)");
+    if (o.flip != 0 && o.flip != 'h' && o.flip != 'v') throw Error("flip is h (left-right) or v (upside down)");
+    const std::string& prefix = o.prefix;
+    PreparedPart out;
+    for (const auto& p : part.parameters.parameters()) {
+        Parameter q = p;
+        q.id = prefix + p.id;
+        if (const Parameter* mine = face.profile.find(q.id)) {
+            if (!(mine->min == q.min && mine->neutral == q.neutral && mine->max == q.max && mine->step == q.step))
+                throw Error("the face already has a parameter '" + q.id + "' with another range; insert with a prefix (e.g. left.)");
+            continue; // shared
+        }
+        out.parameters.push_back(std::move(q));
+    }
+    ComponentPtr composite = registry.create("chartoon.composite");
+    auto* kids = composite->mutableChildren();
+    if (!kids) throw Error("the composite type holds no components");
+    Renamer r{[&](const std::string& id) { return prefix + id; }, [&](const std::string& id) { return prefix + id; }};
+    for (const auto& c : part.components) {
+        ComponentPtr copy = clone(*c);
+        copy->renameReferences(r);
+        renameIds(*copy, prefix);
+        if (face.find(copy->id)) throw Error("the face already has a component '" + copy->id + "'; insert with another prefix");
+        kids->push_back(std::move(copy));
+    }
+    composite->id = o.id.empty() ? uniqueComponentId(face, prefix + idFromName(part.name)) : o.id;
+    if (face.find(composite->id)) throw Error("the face already has a component '" + composite->id + "'");
+    composite->layer = o.layer;
+    composite->setProperty("part", part.name);
+    const double fx = o.flip == 'h' ? -1 : 1, fy = o.flip == 'v' ? -1 : 1;
+    composite->transformRest(Affine::translation(o.at.x, o.at.y) * Affine::scaling(o.scale * fx, o.scale * fy) *
+                             Affine::translation(-part.origin.x, -part.origin.y));
+    out.composite = std::move(composite);
+    return out;
+}
+
+std::string insertPart(Document& doc, const Part& part, const InsertOptions& o, const Registry& registry) {
+    PreparedPart prepared = preparePart(doc.face(), part, o, registry);
+    Commit commit(doc);
+    for (auto& p : prepared.parameters) commit.face().profile.add(std::move(p));
+    std::string id = prepared.composite->id;
+    commit.add(std::move(prepared.composite));
+    commit.push("Insert " + part.name + " as " + id);
+    return id;
+}
+
+void saveSelectionAsPart(const Document& doc, const std::vector<std::string>& ids, const std::string& name,
+                         const std::filesystem::path& file) {
+    savePart(makePart(doc.face(), ids, name), file);
+}
+
+} // namespace chartoon::core
