@@ -36,6 +36,17 @@ chartoon_add_test_suite(model-tests
   unit/face_file_tests.cpp
   unit/malformed_file_tests.cpp)
 
+chartoon_add_test_suite(structure-tests
+  unit/skeleton_tests.cpp
+  unit/composite_tests.cpp
+  unit/part_tests.cpp)
+target_link_libraries(structure-tests PRIVATE chartoon-core)
+
+chartoon_add_test_suite(core-tests
+  unit/core_command_tests.cpp
+  unit/test_mode_tests.cpp)
+target_link_libraries(core-tests PRIVATE chartoon-core)
+
 chartoon_add_test_suite(render-tests
   unit/golden_tests.cpp
   unit/svg_tests.cpp)
@@ -48,8 +59,9 @@ target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli-tests chartoon chartoon-test-plugins)
 
 # Every suite needs the first-party plugins built.
-foreach(suite model-tests render-tests plugin-tests cli-tests)
-  add_dependencies(${suite} chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image)
+foreach(suite model-tests structure-tests core-tests render-tests plugin-tests cli-tests)
+  add_dependencies(${suite} chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
+    chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite)
 endforeach()
 
 # Installs the build into a scratch prefix, builds tests/out-of-tree-plugin against the

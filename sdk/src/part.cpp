@@ -31,7 +31,10 @@ Bounds restBounds(const Face& face) {
     return b;
 }
 
-Face partAsFace(const Part& part) {
+namespace {
+
+// The part's components in a face of their own, where they are.
+Face facePlacedAsIs(const Part& part) {
     Face f;
     f.name = part.name;
     f.sourceFile = part.sourceFile;
@@ -42,6 +45,15 @@ Face partAsFace(const Part& part) {
         f.add(std::move(copy));
     }
     f.bind();
+    return f;
+}
+
+Point centreOf(const Bounds& b) { return b.empty() ? Point{} : Point{(b.minX + b.maxX) / 2, (b.minY + b.maxY) / 2}; }
+
+} // namespace
+
+Face partAsFace(const Part& part) {
+    Face f = facePlacedAsIs(part);
     // Moved so that its rest bounds sit in the canvas with a margin.
     Bounds b = restBounds(f);
     if (!b.empty()) {
@@ -98,24 +110,8 @@ Part readPart(const XmlDocument& doc, const Registry& registry, const std::files
     if (diag.empty() && part.components.empty()) diag.add(r.error(root, "the part holds no components"));
     diag.throwIfAny();
     // Its own rules: the components must be valid with the part's parameters.
-    Face check = [&] {
-        Face f;
-        f.sourceFile = doc.file;
-        f.profile = part.parameters;
-        for (const auto& c : part.components) {
-            ComponentPtr copy = clone(*c);
-            copy->layer = Layer{Layer::Kind::Foreground, 0};
-            f.add(std::move(copy));
-        }
-        f.bind();
-        return f;
-    }();
-    if (ox) {
-        part.origin = {*ox, *oy};
-    } else {
-        Bounds b = restBounds(check);
-        part.origin = b.empty() ? Point{} : Point{(b.minX + b.maxX) / 2, (b.minY + b.maxY) / 2};
-    }
+    Face check = facePlacedAsIs(part);
+    part.origin = ox ? Point{*ox, *oy} : centreOf(restBounds(check));
     return part;
 }
 
@@ -187,9 +183,7 @@ Part makePart(const Face& face, const std::vector<std::string>& ids, std::string
     }
     for (const auto& p : face.profile.parameters())
         if (std::find(used.begin(), used.end(), p.id) != used.end()) part.parameters.add(p);
-    Face f = partAsFace(part);
-    Bounds b = restBounds(f);
-    part.origin = b.empty() ? Point{} : Point{(b.minX + b.maxX) / 2, (b.minY + b.maxY) / 2};
+    part.origin = centreOf(restBounds(facePlacedAsIs(part)));
     return part;
 }
 

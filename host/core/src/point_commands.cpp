@@ -121,15 +121,26 @@ void setPointLabel(Document& doc, const std::string& id, std::size_t index, cons
 }
 
 void setPointId(Document& doc, const std::string& id, std::size_t index, const std::string& pointId) {
+    if (pointId.find('/') != std::string::npos) throw Error("a point id cannot contain '/'");
     Commit commit(doc);
     Component& c = commit.modify(id);
     ControlPoint& p = pointOf(c, index);
-    std::string old = p.id;
+    const std::string old = p.id;
     p.id = pointId;
-    // Slaves in the same component that name it follow.
-    for (auto& q : c.points)
-        if (q.kind == PointKind::Slave && !old.empty() && q.master == old) q.master = pointId;
-    commit.push("Rename " + c.id + " point " + (old.empty() ? std::to_string(index) : old) + " to " + pointId);
+    if (!old.empty()) {
+        // Slaves that name it follow: "old" in the same component, "component/old" anywhere.
+        for (auto& q : c.points)
+            if (q.kind == PointKind::Slave && q.master == old) q.master = pointId;
+        const std::string from = id + "/" + old, to = id + "/" + pointId;
+        std::vector<std::string> users;
+        for (const auto& n : commit.face().nodes())
+            for (const auto& q : n.component->points)
+                if (q.kind == PointKind::Slave && q.master == from) users.push_back(n.component->id);
+        for (const auto& u : users)
+            for (auto& q : commit.modify(u).points)
+                if (q.kind == PointKind::Slave && q.master == from) q.master = to;
+    }
+    commit.push("Rename " + id + " point " + (old.empty() ? std::to_string(index) : old) + " to " + pointId);
 }
 
 namespace {
