@@ -9,3 +9,7 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/CharToonConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/CharToonConfig.cmake ${CMAKE_BINARY_DIR}/CharToonConfigVersion.cmake
   DESTINATION ${CHARTOON_CMAKE_DIR})
+
+# The repertoire (features, faces) for the part library of an installed CharToon.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/repertoire/ DESTINATION ${CMAKE_INSTALL_DATADIR}/chartoon/repertoire
+  PATTERN "*.sh" EXCLUDE)

@@ -139,3 +139,67 @@ TEST_CASE("cli: rejected plugins are listed with their reasons") {
     CHECK_THAT(out, Catch::Contains("test-bad-abi.so: built for CharToon ABI 2.0"));
     CHECK_THAT(out, Catch::Contains("test.star 2.0"));
 }
+
+TEST_CASE("cli: plugins lists the skeleton and composite types") {
+    auto r = test::runChartoon("plugins");
+    for (const char* t : {"chartoon.point-skeleton", "chartoon.edge-skeleton", "chartoon.composite"})
+        CHECK_THAT(r.out, Catch::Contains(std::string("component type ") + t + " v1"));
+}
+
+TEST_CASE("cli: insert a part by file or by library name, placed, flipped and prefixed") {
+    auto out = test::outputDir() / "cli-insert.ctface";
+    auto base = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/bases/round-head.ctface";
+    auto part = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eye.ctpart";
+    auto r = test::runChartoon("insert " + q(base) + " " + q(part) + " --at 145,235 --prefix left. -o " + q(out));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("inserted eye as left.eye"));
+    auto r2 = test::runChartoon("insert " + q(out) + " brow-joint --at 257,180 --scale 1.1 --flip h --prefix right. --layer fg1 -o " + q(out));
+    INFO(r2.err);
+    REQUIRE(r2.status == 0);
+    auto j = nlohmann::json::parse(test::runChartoon("pose " + q(out) + " --set right.brow.inner.y=1").out);
+    bool sawBody = false;
+    for (auto& c : j["components"]) {
+        if (c["id"] == "right.brow") {
+            CHECK(c["ancestry"] == nlohmann::json::array({"right.brow-joint", "right.brow"}));
+            CHECK(c["layer"] == "fg1");
+            auto& body = c["pointSets"]["body"];
+            REQUIRE(body.size() == 10);
+            CHECK(body[0]["bound"]["to"] == "point");
+            CHECK(body[0]["bound"]["point"] == 0); // the joint
+            sawBody = true;
+        }
+        if (c["id"] == "left.white") CHECK(c["points"][0]["x"] == 145);
+    }
+    CHECK(sawBody);
+    CHECK(test::runChartoon("validate " + q(out)).status == 0);
+}
+
+TEST_CASE("cli: insert refuses bad input and leaves the output alone") {
+    auto out = test::outputDir() / "cli-insert-bad.ctface";
+    test::writeFile(out, "precious");
+    auto base = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface";
+    auto bad = fs::path(CHARTOON_TEST_DATA_DIR) / "malformed-parts/unknown-type.ctpart";
+    auto a = test::runChartoon("insert " + q(base) + " " + q(bad) + " --at 1,1 -o " + q(out));
+    CHECK(a.status == 1);
+    CHECK_THAT(a.err, Catch::Contains("unknown-type.ctpart:4: unknown component type 'chartoon.blob'"));
+    auto b = test::runChartoon("insert " + q(base) + " no-such-part --at 1,1 -o " + q(out));
+    CHECK(b.status != 0);
+    CHECK_THAT(b.err, Catch::Contains("no part file or library part named 'no-such-part'"));
+    auto c = test::runChartoon("insert " + q(base) + " mouth --at 1 -o " + q(out));
+    CHECK(c.status != 0);
+    CHECK_THAT(c.err, Catch::Contains("--at takes X,Y"));
+    auto once = test::outputDir() / "cli-insert-once.ctface";
+    REQUIRE(test::runChartoon("insert " + q(base) + " mouth --at 200,300 -o " + q(once)).status == 0);
+    auto d = test::runChartoon("insert " + q(once) + " mouth --at 200,300 -o " + q(out)); // its parts are there already
+    CHECK(d.status == 1);
+    CHECK_THAT(d.err, Catch::Contains("already has a component 'lips'; insert with another prefix"));
+    CHECK(test::readFile(out) == "precious");
+}
+
+TEST_CASE("cli: library lists the bundled features") {
+    auto r = test::runChartoon("library");
+    CHECK(r.status == 0);
+    for (const char* name : {"eye", "mouth", "brow-joint", "brow-edge", "brow-updown", "upper-lip-edge"})
+        CHECK_THAT(r.out, Catch::Contains(name));
+}

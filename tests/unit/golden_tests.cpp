@@ -90,6 +90,18 @@ TEST_CASE("golden: a spline run beside straight segments, an invisible segment a
     checkGolden("contour-features", render(face, {}, 300, 200));
 }
 
+TEST_CASE("golden: faces assembled from repertoire features, at rest and in motion") {
+    for (const char* name : {"round", "long"}) {
+        Face face = loadFace(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces" / (std::string(name) + ".ctface"), test::plugins());
+        checkGolden(std::string(name) + "-neutral", render(face, {}, 200, 250));
+        std::map<std::string, double> motion{{"mouth.smile", 1}, {"mouth.open", 0.7}, {"left.eye.open", 0}, {"right.gaze.x", 1}};
+        if (face.profile.find("left.brow.arch")) motion["left.brow.arch"] = 1;
+        if (face.profile.find("right.brow.inner.y")) motion["right.brow.inner.y"] = -1;
+        if (face.profile.find("lip.upper.up")) motion["lip.upper.up"] = 1;
+        checkGolden(std::string(name) + "-motion", render(face, motion, 200, 250));
+    }
+}
+
 TEST_CASE("a control parameter moves only its part of the drawing, in its direction, within its range") {
     const Face& face = defaultFace();
     RasterCanvas neutral = render(face, {}, 400, 500);
