@@ -163,3 +163,26 @@ TEST_CASE("each malformed part file gives its file:line: message") {
         }
     }
 }
+
+TEST_CASE("a selection saved into the user library is listed there and inserts again") {
+    auto user = test::outputDir() / "user-library";
+    fs::remove_all(user);
+    core::Document doc = core::Document::open(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface", test::plugins());
+    Part part = makePart(doc.face(), {"mouth", "mouth.inside"}, "my mouth");
+    core::PartLibrary lib({fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features"}, user);
+    fs::path file = lib.saveToUser(part);
+    CHECK(file == user / "my-mouth.ctpart");
+    lib.scan(test::plugins());
+    const core::LibraryEntry* e = lib.find("my mouth");
+    REQUIRE(e);
+    CHECK(e->user);
+    core::Document blank(test::faceFromText(test::faceXml("", "")));
+    core::InsertOptions o;
+    o.at = {100, 100};
+    o.prefix = "b.";
+    core::insertPart(blank, loadPart(e->file, test::plugins()), o, test::plugins());
+    CHECK(blank.face().find("b.mouth"));
+    CHECK(blank.face().profile.find("b.mouth.open"));
+    // The selection's slaves in mouth.inside still follow the prefixed mouth.
+    CHECK(blank.face().find("b.mouth.inside")->points[0].master == "b.mouth/corner.left");
+}
