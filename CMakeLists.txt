@@ -43,6 +43,7 @@ include(cmake/CharToonPlugin.cmake)
 
 add_subdirectory(sdk)
 add_subdirectory(components)
+add_subdirectory(plugins)
 add_subdirectory(host)
 
 include(CTest)

@@ -20,6 +20,9 @@ add_library(chartoon-sdk SHARED
   src/svg_renderer.cpp
   src/plugin_loader.cpp
   src/part.cpp
+  src/animation.cpp
+  src/movie_script.cpp
+  src/operator.cpp
 )
 add_library(CharToon::sdk ALIAS chartoon-sdk)
 target_include_directories(chartoon-sdk PUBLIC

@@ -17,5 +17,8 @@ Action addValidateCommand(CLI::App& app);
 Action addPluginsCommand(CLI::App& app);
 Action addInsertCommand(CLI::App& app);
 Action addLibraryCommand(CLI::App& app);
+Action addSampleCommand(CLI::App& app);
+Action addOpsCommand(CLI::App& app);
+Action addOpCommand(CLI::App& app);
 
 } // namespace chartoon::cli

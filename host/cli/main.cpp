@@ -28,6 +28,9 @@ int main(int argc, char** argv) {
     add(addPluginsCommand);
     add(addInsertCommand);
     add(addLibraryCommand);
+    add(addSampleCommand);
+    add(addOpsCommand);
+    add(addOpCommand);
 
     try {
         app.parse(argc, argv);

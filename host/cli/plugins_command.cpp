@@ -19,6 +19,7 @@ Action addPluginsCommand(CLI::App& app) {
         if (reg.loadedPlugins().empty()) std::cout << "  (none)\n";
         for (const auto& p : reg.loadedPlugins()) {
             std::cout << "  " << p.id << " " << p.version << "  " << p.file << "\n";
+            for (const auto& o : p.operators) std::cout << "    operator " << o << "\n";
             for (const auto& t : p.types) {
                 const ComponentType* ct = reg.componentType(t);
                 std::cout << "    component type " << t << " v" << (ct ? ct->version : 0) << "  "

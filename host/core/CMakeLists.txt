@@ -1,4 +1,4 @@
-# chartoon-core: the wx-free editing logic — documents, undoable commands, selection, Test Mode, parts and the part library.
+# chartoon-core: the wx-free editing logic — face and animation documents, undoable commands and operators, selection, Test Mode, parts and the part library.
 add_library(chartoon-core STATIC
   src/face_state.cpp
   src/history.cpp
@@ -10,7 +10,8 @@ add_library(chartoon-core STATIC
   src/part_commands.cpp
   src/part_library.cpp
   src/selection.cpp
-  src/test_mode.cpp)
+  src/test_mode.cpp
+  src/animation_document.cpp)
 target_include_directories(chartoon-core PUBLIC include)
 target_link_libraries(chartoon-core PUBLIC chartoon-sdk PRIVATE chartoon_warnings)
 target_compile_definitions(chartoon-core PRIVATE CHARTOON_SOURCE_REPERTOIRE="${PROJECT_SOURCE_DIR}/repertoire")

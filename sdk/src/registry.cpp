@@ -29,8 +29,34 @@ std::vector<const ComponentType*> Registry::componentTypes() const {
     return out;
 }
 
+void Registry::addOperator(OperatorType op) {
+    if (op.id.empty()) throw Error("an operator needs an id");
+    if (!op.run) throw Error("operator '" + op.id + "' has no run function");
+    if (operators_.count(op.id)) throw Error("operator '" + op.id + "' is already registered");
+    if (op.displayName.empty()) op.displayName = op.id;
+    std::string id = op.id;
+    operators_.emplace(std::move(id), std::make_shared<OperatorType>(std::move(op)));
+}
+
+const OperatorType* Registry::operatorType(std::string_view id) const {
+    auto it = operators_.find(id);
+    return it == operators_.end() ? nullptr : it->second.get();
+}
+
+std::vector<const OperatorType*> Registry::operatorTypes() const {
+    std::vector<const OperatorType*> out;
+    for (const auto& [id, t] : operators_) out.push_back(t.get());
+    return out;
+}
+
 void Registry::merge(Registry&& staged, const std::string& pluginId,
                      const std::shared_ptr<const void>& library) {
+    for (const auto& [id, t] : staged.operators_) {
+        if (auto mine = operators_.find(id); mine != operators_.end()) {
+            std::string owner = mine->second->pluginId.empty() ? "the host" : "plugin '" + mine->second->pluginId + "'";
+            throw Error("operator '" + id + "' is already registered by " + owner);
+        }
+    }
     for (const auto& [id, t] : staged.componentTypes_) {
         if (auto mine = componentTypes_.find(id); mine != componentTypes_.end()) {
             std::string owner = mine->second->pluginId.empty() ? "the host" : "plugin '" + mine->second->pluginId + "'";
@@ -43,6 +69,12 @@ void Registry::merge(Registry&& staged, const std::string& pluginId,
         componentTypes_.emplace(id, std::move(t));
     }
     staged.componentTypes_.clear();
+    for (auto& [id, t] : staged.operators_) {
+        t->pluginId = pluginId;
+        t->library = library;
+        operators_.emplace(id, std::move(t));
+    }
+    staged.operators_.clear();
 }
 
 } // namespace chartoon

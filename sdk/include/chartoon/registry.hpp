@@ -4,6 +4,7 @@
 
 #include <chartoon/component.hpp>
 #include <chartoon/export.hpp>
+#include <chartoon/operator.hpp>
 #include <chartoon/property.hpp>
 
 #include <functional>
@@ -33,7 +34,8 @@ struct CHARTOON_API ComponentType {
 
 struct CHARTOON_API LoadedPlugin {
     std::string id, version, file;
-    std::vector<std::string> types;
+    std::vector<std::string> types;     // component types
+    std::vector<std::string> operators; // animation operators
 };
 
 struct CHARTOON_API RejectedPlugin {
@@ -57,6 +59,11 @@ public:
     // Throws chartoon::Error for an unknown type or a factory that fails.
     ComponentPtr create(std::string_view typeId) const;
 
+    // Throws chartoon::Error on an empty or duplicate id or a missing run function.
+    void addOperator(OperatorType op);
+    const OperatorType* operatorType(std::string_view id) const;
+    std::vector<const OperatorType*> operatorTypes() const; // sorted by id
+
     // Moves everything `staged` holds into this registry, all or nothing: throws
     // chartoon::Error (and changes nothing) when an id is already taken.
     void merge(Registry&& staged, const std::string& pluginId,
@@ -71,6 +78,7 @@ private:
     std::vector<LoadedPlugin> loaded_;
     std::vector<RejectedPlugin> rejected_;
     std::map<std::string, std::shared_ptr<ComponentType>, std::less<>> componentTypes_;
+    std::map<std::string, std::shared_ptr<OperatorType>, std::less<>> operators_;
 };
 
 } // namespace chartoon

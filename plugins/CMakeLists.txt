@@ -1,0 +1,2 @@
+# First-party plugins that are not component types: animation operators, exporters.
+add_subdirectory(operators)

@@ -1,0 +1,126 @@
+// smooth, tremble, sharpen and simplify.
+#include "slice_support.hpp"
+
+#include <chartoon/error.hpp>
+
+#include <cmath>
+#include <random>
+
+namespace chartoon::operators {
+
+using K = OperatorArgument::Kind;
+
+OperatorType smoothOperator() {
+    OperatorType op;
+    op.id = "smooth";
+    op.displayName = "Smooth";
+    op.description = "Averages each knot with its neighbours: takes the jitter out of captured data.";
+    op.arguments = {
+        {"radius", "Radius (knots)", K::Integer, "2", false, {}, "neighbours on each side"},
+        {"passes", "Passes", K::Integer, "1", false, {}, "times to repeat"},
+    };
+    op.run = [](Animation& a, const OperatorCall& call) {
+        const int r = call.integer("radius"), passes = call.integer("passes");
+        if (r < 1 || passes < 1) throw Error("radius and passes must be at least 1");
+        const double t0 = call.t0, t1 = sliceEnd(a, call);
+        forSelected(a, call, [&](Channel& c) {
+            for (int pass = 0; pass < passes; ++pass) {
+                const std::vector<Knot> before = c.knots;
+                const int n = static_cast<int>(before.size());
+                for (int i = 0; i < n; ++i) {
+                    if (!inSlice(before[static_cast<std::size_t>(i)], t0, t1)) continue;
+                    double sum = 0;
+                    int count = 0;
+                    for (int j = std::max(0, i - r); j <= std::min(n - 1, i + r); ++j, ++count) sum += before[static_cast<std::size_t>(j)].value;
+                    c.knots[static_cast<std::size_t>(i)].value = sum / count;
+                }
+            }
+        });
+    };
+    return op;
+}
+
+OperatorType trembleOperator() {
+    OperatorType op;
+    op.id = "tremble";
+    op.displayName = "Tremble";
+    op.description = "Adds a seeded, reproducible random tremble to the slice.";
+    op.arguments = {
+        {"amplitude", "Amplitude", K::Number, "0.05", false, {}, "largest deviation, in parameter units"},
+        {"frequency", "Frequency (Hz)", K::Number, "8", false, {}, "tremble knots per second"},
+        {"seed", "Seed", K::Integer, "1", false, {}, "the same seed gives the same tremble"},
+    };
+    op.run = [](Animation& a, const OperatorCall& call) {
+        const double amp = call.number("amplitude"), freq = call.number("frequency");
+        if (!(freq > 0)) throw Error("frequency must be positive");
+        const double t0 = call.t0, t1 = sliceEnd(a, call);
+        forSelected(a, call, [&](Channel& c) {
+            // One generator per channel, seeded from the seed and the channel's name: the
+            // same on every machine (mt19937's sequence is fixed by the standard).
+            std::uint32_t seed = static_cast<std::uint32_t>(call.integer("seed"));
+            for (char ch : c.parameter) seed = seed * 31u + static_cast<unsigned char>(ch);
+            std::mt19937 gen(seed);
+            auto noise = [&] { return static_cast<double>(gen()) / 4294967295.0 * 2 - 1; };
+            const Channel original = c;
+            const auto steps = static_cast<long>(std::floor((t1 - t0) * freq + 1e-9));
+            for (long i = 0; i <= steps; ++i) {
+                const double t = t0 + static_cast<double>(i) / freq;
+                std::erase_if(c.knots, [&](const Knot& k) { return k.time == t; });
+                c.insert({t, call.clamp(c.parameter, original.valueAt(t, 0) + amp * noise())});
+            }
+        });
+    };
+    return op;
+}
+
+OperatorType sharpenOperator() {
+    OperatorType op;
+    op.id = "sharpen";
+    op.displayName = "Sharpen";
+    op.description = "Turns each gradual change in the slice into a step: hold, then jump.";
+    op.arguments = {{"at", "Step at", K::Number, "0.5", false, {}, "where in each change the jump falls, 0–1"}};
+    op.run = [](Animation& a, const OperatorCall& call) {
+        const double at = call.number("at");
+        if (at < 0 || at > 1) throw Error("at must be between 0 and 1");
+        const double t0 = call.t0, t1 = sliceEnd(a, call);
+        forSelected(a, call, [&](Channel& c) {
+            std::vector<Knot> out;
+            for (std::size_t i = 0; i < c.knots.size(); ++i) {
+                const Knot& k = c.knots[i];
+                out.push_back(k);
+                if (i + 1 == c.knots.size()) break;
+                const Knot& next = c.knots[i + 1];
+                if (!inSlice(k, t0, t1) || !inSlice(next, t0, t1) || next.time <= k.time || next.value == k.value) continue;
+                const double tm = k.time + at * (next.time - k.time);
+                out.push_back({tm, k.value});
+                out.push_back({tm, next.value});
+            }
+            c.knots = std::move(out);
+        });
+    };
+    return op;
+}
+
+OperatorType simplifyOperator() {
+    OperatorType op;
+    op.id = "simplify";
+    op.displayName = "Simplify";
+    op.description = "Drops knots of dense (tracked) data while staying within a tolerance of the original curve.";
+    op.arguments = {{"tolerance", "Tolerance", K::Number, "0.01", false, {}, "largest change of any value, in parameter units"}};
+    op.run = [](Animation& a, const OperatorCall& call) {
+        const double tol = call.number("tolerance");
+        if (tol < 0) throw Error("tolerance must not be negative");
+        const double t0 = call.t0, t1 = sliceEnd(a, call);
+        forSelected(a, call, [&](Channel& c) {
+            std::vector<Knot> before, inside, after;
+            for (const auto& k : c.knots) (k.time < t0 ? before : k.time > t1 ? after : inside).push_back(k);
+            inside = simplifyKnots(inside, tol);
+            c.knots = std::move(before);
+            c.knots.insert(c.knots.end(), inside.begin(), inside.end());
+            c.knots.insert(c.knots.end(), after.begin(), after.end());
+        });
+    };
+    return op;
+}
+
+} // namespace chartoon::operators
