@@ -9,6 +9,6 @@ add_executable(chartoon
   plugins_command.cpp
   insert_command.cpp
   animation_commands.cpp)
-target_link_libraries(chartoon PRIVATE chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json chartoon_warnings)
+target_link_libraries(chartoon PRIVATE chartoon-player chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json chartoon_warnings)
 target_compile_definitions(chartoon PRIVATE CHARTOON_VERSION="${PROJECT_VERSION}")
 install(TARGETS chartoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,6 +7,11 @@
 #include <chartoon/pose.hpp>
 #include <chartoon/svg_renderer.hpp>
 #include <chartoon/xml.hpp>
+#include <chartoon/player/frame_export.hpp>
+#include <chartoon/player/image_sequence_sink.hpp>
+#include <chartoon/player/video_sink.hpp>
+
+#include <unistd.h>
 
 #include <cmath>
 #include <iostream>
@@ -16,16 +21,68 @@ namespace chartoon::cli {
 namespace {
 
 struct RenderOptions {
-    std::string face, output, size, background;
+    std::string face, output, size, background, animation, audio;
     std::vector<std::string> sets;
+    double fps = 25, from = 0, to = -1;
+    unsigned threads = 0;
 };
 
+// A bar on a terminal; nothing when stderr is a file or a pipe.
+void showProgress(std::size_t done, std::size_t total) {
+    static const bool tty = ::isatty(2);
+    if (!tty || total == 0) return;
+    static std::size_t last = static_cast<std::size_t>(-1);
+    const std::size_t percent = done * 100 / total;
+    if (percent == last && done != total) return;
+    last = percent;
+    const int width = 30, filled = static_cast<int>(percent * width / 100);
+    std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(width - filled), ' ')
+              << "] " << percent << "%  " << done << "/" << total << " frames" << (done == total ? "\n" : "") << std::flush;
+}
+
+int runAnimated(const RenderOptions& o) {
+    Face face = loadFace(o.face, registry());
+    std::vector<std::string> warnings;
+    auto source = player::openValueSource(o.animation, face.profile, &warnings);
+    for (const auto& w : warnings) std::cerr << "chartoon: warning: " << w << "\n";
+    player::ExportOptions e;
+    std::tie(e.width, e.height) = o.size.empty() ? std::pair{static_cast<int>(std::lround(face.width)), static_cast<int>(std::lround(face.height))}
+                                                 : parseSize(o.size);
+    e.fps = o.fps;
+    e.from = o.from;
+    e.to = o.to;
+    e.threads = o.threads;
+    e.background = o.background.empty() ? face.background : parseBackground(o.background);
+    std::unique_ptr<player::FrameSink> sink;
+    if (player::isVideoFile(o.output)) {
+        player::VideoOptions vo;
+        vo.audio = o.audio;
+        sink = std::make_unique<player::VideoSink>(o.output, vo);
+    } else if (player::isImageSequencePattern(o.output)) {
+        if (!o.audio.empty()) throw UserError("--audio goes with a video (.mp4, .webm), not an image sequence");
+        sink = std::make_unique<player::ImageSequenceSink>(o.output);
+    } else {
+        throw UserError("-o with an animation takes OUT.mp4, OUT.webm, OUT.gif or a sequence like DIR/frame_%04d.png (or .svg), not '" + o.output + "'");
+    }
+    const double to = o.to < 0 ? source->duration() : o.to;
+    if (to < o.from) throw UserError("--to (" + formatNumber(to) + " s) is before --from (" + formatNumber(o.from) + " s)");
+    player::ExportSummary s = player::exportFrames(face, *source, e, *sink, showProgress);
+    std::cout << "wrote " << sink->describe() << ": " << s.frames << " frames, " << e.width << "x" << e.height << " at "
+              << formatNumber(e.fps) << " fps (" << formatNumber(std::round(static_cast<double>(s.frames) / e.fps * 100) / 100)
+              << " s) in " << formatNumber(std::round(s.seconds * 100) / 100) << " s on " << s.threads << " thread"
+              << (s.threads == 1 ? "" : "s") << " (" << formatNumber(std::round(static_cast<double>(s.frames) / std::max(s.seconds, 1e-9)))
+              << " frames/s)" << (o.audio.empty() ? "" : ", with sound from " + o.audio) << "\n";
+    return 0;
+}
+
 int runRender(const RenderOptions& o) {
+    if (!o.animation.empty()) return runAnimated(o);
+    if (!o.audio.empty()) throw UserError("--audio needs an animation (-a) and a video output");
     std::filesystem::path out(o.output);
     std::string ext = out.extension().string();
     for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (ext != ".png" && ext != ".svg")
-        throw UserError("-o must name a .png or .svg file, not '" + o.output + "'");
+        throw UserError("-o must name a .png or .svg file (or, with -a, a video or image sequence), not '" + o.output + "'");
 
     // A part renders on its own, on a canvas fitted round it.
     Face face = std::filesystem::path(o.face).extension() == ".ctpart" ? partAsFace(loadPart(o.face, registry()))
@@ -54,12 +111,21 @@ int runRender(const RenderOptions& o) {
 
 Action addRenderCommand(CLI::App& app) {
     auto o = std::make_shared<RenderOptions>();
-    CLI::App* cmd = app.add_subcommand("render", "Render a face to a PNG or SVG image");
+    CLI::App* cmd = app.add_subcommand("render", "Render a face to a PNG or SVG image, or with -a an animation to a video or an image sequence");
     cmd->add_option("FACE", o->face, "The .ctface (or a .ctpart, drawn alone)")->required()->check(CLI::ExistingFile);
     addSetOption(*cmd, o->sets);
     cmd->add_option("--size", o->size, "Output size in pixels, WIDTHxHEIGHT (default: the face's canvas)")->type_name("WxH");
     cmd->add_option("--background", o->background, "Background colour, #rrggbb or none (default: the face's)")->type_name("COLOUR");
-    cmd->add_option("-o,--output", o->output, "The image to write: OUT.png or OUT.svg")->required()->type_name("OUT");
+    cmd->add_option("-o,--output", o->output,
+                    "What to write: OUT.png or OUT.svg; with -a OUT.mp4, OUT.webm, OUT.gif, DIR/frame_%04d.png or DIR/frame_%04d.svg")
+        ->required()
+        ->type_name("OUT");
+    cmd->add_option("-a,--animation", o->animation, "An animation (.ctanim) or movie script (.ctmovie) to play")->check(CLI::ExistingFile)->type_name("ANIM|MOVIE");
+    cmd->add_option("--fps", o->fps, "Frames per second (default 25)")->check(CLI::PositiveNumber);
+    cmd->add_option("--from", o->from, "Start time in seconds (default 0)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--to", o->to, "End time in seconds (default: the animation's end)");
+    cmd->add_option("--threads", o->threads, "Rendering threads (default: every core)");
+    cmd->add_option("--audio", o->audio, "A sound file (WAV, OGG, FLAC) to mux into the video")->check(CLI::ExistingFile)->type_name("FILE");
     return [o] { return runRender(*o); };
 }
 
