@@ -56,6 +56,7 @@ void ContourComponent::pose(const PoseContext&, std::span<const Point> pts, Pose
     Drawable& d = out.drawables.emplace_back();
     d.fill = std::move(paths.fill);
     d.stroke = std::move(paths.stroke);
+    d.strokeIsFill = paths.strokeIsFill;
     d.style = style;
 }
 

@@ -53,7 +53,7 @@ void EllipseComponent::pose(const PoseContext&, std::span<const Point> pts, Pose
     if (pts.size() != 3) return;
     Drawable& d = out.drawables.emplace_back();
     d.fill = ellipsePath(pts[0], pts[1] - pts[0], distance(pts[2], pts[0]));
-    d.stroke = d.fill;
+    d.strokeIsFill = true;
     d.style = style;
 }
 

@@ -139,6 +139,7 @@ void SkeletonComponent::pose(const PoseContext&, std::span<const Point> skeleton
     Drawable& d = out.drawables.emplace_back();
     d.fill = std::move(paths.fill);
     d.stroke = std::move(paths.stroke);
+    d.strokeIsFill = paths.strokeIsFill;
     d.style = style;
     out.pointSets.push_back({"body", std::move(posedBody), binding});
 }

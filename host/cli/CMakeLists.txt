@@ -1,4 +1,4 @@
-# The `chartoon` command: render, pose, profile, validate, plugins, insert and library, over the SDK and the editing core.
+# The `chartoon` command: render (images, videos), pose, profile, validate, plugins, insert, library, sample, op, ops and bench.
 add_executable(chartoon
   main.cpp
   cli_support.cpp
@@ -8,7 +8,8 @@ add_executable(chartoon
   validate_command.cpp
   plugins_command.cpp
   insert_command.cpp
-  animation_commands.cpp)
-target_link_libraries(chartoon PRIVATE chartoon-player chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json chartoon_warnings)
+  animation_commands.cpp
+  bench_command.cpp)
+target_link_libraries(chartoon PRIVATE chartoon-player chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO chartoon_warnings)
 target_compile_definitions(chartoon PRIVATE CHARTOON_VERSION="${PROJECT_VERSION}")
 install(TARGETS chartoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -20,5 +20,6 @@ Action addLibraryCommand(CLI::App& app);
 Action addSampleCommand(CLI::App& app);
 Action addOpsCommand(CLI::App& app);
 Action addOpCommand(CLI::App& app);
+Action addBenchCommand(CLI::App& app);
 
 } // namespace chartoon::cli

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     add(addSampleCommand);
     add(addOpsCommand);
     add(addOpCommand);
+    add(addBenchCommand);
 
     try {
         app.parse(argc, argv);

@@ -46,7 +46,7 @@ nlohmann::ordered_json toJson(const Face& face, const ParameterValues& values, c
             json dj;
             dj["kind"] = d.kind == Drawable::Kind::Image ? "image" : "shape";
             if (d.kind == Drawable::Kind::Shape) dj["fill"] = d.style.filled ? d.fill.toSvg() : "";
-            dj["stroke"] = d.style.stroked() ? d.stroke.toSvg() : "";
+            dj["stroke"] = d.style.stroked() ? d.outline().toSvg() : "";
             if (d.kind == Drawable::Kind::Image) {
                 const Affine& m = d.imageToDrawing;
                 dj["transform"] = {m.a, m.b, m.c, m.d, m.e, m.f};

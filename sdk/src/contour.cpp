@@ -1,6 +1,7 @@
 #include <chartoon/contour.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 
 namespace chartoon {
@@ -82,11 +83,18 @@ ContourPaths buildContour(std::span<const Point> pts, bool closed, const IndexRa
     if (n == 0) return out;
     const int segments = n < 2 ? 0 : (closed ? n : n - 1);
     auto at = [&](int i) { return pts[static_cast<std::size_t>(((i % n) + n) % n)]; };
+    // Which segments are smooth, looked up once (a closed contour wraps round).
+    // (On the stack for ordinary contours: this runs for every contour of every frame.)
+    std::array<char, 64> small{};
+    std::vector<char> large;
+    if (segments > static_cast<int>(small.size())) large.resize(static_cast<std::size_t>(segments));
+    char* smoothSeg = large.empty() ? small.data() : large.data();
+    for (int s = 0; s < segments; ++s) smoothSeg[s] = smooth.contains(s);
     auto isSmooth = [&](int s) {
         if (segments == 0) return false;
         if (closed) s = ((s % segments) + segments) % segments;
         else if (s < 0 || s >= segments) return false;
-        return smooth.contains(s);
+        return smoothSeg[s] != 0;
     };
     // Catmull–Rom tangent at point i, one-sided where the run of smooth segments ends.
     auto tangent = [&](int i) {
@@ -95,20 +103,33 @@ ContourPaths buildContour(std::span<const Point> pts, bool closed, const IndexRa
         if (after) return (at(i + 1) - at(i)) * 0.5;
         return (at(i) - at(i - 1)) * 0.5;
     };
-    auto emit = [&](Path& p, int s) {
-        Point a = at(s), b = at(s + 1);
-        if (isSmooth(s)) p.cubicTo(a + tangent(s) / 3.0, b - tangent(s + 1) / 3.0, b);
-        else p.lineTo(b);
+    // Segments are emitted in order, so the tangent at a segment's end is carried to the
+    // next segment's start rather than computed twice.
+    auto emitRun = [&](Path& p, int from, int count) {
+        Point t = isSmooth(from) ? tangent(from) : Point{};
+        for (int k = 0; k < count; ++k) {
+            const int s = closed ? (from + k) % segments : from + k;
+            const Point b = at(s + 1);
+            if (isSmooth(s)) {
+                const Point next = tangent(s + 1);
+                p.cubicTo(at(s) + t / 3.0, b - next / 3.0, b);
+                t = next;
+            } else {
+                p.lineTo(b);
+                if (isSmooth(s + 1)) t = tangent(s + 1);
+            }
+        }
     };
 
+    out.fill.reserve(static_cast<std::size_t>(segments) + 2, static_cast<std::size_t>(segments) * 3 + 1);
     out.fill.moveTo(at(0));
-    for (int s = 0; s < segments; ++s) emit(out.fill, s);
+    emitRun(out.fill, 0, segments);
     if (closed && segments > 0) out.fill.close();
 
     bool anyInvisible = false;
     for (int s = 0; s < segments; ++s) anyInvisible = anyInvisible || invisible.contains(s);
     if (!anyInvisible) {
-        out.stroke = out.fill;
+        out.strokeIsFill = true;
         return out;
     }
     // Start after a hidden segment so that each visible run is one subpath with real joins.
@@ -116,16 +137,17 @@ ContourPaths buildContour(std::span<const Point> pts, bool closed, const IndexRa
     if (closed)
         for (int s = 0; s < segments; ++s)
             if (invisible.contains((s + segments - 1) % segments)) { start = s; break; }
-    bool drawing = false;
-    for (int k = 0; k < segments; ++k) {
+    for (int k = 0; k < segments;) {
         int s = closed ? (start + k) % segments : k;
         if (invisible.contains(s)) {
-            drawing = false;
+            ++k;
             continue;
         }
-        if (!drawing) out.stroke.moveTo(at(s));
-        drawing = true;
-        emit(out.stroke, s);
+        int run = 0;
+        while (k + run < segments && !invisible.contains(closed ? (start + k + run) % segments : k + run)) ++run;
+        out.stroke.moveTo(at(s));
+        emitRun(out.stroke, s, run);
+        k += run;
     }
     return out;
 }

@@ -19,7 +19,7 @@ Bounds PosedComponent::bounds() const {
                 b.include(d.imageToDrawing.apply(corner));
         }
         b.include(d.fill.bounds());
-        b.include(d.stroke.bounds());
+        if (!d.strokeIsFill) b.include(d.stroke.bounds());
     }
     return b;
 }
@@ -54,12 +54,15 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
     std::vector<double> normalized(face.profile.size());
     for (std::size_t i = 0; i < normalized.size(); ++i) normalized[i] = face.profile[i].normalized(values.at(i));
 
-    // Masters first, in every component, since slaves may follow a master elsewhere.
-    std::vector<std::vector<Point>> posed(nodes.size());
+    // Masters first, in every component, since slaves may follow a master elsewhere. One
+    // buffer for all of them: posing runs per frame, and allocations are what it costs.
+    std::vector<std::size_t> first(nodes.size() + 1, 0);
+    for (std::size_t ni = 0; ni < nodes.size(); ++ni) first[ni + 1] = first[ni] + nodes[ni].component->points.size();
+    std::vector<Point> buffer(first.back());
+    auto posedOf = [&](std::size_t ni) { return std::span<Point>(buffer.data() + first[ni], first[ni + 1] - first[ni]); };
     for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
         const auto& pts = nodes[ni].component->points;
-        auto& out = posed[ni];
-        out.resize(pts.size());
+        auto out = posedOf(ni);
         for (std::size_t pi = 0; pi < pts.size(); ++pi) {
             const ControlPoint& p = pts[pi];
             out[pi] = p.rest;
@@ -75,7 +78,7 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
             const ControlPoint& p = pts[pi];
             if (p.kind != PointKind::Slave || p.masterNode < 0) continue;
             const auto mn = static_cast<std::size_t>(p.masterNode), mp = static_cast<std::size_t>(p.masterPoint);
-            posed[ni][pi] = p.rest + (posed[mn][mp] - nodes[mn].component->points[mp].rest);
+            posedOf(ni)[pi] = p.rest + (posedOf(mn)[mp] - nodes[mn].component->points[mp].rest);
         }
     }
 
@@ -117,14 +120,15 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
         pc.visible = visible[ni];
         pc.transform = own[ni];
 
-        const auto& pts = posed[ni];
+        const std::span<const Point> pts = posedOf(ni);
+        pc.drawables.reserve(1);
         c.pose(ctx, pts, pc);
         pc.points.resize(pts.size());
         for (std::size_t i = 0; i < pts.size(); ++i) pc.points[i] = pc.transform.apply(pts[i]);
         if (!pc.transform.isIdentity()) {
             for (auto& d : pc.drawables) {
                 d.fill.transform(pc.transform);
-                d.stroke.transform(pc.transform);
+                if (!d.strokeIsFill) d.stroke.transform(pc.transform);
                 d.imageToDrawing = pc.transform * d.imageToDrawing;
             }
             for (auto& set : pc.pointSets)

@@ -17,11 +17,11 @@ void drawPose(Renderer& r, const Pose& pose, LayerSelection which) {
             const double opacity = d.style.opacity;
             if (d.kind == Drawable::Kind::Image) {
                 if (d.image) r.drawImage(*d.image, d.imageToDrawing, opacity);
-                if (d.style.stroked() && !d.stroke.empty()) r.strokePath(d.stroke, d.style.stroke, d.style.strokeWidth, opacity);
+                if (d.style.stroked() && !d.outline().empty()) r.strokePath(d.outline(), d.style.stroke, d.style.strokeWidth, opacity);
                 continue;
             }
             if (d.style.filled && !d.fill.empty() && !d.style.fill.transparent()) r.fillPath(d.fill, d.style.fill, opacity);
-            if (d.style.stroked() && !d.stroke.empty()) r.strokePath(d.stroke, d.style.stroke, d.style.strokeWidth, opacity);
+            if (d.style.stroked() && !d.outline().empty()) r.strokePath(d.outline(), d.style.stroke, d.style.strokeWidth, opacity);
         }
     }
 }

@@ -25,15 +25,15 @@ TEST_CASE("polyline: open path through its posed points") {
     Pose neutral = pose(face, v);
     pc = neutral.find("l");
     REQUIRE(pc->drawables.size() == 1);
-    CHECK(pc->drawables[0].stroke.toSvg() == "M 10 10 L 50 10 L 90 10");
+    CHECK(pc->drawables[0].outline().toSvg() == "M 10 10 L 50 10 L 90 10");
     CHECK_FALSE(pc->drawables[0].style.filled);
     CHECK(pc->drawables[0].style.stroke == Colour{0x10, 0x20, 0x30, 255});
     v.set("a", 1);
     Pose up = pose(face, v);
-    CHECK(up.find("l")->drawables[0].stroke.toSvg() == "M 10 10 L 50 0 L 90 10");
+    CHECK(up.find("l")->drawables[0].outline().toSvg() == "M 10 10 L 50 0 L 90 10");
     v.set("a", -1);
     Pose down = pose(face, v);
-    CHECK(down.find("l")->drawables[0].stroke.toSvg() == "M 10 10 L 50 30 L 90 10");
+    CHECK(down.find("l")->drawables[0].outline().toSvg() == "M 10 10 L 50 30 L 90 10");
 }
 
 TEST_CASE("polygon: closed, filled by default, bounds follow the control point") {

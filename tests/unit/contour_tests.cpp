@@ -25,7 +25,8 @@ TEST_CASE("a straight polyline is lines through its points") {
     std::vector<Point> pts{{0, 0}, {10, 0}, {10, 10}};
     auto c = buildContour(pts, false, {}, {});
     CHECK(c.fill.toSvg() == "M 0 0 L 10 0 L 10 10");
-    CHECK(c.stroke == c.fill);
+    CHECK(c.strokeIsFill);
+    CHECK(c.outline() == c.fill);
 }
 
 TEST_CASE("a polygon closes") {

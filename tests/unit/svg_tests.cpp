@@ -49,7 +49,7 @@ TEST_CASE("the default face as SVG: well-formed, sized, with every visible path 
             }
             if (d.style.stroked()) {
                 ++expected;
-                CHECK(ds.count(d.stroke.toSvg()) == 1);
+                CHECK(ds.count(d.outline().toSvg()) == 1);
             }
         }
     }

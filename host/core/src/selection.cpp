@@ -15,7 +15,7 @@ std::string hitTest(const Pose& pose, Point p, double tolerance) {
                 continue;
             }
             if (d.style.filled && d.fill.fillContains(p)) return it->component->id;
-            if (d.stroke.strokeContains(p, d.style.strokeWidth / 2 + tolerance)) return it->component->id;
+            if (d.outline().strokeContains(p, d.style.strokeWidth / 2 + tolerance)) return it->component->id;
         }
     }
     return {};

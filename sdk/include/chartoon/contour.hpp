@@ -36,7 +36,9 @@ private:
 // beside it stay straight.
 struct CHARTOON_API ContourPaths {
     Path fill;
-    Path stroke;
+    Path stroke;               // empty when strokeIsFill
+    bool strokeIsFill = false; // no segment is invisible: the outline is the fill's
+    const Path& outline() const { return strokeIsFill ? fill : stroke; }
 };
 
 CHARTOON_API ContourPaths buildContour(std::span<const Point> points, bool closed,

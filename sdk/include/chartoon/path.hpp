@@ -19,6 +19,8 @@ public:
     void cubicTo(Point c1, Point c2, Point p);
     void close();
     void clear() { ops_.clear(); points_.clear(); }
+    // Room for that many commands and points, so posing does not grow paths step by step.
+    void reserve(std::size_t ops, std::size_t points) { ops_.reserve(ops); points_.reserve(points); }
     void append(const Path& other);
 
     bool empty() const { return ops_.empty(); }

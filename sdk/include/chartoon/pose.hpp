@@ -25,10 +25,13 @@ struct CHARTOON_API Drawable {
     enum class Kind { Shape, Image };
     Kind kind = Kind::Shape;
     Path fill;   // the area to fill when style.filled (closed subpaths)
-    Path stroke; // the outline to stroke: only the visible segments
+    Path stroke; // the outline to stroke: only the visible segments (empty when strokeIsFill)
+    bool strokeIsFill = false; // the outline is the fill's: no copy to make and transform per frame
     Style style;
     std::shared_ptr<const RasterImage> image; // Kind::Image
     Affine imageToDrawing;                    // image pixels (0..w, 0..h) → drawing
+
+    const Path& outline() const { return strokeIsFill ? fill : stroke; }
 };
 
 // How a point of a skeleton's body (or any dependent point) follows what drives it.

@@ -1,0 +1,247 @@
+// chartoon bench: speed targets are measured here, never in timed tests.
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include <chartoon/cairo_renderer.hpp>
+#include <chartoon/core/part_library.hpp>
+#include <chartoon/face_io.hpp>
+#include <chartoon/player/frame_export.hpp>
+#include <chartoon/player/video_sink.hpp>
+#include <chartoon/pose.hpp>
+#include <chartoon/raster_image.hpp>
+#include <chartoon/xml.hpp>
+
+#include <cairo.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+namespace chartoon::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Values that sweep every parameter through its range, different for every frame.
+void sweep(const Face& face, std::size_t frame, ParameterValues& v) {
+    for (std::size_t i = 0; i < face.profile.size(); ++i) {
+        const Parameter& p = face.profile[i];
+        v.setAt(i, p.fromNormalized(std::sin(0.13 * static_cast<double>(frame) + static_cast<double>(i))));
+    }
+}
+
+// The same drawing as the Cairo renderer, issued straight to Cairo from pre-posed paths:
+// what a hand-written player would do, to measure what the abstractions cost.
+void replay(cairo_t* cr, const Pose& p) {
+    auto path = [&](const Path& outline) {
+        cairo_new_path(cr);
+        const auto& pts = outline.points();
+        std::size_t k = 0;
+        for (Path::Op op : outline.ops()) {
+            if (op == Path::Op::Move) { cairo_move_to(cr, pts[k].x, pts[k].y); ++k; }
+            else if (op == Path::Op::Line) { cairo_line_to(cr, pts[k].x, pts[k].y); ++k; }
+            else if (op == Path::Op::Cubic) { cairo_curve_to(cr, pts[k].x, pts[k].y, pts[k + 1].x, pts[k + 1].y, pts[k + 2].x, pts[k + 2].y); k += 3; }
+            else cairo_close_path(cr);
+        }
+    };
+    for (const auto& pc : p.components) {
+        if (!pc.visible) continue;
+        for (const auto& d : pc.drawables) {
+            const Style& s = d.style;
+            if (d.kind == Drawable::Kind::Image && d.image) {
+                const RasterImage& img = *d.image;
+                cairo_surface_t* surface = cairo_image_surface_create_for_data(
+                    reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(img.pixels())), CAIRO_FORMAT_ARGB32, img.width(),
+                    img.height(), img.stride());
+                cairo_save(cr);
+                cairo_matrix_t im{d.imageToDrawing.a, d.imageToDrawing.b, d.imageToDrawing.c, d.imageToDrawing.d, d.imageToDrawing.e, d.imageToDrawing.f};
+                cairo_transform(cr, &im);
+                cairo_set_source_surface(cr, surface, 0, 0);
+                cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+                cairo_new_path(cr);
+                cairo_rectangle(cr, 0, 0, img.width(), img.height());
+                cairo_clip(cr);
+                cairo_paint_with_alpha(cr, s.opacity);
+                cairo_restore(cr);
+                cairo_surface_destroy(surface);
+            }
+            if (d.kind == Drawable::Kind::Shape && s.filled) {
+                path(d.fill);
+                cairo_set_source_rgba(cr, s.fill.r / 255.0, s.fill.g / 255.0, s.fill.b / 255.0, s.fill.a / 255.0 * s.opacity);
+                cairo_fill(cr);
+            }
+            if (d.kind == Drawable::Kind::Shape && s.stroked()) {
+                path(d.outline());
+                cairo_set_source_rgba(cr, s.stroke.r / 255.0, s.stroke.g / 255.0, s.stroke.b / 255.0, s.stroke.a / 255.0 * s.opacity);
+                cairo_set_line_width(cr, s.strokeWidth);
+                cairo_stroke(cr);
+            }
+        }
+    }
+}
+
+// A face of 100 parameters and 100 polygons, each with two masters and a behaviour.
+Face syntheticFace() {
+    Face f;
+    f.name = "synthetic-100";
+    for (int i = 0; i < 100; ++i) f.profile.add({"p" + std::to_string(i), "", "", -1, 0, 1, 0});
+    for (int i = 0; i < 100; ++i) {
+        ComponentPtr c = registry().create("chartoon.polygon");
+        c->id = "c" + std::to_string(i);
+        c->setProperty("smooth", "0-7");
+        const double cx = 20 + (i % 10) * 38, cy = 20 + (i / 10) * 46;
+        for (int k = 0; k < 8; ++k) {
+            ControlPoint p;
+            const double a = k * std::acos(-1.0) / 4;
+            p.rest = {cx + 12 * std::cos(a), cy + 12 * std::sin(a)};
+            p.kind = PointKind::Frozen;
+            if (k == 0 || k == 4) {
+                p.kind = PointKind::Master;
+                p.x = {"p" + std::to_string(i), p.rest.x - 5, p.rest.x + 5};
+                p.y = {"p" + std::to_string((i + 1) % 100), p.rest.y - 5, p.rest.y + 5};
+            }
+            c->points.push_back(p);
+        }
+        c->behaviours.translateY = {"p" + std::to_string((i + 7) % 100), -3, 3};
+        f.add(std::move(c));
+    }
+    f.width = 400;
+    f.height = 480;
+    f.bind();
+    return f;
+}
+
+struct Row {
+    std::string face;
+    std::size_t params, components;
+    double poseMicros, playerFps, replayFps;
+};
+
+Row measure(const Face& face, std::size_t frames) {
+    Row r{face.name.empty() ? face.sourceFile : face.name, face.profile.size(), face.nodes().size(), 0, 0, 0};
+    ParameterValues v(face.profile);
+    // Posing alone.
+    std::size_t poses = 0;
+    auto t0 = Clock::now();
+    double sink = 0;
+    while (since(t0) < 0.5) {
+        for (int k = 0; k < 50; ++k, ++poses) {
+            sweep(face, poses, v);
+            sink += static_cast<double>(pose(face, v).components.size());
+        }
+    }
+    r.poseMicros = since(t0) / static_cast<double>(poses) * 1e6;
+    if (sink < 0) std::cout << "";
+    // The player: pose the foreground, paint over the cached background.
+    FramePainter painter(face, 640, 480, face.background);
+    RasterCanvas canvas(640, 480);
+    t0 = Clock::now();
+    for (std::size_t i = 0; i < frames; ++i) {
+        sweep(face, i, v);
+        painter.paint(pose(face, v, false, true), canvas);
+    }
+    const double player = since(t0);
+    r.playerFps = static_cast<double>(frames) / player;
+    // Straight Cairo from pre-posed paths over the same cached background.
+    std::vector<Pose> posed;
+    for (std::size_t i = 0; i < frames; ++i) {
+        sweep(face, i, v);
+        posed.push_back(pose(face, v, false, true));
+    }
+    const Affine& m = painter.view();
+    t0 = Clock::now();
+    for (const auto& p : posed) {
+        canvas.copyFrom(painter.background());
+        cairo_t* cr = cairo_create(canvas.surface());
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+        cairo_matrix_t cm{m.a, m.b, m.c, m.d, m.e, m.f};
+        cairo_transform(cr, &cm);
+        replay(cr, p);
+        cairo_destroy(cr);
+        cairo_surface_flush(canvas.surface());
+    }
+    r.replayFps = static_cast<double>(frames) / since(t0);
+    return r;
+}
+
+// The default face's animation, looped, for an export of any length.
+class Looped final : public player::ValueSource {
+public:
+    explicit Looped(Animation a, double length) : a_(std::move(a)), length_(length) {}
+    double duration() const override { return length_; }
+    void valuesAt(double t, ParameterValues& out) const override { a_.valuesAt(std::fmod(t, std::max(a_.duration(), 1e-9)), out); }
+
+private:
+    Animation a_;
+    double length_;
+};
+
+} // namespace
+
+Action addBenchCommand(CLI::App& app) {
+    struct Args {
+        std::string faces;
+        std::size_t frames = 300, exportFrames = 1500;
+    };
+    auto a = std::make_shared<Args>();
+    CLI::App* cmd = app.add_subcommand("bench", "Measure posing, playing and export speed (never part of the tests)");
+    cmd->add_option("--faces", a->faces, "Folder of faces (default: the bundled repertoire's)");
+    cmd->add_option("--frames", a->frames, "Frames per face for the frame-rate figures (default 300)");
+    cmd->add_option("--export-frames", a->exportFrames, "Frames of the MP4 export (default 1500)");
+    return [a] {
+        namespace fs = std::filesystem;
+        fs::path dir = a->faces.empty() ? core::PartLibrary::bundledRepertoire() / "faces" : fs::path(a->faces);
+        std::vector<Face> faces;
+        std::vector<fs::path> files;
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".ctface") files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) faces.push_back(loadFace(f, registry()));
+        faces.push_back(syntheticFace());
+        std::cout << "machine: " << std::thread::hardware_concurrency() << " cores; frames 640x480\n\n"
+                  << "| face | parameters | components | pose (µs) | poses/s | player frames/s | straight Cairo frames/s | player / Cairo |\n"
+                  << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        char line[512];
+        for (const auto& f : faces) {
+            Row r = measure(f, a->frames);
+            std::snprintf(line, sizeof line, "| %s | %zu | %zu | %.1f | %.0f | %.0f | %.0f | %.3f |\n", r.face.c_str(), r.params,
+                          r.components, r.poseMicros, 1e6 / r.poseMicros, r.playerFps, r.replayFps, r.replayFps / r.playerFps);
+            std::cout << line << std::flush;
+        }
+        // Export throughput: the default face's animation looped to the frame count.
+        fs::path faceFile = dir / "default.ctface";
+        fs::path animFile = dir.parent_path() / "animations/default.ctanim";
+        if (fs::exists(faceFile) && fs::exists(animFile) && a->exportFrames > 0) {
+            Face face = loadFace(faceFile, registry());
+            const double fps = 25;
+            Looped source(loadAnimation(animFile), static_cast<double>(a->exportFrames - 1) / fps);
+            fs::path out = fs::temp_directory_path() / ("chartoon-bench-" + std::to_string(::getpid()) + ".mp4");
+            player::VideoSink sink(out);
+            player::ExportOptions o;
+            o.fps = fps;
+            o.background = face.background;
+            player::ExportSummary s = player::exportFrames(face, source, o, sink);
+            player::VideoInfo info = player::probeVideo(out);
+            std::error_code ec;
+            const auto bytes = fs::file_size(out, ec);
+            fs::remove(out, ec);
+            std::snprintf(line, sizeof line,
+                          "\nMP4 export: %zu frames 640x480 (H.264, %ld frames read back, %.1f s of video, %.0f kB) in %.2f s on %u threads: %.0f frames/s\n",
+                          s.frames, info.frames, info.duration, static_cast<double>(bytes) / 1024, s.seconds, s.threads,
+                          static_cast<double>(s.frames) / s.seconds);
+            std::cout << line;
+        }
+        std::cout << "\ntargets: posing a 100-parameter face < 50 µs; player / Cairo ≤ 1.15 (a player frame no more than 1.15× the replay); "
+                     "1500-frame MP4 < 10 s\n";
+        return 0;
+    };
+}
+
+} // namespace chartoon::cli
