@@ -9,4 +9,7 @@ mkdir -p out
 ./build/bin/chartoon render repertoire/faces/default.ctface \
   --set brow.left.y=1 --set brow.right.y=1 --set mouth.smile=1 --set mouth.open=0.8 \
   -o out/default-surprised.png
-echo "Rendered the default face: $(pwd)/out/default.png (neutral) and $(pwd)/out/default-surprised.png"
+./build/bin/chartoon render repertoire/faces/default.ctface -a repertoire/animations/default.ctanim \
+  --size 640x480 -o out/default.mp4
+echo "Rendered the default face: $(pwd)/out/default.png (neutral), $(pwd)/out/default-surprised.png,"
+echo "and its animation as a video: $(pwd)/out/default.mp4"

@@ -47,6 +47,14 @@ chartoon_add_test_suite(core-tests
   unit/test_mode_tests.cpp)
 target_link_libraries(core-tests PRIVATE chartoon-core)
 
+chartoon_add_test_suite(animation-tests
+  unit/animation_tests.cpp
+  unit/operator_tests.cpp)
+target_link_libraries(animation-tests PRIVATE chartoon-core)
+
+chartoon_add_test_suite(player-tests unit/player_tests.cpp)
+target_link_libraries(player-tests PRIVATE chartoon-player)
+
 chartoon_add_test_suite(render-tests
   unit/golden_tests.cpp
   unit/svg_tests.cpp)
@@ -59,9 +67,9 @@ target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli-tests chartoon chartoon-test-plugins)
 
 # Every suite needs the first-party plugins built.
-foreach(suite model-tests structure-tests core-tests render-tests plugin-tests cli-tests)
+foreach(suite model-tests structure-tests core-tests animation-tests player-tests render-tests plugin-tests cli-tests)
   add_dependencies(${suite} chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
-    chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite)
+    chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators)
 endforeach()
 
 # Installs the build into a scratch prefix, builds tests/out-of-tree-plugin against the

@@ -203,3 +203,59 @@ TEST_CASE("cli: library lists the bundled features") {
     for (const char* name : {"eye", "mouth", "brow-joint", "brow-edge", "brow-updown", "upper-lip-edge"})
         CHECK_THAT(r.out, Catch::Contains(name));
 }
+
+TEST_CASE("cli: render an animation to a video, with a summary") {
+    auto anim = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim";
+    auto out = test::outputDir() / "cli.mp4";
+    auto r = test::runChartoon("render " + q(face) + " -a " + q(anim) + " --size 128x96 --fps 10 --to 2 --threads 2 -o " + q(out));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("21 frames, 128x96 at 10 fps"));
+    CHECK_THAT(r.out, Catch::Contains("on 2 threads"));
+    CHECK(r.err.find("\r[") == std::string::npos); // no progress bar when stderr is not a terminal
+    auto seq = test::outputDir() / "cli-seq";
+    fs::remove_all(seq);
+    CHECK(test::runChartoon("render " + q(face) + " -a " + q(anim) + " --fps 2 --to 1 -o " + q(seq / "frame_%04d.png")).status == 0);
+    CHECK(fs::exists(seq / "frame_0002.png"));
+    auto bad = test::runChartoon("render " + q(face) + " -a " + q(anim) + " -o " + q(test::outputDir() / "x.avi"));
+    CHECK(bad.status != 0);
+    CHECK_THAT(bad.err, Catch::Contains("OUT.mp4, OUT.webm, OUT.gif"));
+    auto noAnim = test::runChartoon("render " + q(face) + " --audio " + q(anim) + " -o " + q(test::outputDir() / "x.png"));
+    CHECK(noAnim.status != 0);
+    CHECK_THAT(noAnim.err, Catch::Contains("--audio needs an animation"));
+    auto backwards = test::runChartoon("render " + q(face) + " -a " + q(anim) + " --from 3 --to 1 -o " + q(test::outputDir() / "x.mp4"));
+    CHECK(backwards.status != 0);
+    CHECK_THAT(backwards.err, Catch::Contains("before --from"));
+}
+
+TEST_CASE("cli: sample, op and ops") {
+    auto anim = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim";
+    auto movie = test::outputDir() / "cli.ctmovie";
+    auto r = test::runChartoon("sample " + q(anim) + " --fps 10 --face " + q(face) + " -o " + q(movie));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("61 frames at 10 fps, 11 columns"));
+    CHECK_THAT(test::readFile(movie), Catch::StartsWith("# CharToon movie script\n# fps 10\nframe\ttime\teye.left.open"));
+    auto out = test::outputDir() / "cli-op.ctanim";
+    auto clip = test::outputDir() / "cli-clip.ctanim";
+    auto op = test::runChartoon("op cut " + q(anim) + " --from 2 --to 3 --channels mouth.open --clip " + q(clip) + " -o " + q(out));
+    INFO(op.err);
+    REQUIRE(op.status == 0);
+    CHECK_THAT(op.out, Catch::Contains("Cut 2–3 s: wrote"));
+    auto paste = test::runChartoon("op paste " + q(out) + " --from 2 --arg from=" + q(clip) + " --arg mode=insert -o " + q(out));
+    CHECK(paste.status == 0);
+    auto smooth = test::runChartoon("op smooth " + q(movie) + " --arg radius=3 --face " + q(face) + " -o " + q(out));
+    CHECK(smooth.status == 0);
+    auto unknown = test::runChartoon("op wobble " + q(anim) + " -o " + q(out));
+    CHECK(unknown.status != 0);
+    CHECK_THAT(unknown.err, Catch::Contains("no operator 'wobble'"));
+    auto badArg = test::runChartoon("op smooth " + q(anim) + " --arg radious=3 -o " + q(out));
+    CHECK(badArg.status == 1);
+    CHECK_THAT(badArg.err, Catch::Contains("has no argument 'radious'"));
+    auto ops = test::runChartoon("ops");
+    CHECK(ops.status == 0);
+    for (const char* id : {"cut", "copy", "paste", "time-scale", "value-scale", "flip-time", "flip-value", "smooth", "tremble", "sharpen",
+                           "speed", "exaggerate", "simplify", "combine", "shift"})
+        CHECK_THAT(ops.out, Catch::Contains(std::string(id) + "  —  "));
+    CHECK(test::runChartoon("bench --help").status == 0);
+}

@@ -1,0 +1,264 @@
+// The Face Player engine: exported videos read back, threads that change nothing, image
+// sequences, sound, and live sources under concurrent pushes.
+#include "test_support.hpp"
+
+#include <chartoon/error.hpp>
+#include <chartoon/face_io.hpp>
+#include <chartoon/player/frame_export.hpp>
+#include <chartoon/player/image_sequence_sink.hpp>
+#include <chartoon/player/live_mixer.hpp>
+#include <chartoon/player/video_sink.hpp>
+#include <chartoon/pose.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <thread>
+
+using namespace chartoon;
+using namespace chartoon::player;
+namespace fs = std::filesystem;
+
+namespace {
+
+const Face& face() {
+    static Face f = loadFace(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface", test::plugins());
+    return f;
+}
+
+AnimationSource animation() {
+    return AnimationSource(loadAnimation(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim"));
+}
+
+// Keeps a digest of every frame, in the order given.
+class DigestSink final : public FrameSink {
+public:
+    void begin(const FrameFormat& f) override { format = f; }
+    void write(std::size_t index, const RasterCanvas* pixels, const std::string*) override {
+        order.push_back(index);
+        std::uint64_t h = 1469598103934665603ull;
+        for (int y = 0; y < pixels->height(); ++y) {
+            const unsigned char* row = pixels->data() + static_cast<std::ptrdiff_t>(y) * pixels->stride();
+            for (int x = 0; x < pixels->width() * 4; ++x) h = (h ^ row[x]) * 1099511628211ull;
+        }
+        digests.push_back(h);
+    }
+    void finish() override { finished = true; }
+    std::string describe() const override { return "memory"; }
+    FrameFormat format;
+    std::vector<std::size_t> order;
+    std::vector<std::uint64_t> digests;
+    bool finished = false;
+};
+
+// A mono 16-bit WAV of a tone, written by hand so that the test needs no encoder.
+void writeWav(const fs::path& file, double seconds, int rate) {
+    const auto n = static_cast<std::uint32_t>(seconds * rate);
+    std::ofstream out(file, std::ios::binary);
+    auto u32 = [&](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
+    auto u16 = [&](std::uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
+    out << "RIFF";
+    u32(36 + n * 2);
+    out << "WAVEfmt ";
+    u32(16); u16(1); u16(1); u32(static_cast<std::uint32_t>(rate)); u32(static_cast<std::uint32_t>(rate) * 2); u16(2); u16(16);
+    out << "data";
+    u32(n * 2);
+    for (std::uint32_t i = 0; i < n; ++i) u16(static_cast<std::uint16_t>(static_cast<std::int16_t>(8000 * std::sin(i * 0.05))));
+}
+
+} // namespace
+
+TEST_CASE("frame counts and times") {
+    CHECK(frameCount(0, 6, 25) == 151);
+    CHECK(frameCount(1, 2, 10) == 11);
+    CHECK(frameCount(0, 0.999, 1) == 1);
+    CHECK(frameCount(2, 1, 25) == 0);
+}
+
+TEST_CASE("frames are the same with one thread or many, and come in order") {
+    AnimationSource src = animation();
+    ExportOptions o;
+    o.width = 160;
+    o.height = 120;
+    o.fps = 10;
+    o.background = face().background;
+    DigestSink one, many;
+    o.threads = 1;
+    exportFrames(face(), src, o, one);
+    o.threads = 4;
+    ExportSummary s = exportFrames(face(), src, o, many);
+    CHECK(s.threads == 4);
+    CHECK(one.digests == many.digests);
+    REQUIRE(many.order.size() == 61);
+    for (std::size_t i = 0; i < many.order.size(); ++i) CHECK(many.order[i] == i);
+    CHECK(many.finished);
+    // And the frames differ: the face moves.
+    CHECK(one.digests[0] != one.digests[25]);
+}
+
+TEST_CASE("an exported frame is the face posed at that frame's time") {
+    AnimationSource src = animation();
+    ExportOptions o;
+    o.width = 200;
+    o.height = 250;
+    o.fps = 4;
+    o.from = 2;
+    o.to = 3;
+    o.background = face().background;
+    auto dir = test::outputDir() / "sequence";
+    fs::remove_all(dir);
+    ImageSequenceSink seq((dir / "frame_%03d.png").string());
+    exportFrames(face(), src, o, seq);
+    REQUIRE(fs::exists(dir / "frame_004.png"));
+    CHECK_FALSE(fs::exists(dir / "frame_005.png"));
+    // Frame 2 is t = 2.5: render that pose directly and compare.
+    ParameterValues v(face().profile);
+    src.valuesAt(2.5, v);
+    RasterCanvas direct(200, 250);
+    renderPose(pose(face(), v), direct, fitTransform(face().width, face().height, 200, 250), face().background);
+    RasterCanvas frame = RasterCanvas::readPng(dir / "frame_002.png");
+    CHECK(test::compareImages(frame, direct, 1, {}).differing == 0);
+}
+
+TEST_CASE("SVG sequences hold one document per frame") {
+    AnimationSource src = animation();
+    ExportOptions o;
+    o.fps = 2;
+    o.to = 1;
+    auto dir = test::outputDir() / "svg-sequence";
+    fs::remove_all(dir);
+    ImageSequenceSink seq((dir / "f%d.svg").string());
+    exportFrames(face(), src, o, seq);
+    for (int i = 0; i < 3; ++i) CHECK_THAT(test::readFile(dir / ("f" + std::to_string(i) + ".svg")), Catch::Contains("<svg"));
+    CHECK_THROWS_WITH(ImageSequenceSink("frames/%d_%d.png"), Catch::Contains("exactly one frame number"));
+    CHECK_THROWS_WITH(ImageSequenceSink("frames/%04d.bmp"), Catch::Contains(".png or .svg"));
+}
+
+TEST_CASE("MP4, WebM and GIF have the frames and the duration asked for") {
+    AnimationSource src = animation();
+    struct Case { const char* name; const char* codec; double fps; };
+    for (Case c : {Case{"v.mp4", "h264", 25}, Case{"v.webm", "vp9", 25}, Case{"v.gif", "gif", 10}}) {
+        INFO(c.name);
+        ExportOptions o;
+        o.width = 161; // odd: rounded up for 4:2:0
+        o.height = 120;
+        o.fps = c.fps;
+        o.to = 2;
+        o.background = face().background;
+        auto file = test::outputDir() / c.name;
+        fs::remove(file);
+        VideoSink sink(file);
+        exportFrames(face(), src, o, sink);
+        VideoInfo info = probeVideo(file);
+        CHECK(info.videoCodec == c.codec);
+        CHECK(info.frames == static_cast<long>(frameCount(0, 2, c.fps)));
+        CHECK(info.fps == Approx(c.fps));
+        CHECK(info.duration == Approx(static_cast<double>(info.frames) / c.fps).margin(0.11));
+        CHECK(info.height == 120);
+        // No temporary file is left beside it.
+        int others = 0;
+        for (const auto& e : fs::directory_iterator(test::outputDir()))
+            if (e.path().filename().string().rfind(".v.tmp", 0) == 0) ++others;
+        CHECK(others == 0);
+    }
+}
+
+TEST_CASE("sound is muxed into MP4 and WebM, cut to the video's length") {
+    auto wav = test::outputDir() / "tone.wav";
+    writeWav(wav, 3.0, 22050);
+    AnimationSource src = animation();
+    for (const char* name : {"sound.mp4", "sound.webm"}) {
+        INFO(name);
+        ExportOptions o;
+        o.width = 96;
+        o.height = 96;
+        o.fps = 25;
+        o.to = 2;
+        auto file = test::outputDir() / name;
+        VideoOptions vo;
+        vo.audio = wav;
+        VideoSink sink(file, vo);
+        exportFrames(face(), src, o, sink);
+        VideoInfo info = probeVideo(file);
+        CHECK(info.frames == 51);
+        CHECK_FALSE(info.audioCodec.empty());
+        CHECK(info.audioDuration == Approx(51.0 / 25).margin(0.08));
+    }
+    CHECK_THROWS_WITH(VideoSink(test::outputDir() / "x.gif", VideoOptions{wav, 23}), Catch::Contains("a GIF has no sound"));
+}
+
+TEST_CASE("a real WAV from a lip-sync tool muxes too") {
+    auto wav = fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo/example1.wav";
+    if (!fs::exists(wav)) {
+        WARN("no real data at " << wav);
+        return;
+    }
+    AnimationSource src = animation();
+    ExportOptions o;
+    o.width = 64;
+    o.height = 64;
+    o.fps = 12;
+    o.to = 1;
+    VideoOptions vo;
+    vo.audio = wav;
+    auto file = test::outputDir() / "papagayo.mp4";
+    VideoSink sink(file, vo);
+    exportFrames(face(), src, o, sink);
+    CHECK(probeVideo(file).audioCodec == "aac");
+}
+
+TEST_CASE("a failed export leaves no file behind") {
+    AnimationSource src = animation();
+    ExportOptions o;
+    o.width = 64;
+    o.height = 64;
+    auto file = test::outputDir() / "broken.mp4";
+    fs::remove(file);
+    VideoOptions vo;
+    vo.audio = test::outputDir() / "no-such-sound.wav";
+    VideoSink sink(file, vo);
+    CHECK_THROWS_WITH(exportFrames(face(), src, o, sink), Catch::Contains("the sound file does not exist"));
+    CHECK_FALSE(fs::exists(file));
+}
+
+TEST_CASE("live sources: each owns its parameters, the latest push wins, frames never tear") {
+    const Face& f = face();
+    LiveMixer mixer(f.profile);
+    auto mouth = mixer.addSource("lip-sync", {"mouth.open", "mouth.smile"});
+    auto eyes = mixer.addSource("tracker", {"gaze.x", "gaze.y"});
+    CHECK_THROWS_WITH(mixer.addSource("other", {"gaze.x"}), Catch::Contains("belongs to another source"));
+    CHECK_THROWS_WITH(mixer.addSource("other", {"nose.x"}), Catch::Contains("no parameter 'nose.x'"));
+    CHECK_THROWS_WITH(mouth->push({{"gaze.x", 1}}), Catch::Contains("does not own parameter 'gaze.x'"));
+    mouth->push({{"mouth.open", 0.25}});
+    mouth->push({{"mouth.open", 0.5}});
+    CHECK(mixer.snapshot().get("mouth.open") == 0.5);
+    CHECK(mixer.snapshot().get("eye.left.open") == 1); // untouched: neutral
+
+    // Each source pushes pairs that belong together; no snapshot may see half a push.
+    std::atomic<bool> stop{false};
+    std::atomic<long> torn{0}, seen{0};
+    auto writer = [&](std::shared_ptr<LiveSource> s, std::string a, std::string b) {
+        for (int i = 0; i < 20000 && !stop; ++i) s->push({{a, i % 100 / 100.0}, {b, i % 100 / 100.0}});
+    };
+    std::thread w1(writer, mouth, "mouth.open", "mouth.smile");
+    std::thread w2(writer, eyes, "gaze.x", "gaze.y");
+    std::thread reader([&] {
+        for (int i = 0; i < 5000; ++i) {
+            ParameterValues v = mixer.snapshot();
+            if (v.get("mouth.open") != v.get("mouth.smile") || v.get("gaze.x") != v.get("gaze.y")) ++torn;
+            ++seen;
+            // And a frame can be posed from it at once.
+            if (i % 500 == 0) (void)pose(f, v);
+        }
+    });
+    reader.join();
+    stop = true;
+    w1.join();
+    w2.join();
+    CHECK(seen == 5000);
+    CHECK(torn == 0);
+    CHECK(mixer.version() > 2);
+}
