@@ -15,21 +15,18 @@ CompositeComponent::CompositeComponent(const CompositeComponent& o)
 
 void CompositeComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
     const XmlReader& r = ctx.reader;
+    r.rejectOtherChildren(e, {"style", "points", "behaviours", "placement", "components"}, "a composite");
     part = r.string(e, "part");
-    for (const auto& c : e.children) {
-        if (c.name == "placement") {
-            std::istringstream in(r.requireString(c, "matrix"));
-            double v[6];
-            for (double& x : v)
-                if (!(in >> x)) r.fail(c, "<placement> matrix needs six numbers: a b c d e f");
-            placement_ = {v[0], v[1], v[2], v[3], v[4], v[5]};
-            if (!placement_.invertible()) r.fail(c, "<placement> matrix is not invertible (it would flatten the parts)");
-        } else if (c.name == "components") {
-            for (const auto& ce : c.children) parts_.push_back(ctx.readComponent(ce));
-        } else if (c.name != "style" && c.name != "points" && c.name != "behaviours") {
-            r.fail(c, "unknown element <" + c.name + "> in a composite");
-        }
+    if (const XmlElement* c = e.child("placement")) {
+        std::istringstream in(r.requireString(*c, "matrix"));
+        double v[6];
+        for (double& x : v)
+            if (!(in >> x)) r.fail(*c, "<placement> matrix needs six numbers: a b c d e f");
+        placement_ = {v[0], v[1], v[2], v[3], v[4], v[5]};
+        if (!placement_.invertible()) r.fail(*c, "<placement> matrix is not invertible (it would flatten the parts)");
     }
+    if (const XmlElement* list = e.child("components"))
+        for (const auto& ce : list->children) parts_.push_back(ctx.readComponent(ce));
 }
 
 void CompositeComponent::save(XmlElement& e, const SaveContext& ctx) const {

@@ -18,19 +18,9 @@ int ContourComponent::segmentCount() const {
 }
 
 void ContourComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
-    const XmlReader& r = ctx.reader;
-    auto ranges = [&](const char* key, IndexRanges& out) {
-        const std::string* v = e.attribute(key);
-        if (!v) return;
-        auto parsed = IndexRanges::parse(*v);
-        if (!parsed) r.fail(e, std::string("attribute '") + key + "' must list segment numbers like \"0-3,5\", not '" + *v + "'");
-        out = *parsed;
-    };
-    ranges("smooth", smooth);
-    ranges("invisible", invisible);
-    for (const auto& c : e.children)
-        if (c.name != "style" && c.name != "points" && c.name != "behaviours")
-            r.fail(c, "unknown element <" + c.name + "> in a " + typeId() + " component");
+    smooth = readIndexRanges(e, ctx.reader, "smooth");
+    invisible = readIndexRanges(e, ctx.reader, "invisible");
+    ctx.reader.rejectOtherChildren(e, {"style", "points", "behaviours"}, "a " + typeId() + " component");
 }
 
 void ContourComponent::save(XmlElement& e, const SaveContext&) const {

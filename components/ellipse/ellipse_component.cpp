@@ -14,9 +14,7 @@ EllipseComponent::EllipseComponent() {
 }
 
 void EllipseComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
-    for (const auto& c : e.children)
-        if (c.name != "style" && c.name != "points" && c.name != "behaviours")
-            ctx.reader.fail(c, "unknown element <" + c.name + "> in an ellipse component");
+    ctx.reader.rejectOtherChildren(e, {"style", "points", "behaviours"}, "an ellipse component");
 }
 
 void EllipseComponent::save(XmlElement&, const SaveContext&) const {}

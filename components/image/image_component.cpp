@@ -18,9 +18,7 @@ void ImageComponent::setFile(const std::filesystem::path& absolute) {
 
 void ImageComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
     const XmlReader& r = ctx.reader;
-    for (const auto& c : e.children)
-        if (c.name != "style" && c.name != "points" && c.name != "behaviours")
-            r.fail(c, "unknown element <" + c.name + "> in an image component");
+    r.rejectOtherChildren(e, {"style", "points", "behaviours"}, "an image component");
     const std::string& src = r.requireString(e, "src");
     std::filesystem::path p(src);
     if (p.is_relative()) p = ctx.baseDirectory / p;

@@ -35,22 +35,11 @@ void SkeletonComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
     const XmlReader& r = ctx.reader;
     skeletonClosed = readShape(e, r, "skeleton", false);
     bodyClosed = readShape(e, r, "body", true);
-    auto ranges = [&](const char* key, IndexRanges& out) {
-        if (const std::string* v = e.attribute(key)) {
-            auto parsed = IndexRanges::parse(*v);
-            if (!parsed) r.fail(e, std::string("attribute '") + key + "' must list segment numbers like \"0-3,5\", not '" + *v + "'");
-            out = *parsed;
-        }
-    };
-    ranges("smooth", smooth);
-    ranges("invisible", invisible);
-    const XmlElement* bindingElement = nullptr;
-    for (const auto& c : e.children) {
-        if (c.name == "body") body = readPoints(c, r);
-        else if (c.name == "binding") bindingElement = &c;
-        else if (c.name != "style" && c.name != "points" && c.name != "behaviours")
-            r.fail(c, "unknown element <" + c.name + "> in a " + typeId() + " component");
-    }
+    smooth = readIndexRanges(e, r, "smooth");
+    invisible = readIndexRanges(e, r, "invisible");
+    r.rejectOtherChildren(e, {"style", "points", "behaviours", "body", "binding"}, "a " + typeId() + " component");
+    const XmlElement* bindingElement = e.child("binding");
+    if (const XmlElement* b = e.child("body")) body = readPoints(*b, r);
     if (!bindingElement) {
         // A hand-written file without a binding: bind from its rest pose now.
         rebind();

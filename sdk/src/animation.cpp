@@ -68,11 +68,7 @@ void Animation::valuesAt(double t, ParameterValues& out) const {
 Animation readAnimation(const XmlDocument& doc) {
     XmlReader r(doc.file);
     const XmlElement& root = doc.root;
-    if (root.name != "chartoon-animation") r.fail(root, "not a CharToon animation: expected <chartoon-animation>, found <" + root.name + ">");
-    if (!root.has("format")) r.fail(root, "<chartoon-animation> has no format version (format=\"1\")");
-    int v = r.integer(root, "format", 0);
-    if (v < 1) r.fail(root, "format version '" + *root.attribute("format") + "' is not valid");
-    if (v > animationFormatVersion) r.fail(root, "format version " + std::to_string(v) + " is newer than this CharToon reads (1); update CharToon");
+    r.expectRoot(root, "chartoon-animation", animationFormatVersion, "animation");
     Animation a;
     a.name = r.string(root, "name");
     Diagnostics diag;

@@ -1,4 +1,5 @@
 #include <chartoon/contour.hpp>
+#include <chartoon/xml.hpp>
 
 #include <algorithm>
 #include <array>
@@ -30,6 +31,14 @@ std::optional<IndexRanges> IndexRanges::parse(std::string_view text) {
         out.add(first, last);
     }
     return out;
+}
+
+IndexRanges readIndexRanges(const XmlElement& e, const XmlReader& r, const char* key) {
+    const std::string* v = e.attribute(key);
+    if (!v) return {};
+    auto parsed = IndexRanges::parse(*v);
+    if (!parsed) r.fail(e, std::string("attribute '") + key + "' must list segment numbers like \"0-3,5\", not '" + *v + "'");
+    return *parsed;
 }
 
 std::string IndexRanges::toString() const {

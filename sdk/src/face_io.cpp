@@ -8,16 +8,6 @@
 namespace chartoon {
 namespace {
 
-void checkFormat(const XmlElement& root, const XmlReader& r, int supported, const char* rootName) {
-    if (root.name != rootName) r.fail(root, "not a CharToon file: expected <" + std::string(rootName) + ">, found <" + root.name + ">");
-    const std::string* f = root.attribute("format");
-    if (!f) r.fail(root, "<" + root.name + "> has no format version (format=\"" + std::to_string(supported) + "\")");
-    int v = r.integer(root, "format", 0);
-    if (v < 1) r.fail(root, "format version '" + *f + "' is not valid");
-    if (v > supported)
-        r.fail(root, "format version " + *f + " is newer than this CharToon reads (" + std::to_string(supported) + "); update CharToon");
-}
-
 ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Registry& registry,
                            const std::filesystem::path& base);
 
@@ -121,7 +111,7 @@ void readParameters(const XmlElement& list, const XmlReader& r, Profile& profile
 Face readFace(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base) {
     XmlReader r(doc.file);
     const XmlElement& root = doc.root;
-    checkFormat(root, r, faceFormatVersion, "chartoon-face");
+    r.expectRoot(root, "chartoon-face", faceFormatVersion, "file");
     Face face;
     face.sourceFile = doc.file;
     face.name = r.string(root, "name");
@@ -193,7 +183,7 @@ void saveProfile(const Profile& profile, const std::string& faceName, const std:
 Profile loadProfile(const std::filesystem::path& file) {
     XmlDocument doc = readXmlFile(file);
     XmlReader r(doc.file);
-    checkFormat(doc.root, r, profileFormatVersion, "chartoon-profile");
+    r.expectRoot(doc.root, "chartoon-profile", profileFormatVersion, "profile");
     Profile profile;
     Diagnostics diag;
     readParameters(doc.root, r, profile, diag);

@@ -69,11 +69,7 @@ Face partAsFace(const Part& part) {
 Part readPart(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base) {
     XmlReader r(doc.file);
     const XmlElement& root = doc.root;
-    if (root.name != "chartoon-part") r.fail(root, "not a CharToon part: expected <chartoon-part>, found <" + root.name + ">");
-    if (!root.has("format")) r.fail(root, "<chartoon-part> has no format version (format=\"1\")");
-    int v = r.integer(root, "format", 0);
-    if (v < 1) r.fail(root, "format version '" + *root.attribute("format") + "' is not valid");
-    if (v > partFormatVersion) r.fail(root, "format version " + std::to_string(v) + " is newer than this CharToon reads (1); update CharToon");
+    r.expectRoot(root, "chartoon-part", partFormatVersion, "part");
     Part part;
     part.sourceFile = doc.file;
     part.name = r.requireString(root, "name");

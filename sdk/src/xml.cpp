@@ -230,6 +230,26 @@ Error XmlReader::error(const XmlElement& e, const std::string& message) const {
 
 void XmlReader::fail(const XmlElement& e, const std::string& message) const { throw error(e, message); }
 
+void XmlReader::expectRoot(const XmlElement& root, std::string_view name, int supported, std::string_view what) const {
+    if (root.name != name)
+        fail(root, "not a CharToon " + std::string(what) + ": expected <" + std::string(name) + ">, found <" + root.name + ">");
+    const std::string* f = root.attribute("format");
+    if (!f) fail(root, "<" + root.name + "> has no format version (format=\"" + std::to_string(supported) + "\")");
+    int v = integer(root, "format", 0);
+    if (v < 1) fail(root, "format version '" + *f + "' is not valid");
+    if (v > supported)
+        fail(root, "format version " + *f + " is newer than this CharToon reads (" + std::to_string(supported) + "); update CharToon");
+}
+
+void XmlReader::rejectOtherChildren(const XmlElement& e, std::initializer_list<std::string_view> allowed,
+                                    std::string_view where) const {
+    for (const auto& c : e.children) {
+        bool ok = false;
+        for (auto a : allowed) ok = ok || c.name == a;
+        if (!ok) fail(c, "unknown element <" + c.name + "> in " + (where.empty() ? "<" + e.name + ">" : std::string(where)));
+    }
+}
+
 void XmlReader::expectName(const XmlElement& e, std::string_view name) const {
     if (e.name != name) fail(e, "expected <" + std::string(name) + ">, found <" + e.name + ">");
 }

@@ -30,6 +30,13 @@ private:
     std::vector<std::pair<int, int>> ranges_; // sorted, disjoint, not touching
 };
 
+class XmlReader;
+struct XmlElement;
+
+// An attribute holding index ranges ("0-3,5"); empty when absent; a malformed one fails
+// with the element's line.
+CHARTOON_API IndexRanges readIndexRanges(const XmlElement& e, const XmlReader& reader, const char* key);
+
 // Segment i joins point i to point i+1 (for a closed contour the last joins back to 0).
 // Smooth segments are Catmull–Rom curves through the points, turned into cubic Béziers;
 // at the ends of a smooth run the tangent comes from the run alone, so straight segments

@@ -70,6 +70,12 @@ public:
     bool boolean(const XmlElement& e, std::string_view key, bool fallback) const;
     // The element must be named `name`.
     void expectName(const XmlElement& e, std::string_view name) const;
+    // A document's root: the right element, with a format version this build reads.
+    // `what` names the kind of file for messages ("face", "part", "animation").
+    void expectRoot(const XmlElement& root, std::string_view name, int supportedFormat, std::string_view what) const;
+    // Fails on the first child element not in `allowed` ("unknown element <x> in <parent>").
+    void rejectOtherChildren(const XmlElement& e, std::initializer_list<std::string_view> allowed,
+                             std::string_view where = {}) const;
 
 private:
     std::string file_;
