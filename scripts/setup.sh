@@ -9,7 +9,7 @@ packages=(
   # libraries of the SDK, the components and the command
   libcairo2-dev libgdk-pixbuf-2.0-dev libboost-dev
   libcli11-dev nlohmann-json3-dev
-  libavcodec-dev libavformat-dev libswscale-dev libswresample-dev libavutil-dev
+  libavcodec-dev libavformat-dev libswscale-dev libswresample-dev libavutil-dev libavfilter-dev
   # tests
   catch2 python3
 )

@@ -1,5 +1,5 @@
 # chartoon-player: the wx-free Face Player engine — values from animations, movie scripts or live sources, frames on all cores, PNG/SVG sequences and video (MP4, WebM, GIF) through FFmpeg.
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavfilter libswscale libswresample libavutil)
 add_library(chartoon-player STATIC
   src/value_source.cpp
   src/frame_export.cpp

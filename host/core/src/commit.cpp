@@ -6,7 +6,13 @@ namespace chartoon::core {
 Commit::Commit(Document& doc) : doc_(doc), before_(captureState(doc.face())) {}
 
 Commit::~Commit() {
-    if (!done_) restoreState(doc_.face(), before_);
+    if (done_) return;
+    // The state being restored was bound before, so this does not fail; were it to, a
+    // destructor must not throw, and the components are back in place either way.
+    try {
+        restoreState(doc_.face(), before_);
+    } catch (...) {
+    }
 }
 
 Component& Commit::modify(std::string_view id) {

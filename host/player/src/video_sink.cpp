@@ -4,9 +4,14 @@
 #include <chartoon/player/video_sink.hpp>
 
 extern "C" {
+#include <libavfilter/avfilter.h>
+#include <libavfilter/buffersink.h>
+#include <libavfilter/buffersrc.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
+
+#include <cstring>
 
 #include <cmath>
 #include <random>
@@ -27,7 +32,8 @@ Target targetFor(const std::filesystem::path& file) {
     for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".mp4") return {"mp4", "libx264", AV_PIX_FMT_YUV420P, "aac"};
     if (ext == ".webm") return {"webm", "libvpx-vp9", AV_PIX_FMT_YUV420P, "libopus"};
-    if (ext == ".gif") return {"gif", "gif", AV_PIX_FMT_RGB8, nullptr};
+    // GIF frames get a palette of their own from FFmpeg's palettegen and paletteuse filters.
+    if (ext == ".gif") return {"gif", "gif", AV_PIX_FMT_PAL8, nullptr};
     throw Error("videos are .mp4, .webm or .gif, not '" + ext + "'", file.string());
 }
 
@@ -51,8 +57,12 @@ struct VideoSink::Impl {
     std::unique_ptr<AudioTrack> audio;
     FrameFormat format;
     bool headerWritten = false, finished = false;
+    AVFilterGraph* graph = nullptr; // GIF: BGRA frames in, paletted frames out
+    AVFilterContext* graphIn = nullptr;
+    AVFilterContext* graphOut = nullptr;
 
     ~Impl() {
+        avfilter_graph_free(&graph);
         if (fmt && headerWritten && !finished) av_write_trailer(fmt);
         sws_freeContext(sws);
         av_frame_free(&frame);
@@ -67,6 +77,38 @@ struct VideoSink::Impl {
             std::error_code ec;
             std::filesystem::remove(temp, ec);
         }
+    }
+
+    void buildPaletteGraph(const std::string& file) {
+        graph = avfilter_graph_alloc();
+        char args[256];
+        std::snprintf(args, sizeof args, "video_size=%dx%d:pix_fmt=%d:time_base=%d/%d:pixel_aspect=1/1", format.width, format.height,
+                      AV_PIX_FMT_BGRA, enc->time_base.num, enc->time_base.den);
+        if (avfilter_graph_create_filter(&graphIn, avfilter_get_by_name("buffer"), "in", args, nullptr, graph) < 0 ||
+            avfilter_graph_create_filter(&graphOut, avfilter_get_by_name("buffersink"), "out", nullptr, nullptr, graph) < 0)
+            throw Error("cannot set up the GIF palette filters", file);
+        AVFilterInOut* outputs = avfilter_inout_alloc();
+        AVFilterInOut* inputs = avfilter_inout_alloc();
+        outputs->name = av_strdup("in");
+        outputs->filter_ctx = graphIn;
+        inputs->name = av_strdup("out");
+        inputs->filter_ctx = graphOut;
+        const char* chain = "split[a][b];[b]palettegen=stats_mode=single:reserve_transparent=0[p];[a][p]paletteuse=new=1";
+        int e = avfilter_graph_parse_ptr(graph, chain, &inputs, &outputs, nullptr);
+        avfilter_inout_free(&inputs);
+        avfilter_inout_free(&outputs);
+        if (e < 0 || (e = avfilter_graph_config(graph, nullptr)) < 0) throwAv(e, "cannot set up the GIF palette filters", file);
+    }
+
+    // Paletted frames that the filters have ready go to the encoder.
+    void pullPaletted(const std::string& file) {
+        AVFrame* out = av_frame_alloc();
+        while (av_buffersink_get_frame(graphOut, out) >= 0) {
+            if (int e = avcodec_send_frame(enc, out); e < 0) throwAv(e, "cannot encode a GIF frame", file);
+            av_frame_unref(out);
+            drain(false, file);
+        }
+        av_frame_free(&out);
     }
 
     void drain(bool flush, const std::string& file) {
@@ -138,12 +180,16 @@ void VideoSink::begin(const FrameFormat& f) {
     if (e = avio_open(&v.fmt->pb, v.temp.c_str(), AVIO_FLAG_WRITE); e < 0) throwAv(e, "cannot write the video", name);
     if (e = avformat_write_header(v.fmt, nullptr); e < 0) throwAv(e, "cannot write the video", name);
     v.headerWritten = true;
+    v.pkt = av_packet_alloc();
     v.frame = av_frame_alloc();
+    if (v.target.pixels == AV_PIX_FMT_PAL8) {
+        v.buildPaletteGraph(name);
+        return;
+    }
     v.frame->format = v.enc->pix_fmt;
     v.frame->width = v.enc->width;
     v.frame->height = v.enc->height;
     av_frame_get_buffer(v.frame, 0);
-    v.pkt = av_packet_alloc();
     // Cairo's ARGB32 is BGRA in memory on little-endian machines.
     v.sws = sws_getContext(f.width, f.height, AV_PIX_FMT_BGRA, v.enc->width, v.enc->height, v.enc->pix_fmt,
                            SWS_BILINEAR, nullptr, nullptr, nullptr);
@@ -153,6 +199,23 @@ void VideoSink::begin(const FrameFormat& f) {
 void VideoSink::write(std::size_t index, const RasterCanvas* pixels, const std::string*) {
     Impl& v = *impl_;
     if (!pixels) return;
+    if (v.graph) {
+        // The canvas is reused for the next frame, so the filters get a copy.
+        AVFrame* in = av_frame_alloc();
+        in->format = AV_PIX_FMT_BGRA;
+        in->width = pixels->width();
+        in->height = pixels->height();
+        av_frame_get_buffer(in, 0);
+        for (int y = 0; y < in->height; ++y)
+            std::memcpy(in->data[0] + static_cast<std::ptrdiff_t>(y) * in->linesize[0],
+                        pixels->data() + static_cast<std::ptrdiff_t>(y) * pixels->stride(), static_cast<std::size_t>(in->width) * 4);
+        in->pts = static_cast<std::int64_t>(index);
+        int e = av_buffersrc_add_frame(v.graphIn, in);
+        av_frame_free(&in);
+        if (e < 0) throwAv(e, "cannot filter GIF frame " + std::to_string(index), file_.string());
+        v.pullPaletted(file_.string());
+        return;
+    }
     av_frame_make_writable(v.frame);
     const uint8_t* src[1] = {pixels->data()};
     const int stride[1] = {pixels->stride()};
@@ -165,6 +228,10 @@ void VideoSink::write(std::size_t index, const RasterCanvas* pixels, const std::
 
 void VideoSink::finish() {
     Impl& v = *impl_;
+    if (v.graph) {
+        if (int e = av_buffersrc_add_frame(v.graphIn, nullptr); e < 0) throwAv(e, "cannot finish the GIF", file_.string());
+        v.pullPaletted(file_.string());
+    }
     v.drain(true, file_.string());
     if (v.audio) v.audio->finish(static_cast<double>(v.format.frames) / v.format.fps);
     if (int e = av_write_trailer(v.fmt); e < 0) throwAv(e, "cannot finish the video", file_.string());
