@@ -1,4 +1,5 @@
-# The programs: the wx-free editing core (host/core), the Face Player engine (host/player) and the chartoon command (host/cli).
+# The programs: the wx-free editing core (host/core), the Face Player engine (host/player), the chartoon command (host/cli) and the studio (host/studio).
 add_subdirectory(core)
 add_subdirectory(player)
 add_subdirectory(cli)
+add_subdirectory(studio)

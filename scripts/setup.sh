@@ -10,8 +10,10 @@ packages=(
   libcairo2-dev libgdk-pixbuf-2.0-dev libboost-dev
   libcli11-dev nlohmann-json3-dev
   libavcodec-dev libavformat-dev libswscale-dev libswresample-dev libavutil-dev libavfilter-dev
-  # tests
-  catch2 python3
+  # the studio
+  libwxgtk3.2-dev
+  # tests (the studio's under a virtual display)
+  catch2 python3 xvfb xauth
 )
 
 missing=()

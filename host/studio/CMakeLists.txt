@@ -1,0 +1,17 @@
+# chartoon-studio: the wxWidgets host — the Face Editor over host/core (a library, so GUI tests drive the same windows).
+find_package(wxWidgets 3.2 REQUIRED COMPONENTS aui propgrid core base)
+include(${wxWidgets_USE_FILE})
+add_library(chartoon-studio-ui STATIC
+  src/studio_state.cpp
+  src/face_canvas.cpp
+  src/canvas_overlay.cpp
+  src/parameters_panel.cpp
+  src/properties_panel.cpp
+  src/layers_panel.cpp
+  src/palette_panel.cpp
+  src/main_frame.cpp)
+target_include_directories(chartoon-studio-ui PUBLIC src)
+target_link_libraries(chartoon-studio-ui PUBLIC chartoon-core chartoon-sdk PkgConfig::CAIRO ${wxWidgets_LIBRARIES} PRIVATE chartoon_warnings)
+add_executable(chartoon-studio src/studio_main.cpp)
+target_link_libraries(chartoon-studio PRIVATE chartoon-studio-ui chartoon_warnings)
+install(TARGETS chartoon-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

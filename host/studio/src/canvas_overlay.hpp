@@ -1,0 +1,32 @@
+// What the editor draws over the face: the grid, the selection, control points by kind
+// (green crosses for masters), their ranges and range handles, and skeletons.
+#pragma once
+
+#include "studio_state.hpp"
+
+#include <cairo.h>
+
+namespace chartoon::studio {
+
+struct OverlayOptions {
+    bool grid = false;
+    double gridStep = 10;
+    bool ranges = true;
+    bool skeletons = true;
+    bool pointKinds = true;
+};
+
+// Where a range handle of a master point sits (drawing coordinates): the point at the
+// parameter's min or max along one axis.
+struct RangeHandle {
+    PointRef point;
+    char axis = 'x';
+    bool atMax = false;
+    Point where;
+};
+
+std::vector<RangeHandle> rangeHandles(StudioState& state, const std::string& componentId);
+
+void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const OverlayOptions& o, double canvasW, double canvasH);
+
+} // namespace chartoon::studio

@@ -1,0 +1,374 @@
+#include "face_canvas.hpp"
+
+#include <chartoon/cairo_renderer.hpp>
+#include <chartoon/core/commands.hpp>
+#include <chartoon/core/test_mode.hpp>
+#include <chartoon/face.hpp>
+#include <chartoon/registry.hpp>
+
+#include <wx/dcbuffer.h>
+#include <wx/menu.h>
+
+#include <cairo.h>
+
+#include <cmath>
+
+namespace chartoon::studio {
+
+FaceCanvas::FaceCanvas(wxWindow* parent, StudioState& state) : wxPanel(parent, wxID_ANY), state_(state) {
+    SetBackgroundStyle(wxBG_STYLE_PAINT);
+    SetName("face-canvas");
+    Bind(wxEVT_PAINT, &FaceCanvas::paint, this);
+    for (auto t : {wxEVT_LEFT_DOWN, wxEVT_LEFT_UP, wxEVT_MOTION, wxEVT_LEFT_DCLICK, wxEVT_RIGHT_DOWN, wxEVT_MIDDLE_DOWN,
+                   wxEVT_MIDDLE_UP, wxEVT_MOUSEWHEEL})
+        Bind(t, &FaceCanvas::mouse, this);
+    Bind(wxEVT_KEY_DOWN, &FaceCanvas::key, this);
+    Bind(wxEVT_SIZE, [this](wxSizeEvent& e) { Refresh(); e.Skip(); });
+    state_.listen([this](int) { Refresh(); });
+}
+
+void FaceCanvas::setTool(Tool t) {
+    tool_ = t;
+    contour_.clear();
+    SetCursor(t == Tool::Select ? wxNullCursor : wxCursor(wxCURSOR_CROSS));
+    Refresh();
+}
+
+Affine FaceCanvas::view() const {
+    const wxSize s = GetClientSize();
+    const Face& f = state_.document().face();
+    Affine fit = fitTransform(f.width, f.height, std::max(1, s.x) - 20, std::max(1, s.y) - 20);
+    return Affine::translation(10 + pan_.x, 10 + pan_.y) * Affine::scalingAbout({(s.x - 20) / 2.0, (s.y - 20) / 2.0}, zoom_, zoom_) * fit;
+}
+
+Point FaceCanvas::toDrawing(wxPoint p) const { return view().inverse().apply({double(p.x), double(p.y)}); }
+
+wxPoint FaceCanvas::toWindow(Point p) const {
+    Point d = view().apply(p);
+    return {static_cast<int>(std::lround(d.x)), static_cast<int>(std::lround(d.y))};
+}
+
+void FaceCanvas::zoomBy(double f) {
+    zoom_ = std::clamp(zoom_ * f, 0.1, 20.0);
+    Refresh();
+}
+
+void FaceCanvas::fit() {
+    zoom_ = 1;
+    pan_ = {};
+    Refresh();
+}
+
+Point FaceCanvas::snapped(Point p) const {
+    if (!snap || overlay_.gridStep <= 0) return p;
+    return {std::round(p.x / overlay_.gridStep) * overlay_.gridStep, std::round(p.y / overlay_.gridStep) * overlay_.gridStep};
+}
+
+void FaceCanvas::render(wxImage& out, int w, int h) {
+    RasterCanvas canvas(std::max(1, w), std::max(1, h));
+    canvas.clear(Colour{0x7d, 0x80, 0x86, 255});
+    cairo_t* cr = cairo_create(canvas.surface());
+    const Face& face = state_.document().face();
+    const Affine v = view();
+    // The face's canvas, with its background (a checker-free white when it has none).
+    Colour bg = face.background.value_or(Colour{255, 255, 255, 255});
+    Point a = v.apply({0, 0}), b = v.apply({face.width, face.height});
+    cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
+    cairo_set_source_rgb(cr, bg.r / 255.0, bg.g / 255.0, bg.b / 255.0);
+    cairo_fill(cr);
+    {
+        // The face is drawn within its canvas, as it will be rendered.
+        cairo_save(cr);
+        cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
+        cairo_clip(cr);
+        CairoRenderer r(cr);
+        r.save();
+        r.transform(v);
+        Pose shown = state_.pose();
+        // Hidden layers stay out of the editor's view only.
+        std::erase_if(shown.components, [&](const PosedComponent& pc) { return state_.hiddenLayers[static_cast<std::size_t>(pc.layer.order())]; });
+        drawPose(r, shown);
+        r.restore();
+        cairo_restore(cr);
+    }
+    drawOverlay(cr, state_, v, overlay_, w, h);
+    // The polygon tool's points so far, and the segment to the pointer.
+    if (!contour_.empty()) {
+        cairo_set_source_rgb(cr, 0.9, 0.2, 0.5);
+        cairo_set_line_width(cr, 1.5);
+        for (std::size_t i = 0; i < contour_.size(); ++i) {
+            Point d = v.apply(contour_[i]);
+            if (i == 0) cairo_move_to(cr, d.x, d.y);
+            else cairo_line_to(cr, d.x, d.y);
+        }
+        Point hv = v.apply(hover_);
+        cairo_line_to(cr, hv.x, hv.y);
+        cairo_stroke(cr);
+        for (Point p : contour_) {
+            Point d = v.apply(p);
+            cairo_arc(cr, d.x, d.y, 3, 0, 2 * M_PI);
+            cairo_fill(cr);
+        }
+    }
+    cairo_destroy(cr);
+    canvas.markDirty();
+    // Cairo's premultiplied BGRA into wxImage's RGB; everything is opaque here.
+    out.Create(w, h, false);
+    unsigned char* rgb = out.GetData();
+    for (int y = 0; y < h; ++y) {
+        const unsigned char* row = canvas.data() + static_cast<std::ptrdiff_t>(y) * canvas.stride();
+        for (int x = 0; x < w; ++x) {
+            *rgb++ = row[x * 4 + 2];
+            *rgb++ = row[x * 4 + 1];
+            *rgb++ = row[x * 4 + 0];
+        }
+    }
+}
+
+wxImage FaceCanvas::snapshot() {
+    wxImage img;
+    const wxSize s = GetClientSize();
+    render(img, std::max(1, s.x), std::max(1, s.y));
+    return img;
+}
+
+void FaceCanvas::paint(wxPaintEvent&) {
+    wxAutoBufferedPaintDC dc(this);
+    if (!state_.hasDocument()) return;
+    const wxSize s = GetClientSize();
+    if (s.x <= 0 || s.y <= 0) return;
+    wxImage img;
+    render(img, s.x, s.y);
+    dc.DrawBitmap(wxBitmap(img), 0, 0);
+}
+
+void FaceCanvas::press(wxPoint at, bool shift) {
+    const Point p = toDrawing(at);
+    const Pose& pose = state_.pose();
+    const Face& face = state_.document().face();
+    const double grab = 7 / std::max(1e-9, view().a);
+    ++gesture_;
+    dragStart_ = lastDrawing_ = p;
+    if (tool_ != Tool::Select) {
+        contour_.push_back(snapped(p));
+        Refresh();
+        return;
+    }
+    // The nearest point, among those shown: control points in Test Mode, else the points of
+    // what is selected.
+    std::optional<PointRef> nearest;
+    double best = grab;
+    for (const auto& pc : pose.components) {
+        bool selected = false;
+        for (int n = pc.node; n >= 0 && !selected; n = face.nodes()[static_cast<std::size_t>(n)].parent)
+            selected = state_.selection().contains(face.nodes()[static_cast<std::size_t>(n)].component->id);
+        if (!selected && !state_.testMode) continue;
+        for (std::size_t i = 0; i < pc.points.size(); ++i) {
+            const PointKind k = pc.component->points[i].kind;
+            if (state_.testMode && k != PointKind::Master && k != PointKind::Slave) continue;
+            const double d = distance(pc.points[i], p);
+            if (d < best) {
+                best = d;
+                nearest = PointRef{pc.component->id, i};
+            }
+        }
+    }
+    if (!state_.testMode && overlay_.ranges)
+        for (const auto& id : state_.selection().ids())
+            for (const auto& h : rangeHandles(state_, id))
+                if (distance(h.where, p) < best) {
+                    best = distance(h.where, p);
+                    dragRange_ = h;
+                    drag_ = Drag::Range;
+                }
+    if (drag_ == Drag::Range) return;
+    if (nearest) {
+        state_.selectedPoint() = nearest;
+        dragPoint_ = nearest;
+        drag_ = state_.testMode ? Drag::Test : Drag::Point;
+        state_.changed(Change::Selection);
+        return;
+    }
+    std::string hit = core::hitTest(pose, p, 3 / std::max(1e-9, view().a));
+    // Locked layers cannot be picked.
+    if (!hit.empty()) {
+        int top = face.topLevelIndexOf(hit);
+        if (top >= 0 && state_.lockedLayers[static_cast<std::size_t>(face.components()[static_cast<std::size_t>(top)]->layer.order())]) hit.clear();
+    }
+    const bool wasSelected = !hit.empty() && [&] {
+        for (const auto& id : core::ancestry(face, hit))
+            if (state_.selection().contains(id)) return true;
+        return false;
+    }();
+    if (!wasSelected || shift) state_.selection().click(face, hit, shift);
+    state_.selectedPoint().reset();
+    drag_ = state_.selection().empty() || state_.testMode ? Drag::None : Drag::Move;
+    state_.changed(Change::Selection);
+}
+
+void FaceCanvas::drag(wxPoint at) {
+    const Point p = snapped(toDrawing(at));
+    hover_ = p;
+    if (onPointer) onPointer(p);
+    const std::string key = "gesture " + std::to_string(gesture_);
+    switch (drag_) {
+    case Drag::None:
+        if (!contour_.empty()) Refresh();
+        return;
+    case Drag::Pan:
+        return;
+    case Drag::Move: {
+        const Point d = p - lastDrawing_;
+        if (d == Point{}) return;
+        lastDrawing_ = p;
+        state_.run([&] { core::moveComponents(state_.document(), state_.selection().ids(), d, key); });
+        return;
+    }
+    case Drag::Point:
+        state_.run([&] { core::movePoint(state_.document(), dragPoint_->component, dragPoint_->index, p, key); });
+        return;
+    case Drag::Range: {
+        const RangeHandle& h = *dragRange_;
+        const Component* c = state_.document().face().find(h.point.component);
+        if (!c) return;
+        const ControlPoint& cp = c->points[h.point.index];
+        Drive d = h.axis == 'x' ? cp.x : cp.y;
+        // The handle moves in the point's own frame along its axis.
+        const PosedComponent* pc = state_.pose().find(h.point.component);
+        const Point local = pc ? pc->transform.inverse().apply(p) : p;
+        (h.atMax ? d.atMax : d.atMin) = h.axis == 'x' ? local.x : local.y;
+        if (!d.contains(h.axis == 'x' ? cp.rest.x : cp.rest.y)) return; // a range must keep its rest value
+        state_.run([&] { core::setPointDrive(state_.document(), h.point.component, h.point.index, h.axis, d, key); });
+        dragRange_->where = p;
+        return;
+    }
+    case Drag::Test: {
+        auto r = core::dragControlPoint(state_.document().face(), state_.values(), dragPoint_->component, dragPoint_->index, p);
+        state_.setValues(r.values);
+        state_.changed(Change::Values);
+        return;
+    }
+    }
+}
+
+void FaceCanvas::release() {
+    drag_ = Drag::None;
+    dragRange_.reset();
+    if (state_.hasDocument()) state_.document().history().breakMerge();
+}
+
+void FaceCanvas::finishContour() {
+    const bool closed = tool_ == Tool::Polygon;
+    if (contour_.size() < (closed ? 3u : 2u)) {
+        contour_.clear();
+        Refresh();
+        return;
+    }
+    ComponentPtr c = state_.registry().create(closed ? "chartoon.polygon" : "chartoon.polyline");
+    c->id = closed ? "polygon" : "polyline";
+    for (Point p : contour_) {
+        ControlPoint cp;
+        cp.kind = PointKind::Frozen;
+        cp.rest = p;
+        c->points.push_back(cp);
+    }
+    contour_.clear();
+    std::string id;
+    state_.run([&] { id = core::addComponent(state_.document(), c); });
+    state_.selection().set({id});
+    setTool(Tool::Select);
+    state_.changed(Change::Selection);
+}
+
+void FaceCanvas::mouse(wxMouseEvent& e) {
+    if (!state_.hasDocument()) return;
+    const wxEventType t = e.GetEventType();
+    if (t == wxEVT_MOUSEWHEEL) {
+        zoomBy(e.GetWheelRotation() > 0 ? 1.15 : 1 / 1.15);
+    } else if (t == wxEVT_LEFT_DOWN) {
+        SetFocus();
+        if (!HasCapture()) CaptureMouse();
+        press(e.GetPosition(), e.ShiftDown());
+    } else if (t == wxEVT_LEFT_DCLICK) {
+        if (tool_ != Tool::Select) finishContour();
+    } else if (t == wxEVT_LEFT_UP) {
+        if (HasCapture()) ReleaseMouse();
+        release();
+    } else if (t == wxEVT_MIDDLE_DOWN) {
+        drag_ = Drag::Pan;
+        panStart_ = e.GetPosition();
+    } else if (t == wxEVT_MIDDLE_UP) {
+        drag_ = Drag::None;
+    } else if (t == wxEVT_MOTION) {
+        if (drag_ == Drag::Pan) {
+            pan_ += Point{double(e.GetPosition().x - panStart_.x), double(e.GetPosition().y - panStart_.y)};
+            panStart_ = e.GetPosition();
+            Refresh();
+        }
+        drag(e.GetPosition());
+    } else if (t == wxEVT_RIGHT_DOWN) {
+        press(e.GetPosition(), false);
+        release();
+        contextMenu(e.GetPosition());
+    }
+}
+
+void FaceCanvas::key(wxKeyEvent& e) {
+    if (tool_ != Tool::Select && (e.GetKeyCode() == WXK_RETURN || e.GetKeyCode() == WXK_NUMPAD_ENTER)) return finishContour();
+    if (e.GetKeyCode() == WXK_ESCAPE) {
+        setTool(Tool::Select);
+        return;
+    }
+    e.Skip();
+}
+
+void FaceCanvas::contextMenu(wxPoint at) {
+    auto& sel = state_.selection();
+    auto& doc = state_.document();
+    wxMenu menu;
+    std::vector<std::function<void()>> actions;
+    auto item = [&](const wxString& label, std::function<void()> fn) {
+        menu.Append(static_cast<int>(wxID_HIGHEST + 1 + actions.size()), label);
+        actions.push_back(std::move(fn));
+    };
+    if (auto pt = state_.selectedPoint()) {
+        const PointRef p = *pt;
+        for (auto [kind, label] : {std::pair{PointKind::Master, "Make master (control point)"}, std::pair{PointKind::Frozen, "Make frozen"},
+                                   std::pair{PointKind::Fixed, "Make fixed"}})
+            item(label, [&, p, kind = kind] { state_.run([&] { core::setPointKind(doc, p.component, p.index, kind); }); });
+        item("Delete point", [&, p] { state_.run([&] { core::deletePoint(doc, p.component, p.index); }); });
+        item("Add a point after this one", [&, p] {
+            const Component* c = doc.face().find(p.component);
+            ControlPoint np = c->points[p.index];
+            np.kind = PointKind::Frozen;
+            np.x = np.y = Drive{};
+            np.master.clear();
+            np.id.clear();
+            const Point next = c->points[(p.index + 1) % c->points.size()].rest;
+            np.rest = lerp(np.rest, next, 0.5);
+            state_.run([&] { core::addPoint(doc, p.component, p.index + 1, np); });
+        });
+        item("Smooth the segment after it", [&, p] { state_.run([&] { core::setSegmentSmooth(doc, p.component, static_cast<int>(p.index), true); }); });
+        item("Hide the segment after it", [&, p] { state_.run([&] { core::setSegmentInvisible(doc, p.component, static_cast<int>(p.index), true); }); });
+        menu.AppendSeparator();
+    }
+    if (!sel.empty()) {
+        const auto ids = sel.ids();
+        if (ids.size() == 1)
+            if (const Component* c = doc.face().find(ids.front()))
+                for (const auto& a : c->actions()) item(a.label, [&, id = ids.front(), key = a.key] { state_.run([&] { core::runAction(doc, id, key); }); });
+        item("Flip left-right", [&, ids] { state_.run([&] { core::flipComponents(doc, ids, true); }); });
+        item("Flip upside down", [&, ids] { state_.run([&] { core::flipComponents(doc, ids, false); }); });
+        item("Duplicate", [&, ids] { state_.run([&] { sel.set(core::duplicateComponents(doc, ids, {10, 10}, state_.registry())); }); });
+        item("Group", [&, ids] { state_.run([&] { sel.set({core::group(doc, ids, "group", state_.registry())}); }); });
+        if (ids.size() == 1 && doc.face().indexOf(ids.front()) >= 0 && !doc.face().find(ids.front())->children().empty())
+            item("Ungroup", [&, id = ids.front()] { state_.run([&] { sel.set(core::ungroup(doc, id)); }); });
+        item("Delete", [&, ids] { state_.run([&] { core::removeComponents(doc, ids); }); });
+    }
+    if (actions.empty()) return;
+    const int chosen = GetPopupMenuSelectionFromUser(menu, at);
+    if (chosen >= wxID_HIGHEST + 1 && chosen < wxID_HIGHEST + 1 + static_cast<int>(actions.size()))
+        actions[static_cast<std::size_t>(chosen - wxID_HIGHEST - 1)]();
+}
+
+} // namespace chartoon::studio

@@ -1,0 +1,66 @@
+// The editing surface: the face drawn by the Cairo renderer with the editor's overlay, and
+// the mouse gestures — select, move, drag points and range handles, Test Mode drags, and
+// the polygon tool.
+#pragma once
+
+#include "canvas_overlay.hpp"
+#include "studio_state.hpp"
+
+#include <wx/panel.h>
+
+#include <optional>
+
+namespace chartoon::studio {
+
+class FaceCanvas : public wxPanel {
+public:
+    enum class Tool { Select, Polygon, Polyline };
+
+    FaceCanvas(wxWindow* parent, StudioState& state);
+
+    void setTool(Tool t);
+    Tool tool() const { return tool_; }
+    OverlayOptions& overlay() { return overlay_; }
+    bool snap = false;
+
+    void zoomBy(double factor);
+    void fit();
+    // Drawing ↔ window pixels.
+    Affine view() const;
+    Point toDrawing(wxPoint p) const;
+    wxPoint toWindow(Point p) const;
+    // The canvas as it is drawn now (for screenshots and tests).
+    wxImage snapshot();
+    std::function<void(Point)> onPointer; // drawing coordinates under the pointer
+
+    // Gestures, also callable by tests: press, drag, release in window pixels.
+    void press(wxPoint p, bool shift);
+    void drag(wxPoint p);
+    void release();
+    void finishContour(); // the polygon tool's points become a component
+
+private:
+    void paint(wxPaintEvent&);
+    void render(wxImage& out, int w, int h);
+    void mouse(wxMouseEvent& e);
+    void key(wxKeyEvent& e);
+    void contextMenu(wxPoint at);
+    Point snapped(Point p) const;
+
+    StudioState& state_;
+    Tool tool_ = Tool::Select;
+    OverlayOptions overlay_;
+    double zoom_ = 1;
+    Point pan_;
+    // The gesture under way.
+    enum class Drag { None, Move, Point, Range, Test, Pan } drag_ = Drag::None;
+    Point dragStart_, lastDrawing_;
+    wxPoint panStart_;
+    std::optional<PointRef> dragPoint_;
+    std::optional<RangeHandle> dragRange_;
+    int gesture_ = 0;
+    std::vector<Point> contour_; // the polygon tool's points so far
+    Point hover_;
+};
+
+} // namespace chartoon::studio

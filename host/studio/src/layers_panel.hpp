@@ -1,0 +1,30 @@
+// The layers: every component in drawing order with its layer; show, hide and lock a
+// layer in the editor; move the selection to a layer.
+#pragma once
+
+#include "studio_state.hpp"
+
+#include <wx/panel.h>
+
+class wxListCtrl;
+class wxChoice;
+class wxCheckBox;
+
+namespace chartoon::studio {
+
+class LayersPanel : public wxPanel {
+public:
+    LayersPanel(wxWindow* parent, StudioState& state);
+    void rebuild();
+
+private:
+    StudioState& state_;
+    wxListCtrl* list_;
+    wxChoice* layer_;
+    wxCheckBox* hidden_;
+    wxCheckBox* locked_;
+    std::vector<std::string> rows_;
+    bool building_ = false;
+};
+
+} // namespace chartoon::studio

@@ -1,0 +1,378 @@
+#include "main_frame.hpp"
+
+#include "layers_panel.hpp"
+#include "palette_panel.hpp"
+#include "parameters_panel.hpp"
+#include "properties_panel.hpp"
+
+#include <chartoon/core/commands.hpp>
+#include <chartoon/core/parts.hpp>
+#include <chartoon/error.hpp>
+#include <chartoon/face_io.hpp>
+#include <chartoon/part.hpp>
+#include <chartoon/xml.hpp>
+
+#include <wx/config.h>
+#include <wx/dnd.h>
+#include <wx/filedlg.h>
+#include <wx/infobar.h>
+#include <wx/menu.h>
+#include <wx/msgdlg.h>
+#include <wx/statusbr.h>
+#include <wx/textdlg.h>
+
+#include <cstdlib>
+
+namespace chartoon::studio {
+
+namespace {
+
+enum Id {
+    IdRevert = wxID_HIGHEST + 500,
+    IdSavePart,
+    IdDuplicate,
+    IdGroup,
+    IdUngroup,
+    IdFlipH,
+    IdFlipV,
+    IdZoomIn,
+    IdZoomOut,
+    IdFit,
+    IdGrid,
+    IdSnap,
+    IdRanges,
+    IdSkeletons,
+    IdKinds,
+    IdToolSelect,
+    IdToolPolygon,
+    IdToolPolyline,
+    IdTestMode,
+    IdResetNeutral,
+    IdPlugins,
+};
+
+// Palette items dropped on the canvas are inserted where they land.
+class CanvasDrop : public wxTextDropTarget {
+public:
+    CanvasDrop(FaceCanvas* c, PalettePanel* p) : canvas_(c), palette_(p) {}
+    bool OnDropText(wxCoord x, wxCoord y, const wxString& text) override {
+        return palette_->insert(text.utf8_string(), canvas_->toDrawing({x, y}), canvas_);
+    }
+
+private:
+    FaceCanvas* canvas_;
+    PalettePanel* palette_;
+};
+
+} // namespace
+
+MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
+    : wxFrame(nullptr, wxID_ANY, "CharToon Studio", wxDefaultPosition, wxSize(1280, 800)), state_(state), autosave_(this) {
+    SetName("chartoon-studio");
+    aui_.SetManagedWindow(this);
+    auto* centre = new wxPanel(this);
+    auto* sizer = new wxBoxSizer(wxVERTICAL);
+    info_ = new wxInfoBar(centre);
+    canvas_ = new FaceCanvas(centre, state_);
+    sizer->Add(info_, 0, wxEXPAND);
+    sizer->Add(canvas_, 1, wxEXPAND);
+    centre->SetSizer(sizer);
+    parameters_ = new ParametersPanel(this, state_);
+    properties_ = new PropertiesPanel(this, state_);
+    layers_ = new LayersPanel(this, state_);
+    palette_ = new PalettePanel(this, state_);
+    aui_.AddPane(centre, wxAuiPaneInfo().Name("canvas").CenterPane());
+    aui_.AddPane(palette_, wxAuiPaneInfo().Name("palette").Caption("Components").Left().BestSize(230, 400));
+    aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(230, 300));
+    aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters (Test Mode)").Right().BestSize(340, 400));
+    aui_.AddPane(properties_, wxAuiPaneInfo().Name("properties").Caption("Properties").Right().BestSize(340, 300));
+    aui_.Update();
+    canvas_->SetDropTarget(new CanvasDrop(canvas_, palette_));
+
+    CreateStatusBar(3);
+    const int widths[] = {160, -1, 160};
+    GetStatusBar()->SetStatusWidths(3, widths);
+    canvas_->onPointer = [this](Point p) { SetStatusText(wxString::Format("x %.1f  y %.1f", p.x, p.y), 0); };
+    state_.onError = [this](const std::string& m) { showError(m); };
+    state_.listen([this](int) {
+        updateTitle();
+        updateMenus();
+        std::string sel;
+        for (const auto& id : state_.selection().ids()) sel += (sel.empty() ? "" : ", ") + id;
+        if (auto pt = state_.selectedPoint()) sel += "  · point " + std::to_string(pt->index);
+        SetStatusText(wxString::FromUTF8(sel.empty() ? "nothing selected" : sel), 1);
+        SetStatusText(state_.testMode ? "Test Mode" : (canvas_->tool() == FaceCanvas::Tool::Select ? "Edit" : "Drawing"), 2);
+    });
+    buildMenus();
+    history_.Load(*wxConfig::Get());
+    Bind(wxEVT_CLOSE_WINDOW, &MainFrame::onClose, this);
+    Bind(wxEVT_TIMER, [this](wxTimerEvent&) { autosaveNow(); });
+    autosave_.Start(30000);
+    open(file);
+}
+
+MainFrame::~MainFrame() {
+    history_.Save(*wxConfig::Get());
+    aui_.UnInit();
+}
+
+void MainFrame::showError(const std::string& message) {
+    lastError_ = message;
+    info_->ShowMessage(wxString::FromUTF8(message), wxICON_WARNING);
+}
+
+std::filesystem::path MainFrame::autosaveFile() const {
+    std::filesystem::path dir;
+    if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) dir = std::filesystem::path(x) / "chartoon/autosave";
+    else if (const char* h = std::getenv("HOME")) dir = std::filesystem::path(h) / ".local/share/chartoon/autosave";
+    const auto& f = state_.document().file();
+    return dir / ((f.empty() ? std::string("untitled") : f.stem().string()) + ".autosave.ctface");
+}
+
+void MainFrame::autosaveNow() {
+    if (!state_.hasDocument() || !state_.document().modified()) return;
+    try {
+        std::filesystem::create_directories(autosaveFile().parent_path());
+        saveFace(state_.document().face(), autosaveFile());
+    } catch (const std::exception& e) {
+        SetStatusText(wxString::FromUTF8(std::string("autosave failed: ") + e.what()), 1);
+    }
+}
+
+bool MainFrame::open(const std::filesystem::path& file) {
+    try {
+        core::Document doc = file.empty() ? core::Document(Face{}) : core::Document::open(file, state_.registry());
+        state_.setDocument(std::move(doc));
+    } catch (const Error& e) {
+        showError(e.what());
+        if (!state_.hasDocument()) state_.setDocument(core::Document(Face{}));
+        return false;
+    }
+    if (!file.empty()) history_.AddFileToHistory(wxString::FromUTF8(std::filesystem::absolute(file).string()));
+    // A newer autosave of this face means the last session ended without saving.
+    std::error_code ec;
+    const auto auto_ = autosaveFile();
+    if (!file.empty() && std::filesystem::exists(auto_, ec) && std::filesystem::last_write_time(auto_, ec) > std::filesystem::last_write_time(file, ec)) {
+        if (wxMessageBox("An autosaved copy of this face is newer than the file: the last session may have ended without saving.\n\nRecover it?",
+                         "Recover", wxYES_NO | wxICON_QUESTION, this) == wxYES) {
+            try {
+                core::Document recovered(loadFace(auto_, state_.registry()), file);
+                state_.setDocument(std::move(recovered));
+                showError("Recovered the autosaved copy; save to keep it.");
+            } catch (const Error& e) {
+                showError(e.what());
+            }
+        }
+    }
+    canvas_->fit();
+    return true;
+}
+
+bool MainFrame::save() {
+    if (state_.document().file().empty()) {
+        wxFileDialog d(this, "Save face", "", "face.ctface", "CharToon faces (*.ctface)|*.ctface", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+        if (d.ShowModal() != wxID_OK) return false;
+        return saveAs(d.GetPath().utf8_string());
+    }
+    return saveAs(state_.document().file());
+}
+
+bool MainFrame::saveAs(const std::filesystem::path& file) {
+    try {
+        state_.document().saveAs(file);
+    } catch (const Error& e) {
+        showError(e.what());
+        return false;
+    }
+    std::error_code ec;
+    std::filesystem::remove(autosaveFile(), ec);
+    history_.AddFileToHistory(wxString::FromUTF8(std::filesystem::absolute(file).string()));
+    state_.changed(Change::View);
+    return true;
+}
+
+bool MainFrame::confirmDiscard() {
+    if (!state_.hasDocument() || !state_.document().modified()) return true;
+    const int answer = wxMessageBox("The face has unsaved changes. Save them?", "Unsaved changes", wxYES_NO | wxCANCEL | wxICON_WARNING, this);
+    if (answer == wxCANCEL) return false;
+    if (answer == wxYES) return save();
+    return true;
+}
+
+void MainFrame::onClose(wxCloseEvent& e) {
+    if (e.CanVeto() && !confirmDiscard()) {
+        e.Veto();
+        return;
+    }
+    std::error_code ec;
+    if (state_.hasDocument() && !state_.document().modified()) std::filesystem::remove(autosaveFile(), ec);
+    e.Skip();
+}
+
+void MainFrame::updateTitle() {
+    if (!state_.hasDocument()) return;
+    const auto& f = state_.document().file();
+    SetTitle(wxString::FromUTF8((state_.document().modified() ? "• " : "") + (f.empty() ? std::string("untitled") : f.filename().string()) +
+                                " — CharToon Studio"));
+}
+
+void MainFrame::updateMenus() {
+    wxMenuBar* bar = GetMenuBar();
+    if (!bar || !state_.hasDocument()) return;
+    auto& h = state_.document().history();
+    bar->SetLabel(wxID_UNDO, wxString::FromUTF8(h.canUndo() ? "Undo " + h.undoDescription() : std::string("Undo")) + "\tCtrl+Z");
+    bar->SetLabel(wxID_REDO, wxString::FromUTF8(h.canRedo() ? "Redo " + h.redoDescription() : std::string("Redo")) + "\tCtrl+Shift+Z");
+    bar->Enable(wxID_UNDO, h.canUndo());
+    bar->Enable(wxID_REDO, h.canRedo());
+    bar->Check(IdTestMode, state_.testMode);
+}
+
+void MainFrame::buildMenus() {
+    auto* file = new wxMenu;
+    file->Append(wxID_NEW, "&New\tCtrl+N");
+    file->Append(wxID_OPEN, "&Open…\tCtrl+O");
+    auto* recent = new wxMenu;
+    file->AppendSubMenu(recent, "Open &recent");
+    history_.UseMenu(recent);
+    file->Append(wxID_SAVE, "&Save\tCtrl+S");
+    file->Append(wxID_SAVEAS, "Save &as…\tCtrl+Shift+S");
+    file->Append(IdRevert, "&Revert to saved");
+    file->AppendSeparator();
+    file->Append(IdSavePart, "Save selection as a &part…");
+    file->AppendSeparator();
+    file->Append(wxID_EXIT, "&Quit\tCtrl+Q");
+    auto* edit = new wxMenu;
+    edit->Append(wxID_UNDO, "Undo\tCtrl+Z");
+    edit->Append(wxID_REDO, "Redo\tCtrl+Shift+Z");
+    edit->AppendSeparator();
+    edit->Append(wxID_CUT, "Cu&t\tCtrl+X");
+    edit->Append(wxID_COPY, "&Copy\tCtrl+C");
+    edit->Append(wxID_PASTE, "&Paste\tCtrl+V");
+    edit->Append(IdDuplicate, "&Duplicate\tCtrl+D");
+    edit->Append(wxID_DELETE, "De&lete\tDel");
+    edit->AppendSeparator();
+    edit->Append(IdGroup, "&Group\tCtrl+G");
+    edit->Append(IdUngroup, "&Ungroup\tCtrl+Shift+G");
+    edit->Append(IdFlipH, "Flip &left-right\tCtrl+H");
+    edit->Append(IdFlipV, "Flip upside &down\tCtrl+Shift+H");
+    auto* view = new wxMenu;
+    view->Append(IdZoomIn, "Zoom &in\tCtrl+=");
+    view->Append(IdZoomOut, "Zoom &out\tCtrl+-");
+    view->Append(IdFit, "&Fit\tCtrl+0");
+    view->AppendSeparator();
+    view->AppendCheckItem(IdGrid, "&Grid\tCtrl+'");
+    view->AppendCheckItem(IdSnap, "&Snap to grid\tCtrl+Shift+'");
+    view->AppendCheckItem(IdRanges, "Show &ranges")->Check(true);
+    view->AppendCheckItem(IdSkeletons, "Show s&keletons")->Check(true);
+    view->AppendCheckItem(IdKinds, "Show &point kinds")->Check(true);
+    auto* tools = new wxMenu;
+    tools->Append(IdToolSelect, "&Select\tEsc");
+    tools->Append(IdToolPolygon, "Draw a &polygon (click points, double-click to end)\tP");
+    tools->Append(IdToolPolyline, "Draw a poly&line\tL");
+    tools->AppendSeparator();
+    tools->AppendCheckItem(IdTestMode, "&Test Mode\tCtrl+T");
+    tools->Append(IdResetNeutral, "&Reset to neutral\tCtrl+R");
+    auto* help = new wxMenu;
+    help->Append(IdPlugins, "&Plugins…");
+    auto* bar = new wxMenuBar;
+    bar->Append(file, "&File");
+    bar->Append(edit, "&Edit");
+    bar->Append(view, "&View");
+    bar->Append(tools, "&Tools");
+    bar->Append(help, "&Help");
+    SetMenuBar(bar);
+
+    auto on = [this](int id, std::function<void()> fn) { Bind(wxEVT_MENU, [fn](wxCommandEvent&) { fn(); }, id); };
+    auto& s = state_;
+    on(wxID_NEW, [this] {
+        if (confirmDiscard()) open({});
+    });
+    on(wxID_OPEN, [this] {
+        if (!confirmDiscard()) return;
+        wxFileDialog d(this, "Open face", "", "", "CharToon faces (*.ctface)|*.ctface", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+        if (d.ShowModal() == wxID_OK) open(d.GetPath().utf8_string());
+    });
+    Bind(wxEVT_MENU, [this](wxCommandEvent& e) {
+        const wxString f = history_.GetHistoryFile(static_cast<size_t>(e.GetId() - wxID_FILE1));
+        if (confirmDiscard()) open(f.utf8_string());
+    }, wxID_FILE1, wxID_FILE9);
+    on(wxID_SAVE, [this] { save(); });
+    on(wxID_SAVEAS, [this] {
+        wxFileDialog d(this, "Save face as", "", "face.ctface", "CharToon faces (*.ctface)|*.ctface", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+        if (d.ShowModal() == wxID_OK) saveAs(d.GetPath().utf8_string());
+    });
+    on(IdRevert, [this] {
+        const auto f = state_.document().file();
+        if (!f.empty() && wxMessageBox("Throw away every change since the last save?", "Revert", wxYES_NO, this) == wxYES) open(f);
+    });
+    on(IdSavePart, [this, &s] {
+        if (s.selection().empty()) return showError("Select what the part is made of first.");
+        wxTextEntryDialog d(this, "Name of the part (it goes into your library):", "Save as part", "my part");
+        if (d.ShowModal() != wxID_OK) return;
+        try {
+            auto saved = s.library().saveToUser(makePart(s.document().face(), s.selection().ids(), d.GetValue().utf8_string()));
+            s.library().scan(s.registry());
+            palette_->rebuild();
+            SetStatusText(wxString::FromUTF8("saved " + saved.string()), 1);
+        } catch (const Error& e) {
+            showError(e.what());
+        }
+    });
+    on(wxID_EXIT, [this] { Close(); });
+    on(wxID_UNDO, [&s] {
+        s.document().undo();
+        s.changed(Change::Document | Change::Selection);
+    });
+    on(wxID_REDO, [&s] {
+        s.document().redo();
+        s.changed(Change::Document | Change::Selection);
+    });
+    on(wxID_COPY, [this, &s] { s.run([&] { clipboard_ = core::copyComponents(s.document(), s.selection().ids()); }); });
+    on(wxID_CUT, [this, &s] { s.run([&] { core::cutComponents(s.document(), s.selection().ids(), clipboard_); }); });
+    on(wxID_PASTE, [this, &s] {
+        if (clipboard_.empty()) return;
+        s.run([&] { s.selection().set(core::pasteComponents(s.document(), clipboard_, {10, 10}, s.registry())); });
+    });
+    on(IdDuplicate, [&s] { s.run([&] { s.selection().set(core::duplicateComponents(s.document(), s.selection().ids(), {10, 10}, s.registry())); }); });
+    on(wxID_DELETE, [&s] {
+        if (auto pt = s.selectedPoint()) s.run([&] { core::deletePoint(s.document(), pt->component, pt->index); });
+        else s.run([&] { core::removeComponents(s.document(), s.selection().ids()); });
+    });
+    on(IdGroup, [&s] { s.run([&] { s.selection().set({core::group(s.document(), s.selection().ids(), "group", s.registry())}); }); });
+    on(IdUngroup, [&s] {
+        if (s.selection().ids().size() == 1) s.run([&] { s.selection().set(core::ungroup(s.document(), s.selection().ids().front())); });
+    });
+    on(IdFlipH, [&s] { s.run([&] { core::flipComponents(s.document(), s.selection().ids(), true); }); });
+    on(IdFlipV, [&s] { s.run([&] { core::flipComponents(s.document(), s.selection().ids(), false); }); });
+    on(IdZoomIn, [this] { canvas_->zoomBy(1.25); });
+    on(IdZoomOut, [this] { canvas_->zoomBy(0.8); });
+    on(IdFit, [this] { canvas_->fit(); });
+    on(IdGrid, [this] { canvas_->overlay().grid = GetMenuBar()->IsChecked(IdGrid); canvas_->Refresh(); });
+    on(IdSnap, [this] { canvas_->snap = GetMenuBar()->IsChecked(IdSnap); });
+    on(IdRanges, [this] { canvas_->overlay().ranges = GetMenuBar()->IsChecked(IdRanges); canvas_->Refresh(); });
+    on(IdSkeletons, [this] { canvas_->overlay().skeletons = GetMenuBar()->IsChecked(IdSkeletons); canvas_->Refresh(); });
+    on(IdKinds, [this] { canvas_->overlay().pointKinds = GetMenuBar()->IsChecked(IdKinds); canvas_->Refresh(); });
+    on(IdToolSelect, [this] { canvas_->setTool(FaceCanvas::Tool::Select); });
+    on(IdToolPolygon, [this] { canvas_->setTool(FaceCanvas::Tool::Polygon); });
+    on(IdToolPolyline, [this] { canvas_->setTool(FaceCanvas::Tool::Polyline); });
+    on(IdTestMode, [this, &s] {
+        s.testMode = GetMenuBar()->IsChecked(IdTestMode);
+        s.changed(Change::Values);
+    });
+    on(IdResetNeutral, [&s] {
+        s.testValues.clear();
+        s.changed(Change::Values);
+    });
+    on(IdPlugins, [this, &s] {
+        std::string text;
+        for (const auto& p : s.registry().loadedPlugins()) {
+            text += p.id + " " + p.version + "\n";
+            for (const auto& t : p.types) text += "    " + t + "\n";
+            for (const auto& o : p.operators) text += "    operator " + o + "\n";
+        }
+        for (const auto& r : s.registry().rejectedPlugins()) text += "REFUSED " + r.file + ": " + r.reason + "\n";
+        wxMessageBox(wxString::FromUTF8(text), "Plugins", wxOK, this);
+    });
+}
+
+} // namespace chartoon::studio

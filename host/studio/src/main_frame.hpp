@@ -1,0 +1,61 @@
+// The studio's window: menus and shortcuts over the core's commands, the canvas and the
+// docked panels, files (open, save, recent, revert, autosave and recovery) and the status bar.
+#pragma once
+
+#include "face_canvas.hpp"
+#include "studio_state.hpp"
+
+#include <wx/aui/aui.h>
+#include <wx/filehistory.h>
+#include <wx/frame.h>
+#include <wx/timer.h>
+
+class wxInfoBar;
+
+namespace chartoon::studio {
+
+class ParametersPanel;
+class PropertiesPanel;
+class LayersPanel;
+class PalettePanel;
+
+class MainFrame : public wxFrame {
+public:
+    MainFrame(StudioState& state, const std::filesystem::path& file);
+    ~MainFrame() override;
+
+    FaceCanvas* canvas() { return canvas_; }
+    ParametersPanel* parameters() { return parameters_; }
+    PropertiesPanel* properties() { return properties_; }
+    PalettePanel* palette() { return palette_; }
+    // Opens a face; problems are shown, the current document stays as it was.
+    bool open(const std::filesystem::path& file);
+    bool save();
+    bool saveAs(const std::filesystem::path& file);
+    void showError(const std::string& message);
+    std::filesystem::path autosaveFile() const;
+    void autosaveNow();
+    std::string lastError() const { return lastError_; }
+
+private:
+    void buildMenus();
+    void updateTitle();
+    void updateMenus();
+    bool confirmDiscard();
+    void onClose(wxCloseEvent& e);
+
+    StudioState& state_;
+    wxAuiManager aui_;
+    FaceCanvas* canvas_;
+    ParametersPanel* parameters_;
+    PropertiesPanel* properties_;
+    LayersPanel* layers_;
+    PalettePanel* palette_;
+    wxInfoBar* info_;
+    wxFileHistory history_;
+    wxTimer autosave_;
+    std::string clipboard_;
+    std::string lastError_;
+};
+
+} // namespace chartoon::studio

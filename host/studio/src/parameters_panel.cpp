@@ -1,0 +1,143 @@
+#include "parameters_panel.hpp"
+
+#include <chartoon/core/commands.hpp>
+#include <chartoon/xml.hpp>
+
+#include <wx/button.h>
+#include <wx/menu.h>
+#include <wx/sizer.h>
+#include <wx/slider.h>
+#include <wx/stattext.h>
+#include <wx/textdlg.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace chartoon::studio {
+
+namespace {
+constexpr int steps = 1000;
+}
+
+ParametersPanel::ParametersPanel(wxWindow* parent, StudioState& state) : wxScrolledWindow(parent, wxID_ANY), state_(state) {
+    SetName("parameters");
+    SetScrollRate(0, 10);
+    state_.listen([this](int changes) {
+        if (changes & static_cast<int>(Change::Document)) rebuild();
+        syncValues();
+    });
+}
+
+wxSlider* ParametersPanel::slider(const std::string& id) {
+    for (auto& r : rows_)
+        if (r.id == id) return r.slider;
+    return nullptr;
+}
+
+void ParametersPanel::rebuild() {
+    if (!state_.hasDocument()) return;
+    const Profile& prof = state_.document().face().profile;
+    std::string shape;
+    for (const auto& p : prof.parameters())
+        shape += p.id + "|" + p.label + "|" + p.group + "|" + formatNumber(p.min) + formatNumber(p.neutral) + formatNumber(p.max) + ";";
+    if (shape == shape_) return;
+    shape_ = shape;
+    Freeze();
+    DestroyChildren();
+    rows_.clear();
+    auto* sizer = new wxBoxSizer(wxVERTICAL);
+    auto* reset = new wxButton(this, wxID_ANY, "Reset to neutral");
+    reset->Bind(wxEVT_BUTTON, [this](wxCommandEvent&) {
+        state_.testValues.clear();
+        state_.changed(Change::Values);
+    });
+    sizer->Add(reset, 0, wxALL, 4);
+    std::string group = "\x01";
+    for (const auto& p : prof.parameters()) {
+        if (p.group != group) {
+            group = p.group;
+            auto* head = new wxStaticText(this, wxID_ANY, group.empty() ? "(no group)" : wxString::FromUTF8(group));
+            head->SetFont(head->GetFont().Bold());
+            sizer->Add(head, 0, wxLEFT | wxTOP, 6);
+        }
+        auto* row = new wxBoxSizer(wxHORIZONTAL);
+        auto* label = new wxStaticText(this, wxID_ANY, wxString::FromUTF8(p.label.empty() ? p.id : p.label), wxDefaultPosition, wxSize(130, -1),
+                                       wxST_ELLIPSIZE_END);
+        label->SetToolTip(wxString::FromUTF8(p.id));
+        auto* s = new wxSlider(this, wxID_ANY, 0, 0, steps, wxDefaultPosition, wxSize(140, -1));
+        s->SetName(wxString::FromUTF8("slider:" + p.id));
+        auto* value = new wxStaticText(this, wxID_ANY, "", wxDefaultPosition, wxSize(44, -1));
+        row->Add(label, 0, wxALIGN_CENTER_VERTICAL | wxLEFT, 4);
+        row->Add(s, 1, wxEXPAND);
+        row->Add(value, 0, wxALIGN_CENTER_VERTICAL | wxRIGHT, 4);
+        sizer->Add(row, 0, wxEXPAND);
+        const std::string id = p.id;
+        s->Bind(wxEVT_SLIDER, [this, id, s](wxCommandEvent&) {
+            const Parameter* par = state_.document().face().profile.find(id);
+            if (!par) return;
+            state_.testValues[id] = par->quantize(par->min + (par->max - par->min) * s->GetValue() / steps);
+            if (!state_.testMode) state_.testMode = true; // moving a slider is trying the motion
+            state_.changed(Change::Values);
+        });
+        auto menu = [this, id](wxMouseEvent&) { editParameter(id); };
+        label->Bind(wxEVT_RIGHT_DOWN, menu);
+        rows_.push_back({id, s, value});
+    }
+    SetSizer(sizer);
+    FitInside();
+    Thaw();
+    syncValues();
+}
+
+void ParametersPanel::syncValues() {
+    if (!state_.hasDocument()) return;
+    const ParameterValues v = state_.values();
+    const Profile& prof = state_.document().face().profile;
+    for (auto& r : rows_) {
+        const Parameter* p = prof.find(r.id);
+        if (!p) continue;
+        const double value = p->quantize(v.get(r.id));
+        r.slider->SetValue(static_cast<int>(std::lround((value - p->min) / (p->max - p->min) * steps)));
+        r.value->SetLabel(wxString::FromUTF8(formatNumber(std::round(value * 100) / 100)));
+    }
+}
+
+void ParametersPanel::editParameter(const std::string& id) {
+    wxMenu menu;
+    menu.Append(1, "Rename…");
+    menu.Append(2, "Range (min neutral max step)…");
+    menu.Append(3, "Label and group…");
+    const int chosen = GetPopupMenuSelectionFromUser(menu);
+    auto& doc = state_.document();
+    const Parameter* p = doc.face().profile.find(id);
+    if (!p) return;
+    if (chosen == 1) {
+        wxTextEntryDialog d(this, "New id (every use is renamed):", "Rename parameter", wxString::FromUTF8(id));
+        if (d.ShowModal() == wxID_OK) state_.run([&] { core::renameParameter(doc, id, d.GetValue().utf8_string()); });
+    } else if (chosen == 2) {
+        wxTextEntryDialog d(this, "min neutral max step:", "Parameter range",
+                            wxString::FromUTF8(formatNumber(p->min) + " " + formatNumber(p->neutral) + " " + formatNumber(p->max) + " " + formatNumber(p->step)));
+        if (d.ShowModal() != wxID_OK) return;
+        std::istringstream in(d.GetValue().utf8_string());
+        double mn, ne, mx, st = 0;
+        if (!(in >> mn >> ne >> mx)) {
+            if (state_.onError) state_.onError("give min, neutral and max (and optionally a step), e.g. -1 0 1 0.1");
+            return;
+        }
+        in >> st;
+        state_.run([&] { core::setParameterRange(doc, id, mn, ne, mx, st); });
+    } else if (chosen == 3) {
+        wxTextEntryDialog d(this, "label | group:", "Describe parameter", wxString::FromUTF8(p->label + " | " + p->group));
+        if (d.ShowModal() != wxID_OK) return;
+        std::string text = d.GetValue().utf8_string();
+        auto bar = text.find('|');
+        auto trim = [](std::string s) {
+            while (!s.empty() && s.back() == ' ') s.pop_back();
+            while (!s.empty() && s.front() == ' ') s.erase(0, 1);
+            return s;
+        };
+        state_.run([&] { core::setParameterInfo(doc, id, trim(text.substr(0, bar)), bar == std::string::npos ? "" : trim(text.substr(bar + 1))); });
+    }
+}
+
+} // namespace chartoon::studio

@@ -1,0 +1,34 @@
+// The parameters: a slider per parameter for Test Mode, grouped, with rename, range and
+// group on the right-click menu, and a reset to neutral.
+#pragma once
+
+#include "studio_state.hpp"
+
+#include <wx/scrolwin.h>
+
+class wxSlider;
+class wxStaticText;
+
+namespace chartoon::studio {
+
+class ParametersPanel : public wxScrolledWindow {
+public:
+    ParametersPanel(wxWindow* parent, StudioState& state);
+    void rebuild();
+    void syncValues();
+    // The slider of a parameter (for tests).
+    wxSlider* slider(const std::string& id);
+
+private:
+    void editParameter(const std::string& id);
+    StudioState& state_;
+    struct Row {
+        std::string id;
+        wxSlider* slider;
+        wxStaticText* value;
+    };
+    std::vector<Row> rows_;
+    std::string shape_; // the profile's ids, to rebuild only when they change
+};
+
+} // namespace chartoon::studio

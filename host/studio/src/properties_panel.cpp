@@ -1,0 +1,184 @@
+#include "properties_panel.hpp"
+
+#include <chartoon/core/commands.hpp>
+#include <chartoon/face.hpp>
+#include <chartoon/property.hpp>
+#include <chartoon/xml.hpp>
+
+#include <wx/propgrid/advprops.h>
+#include <wx/propgrid/propgrid.h>
+#include <wx/sizer.h>
+
+namespace chartoon::studio {
+
+namespace {
+
+wxColour toWx(Colour c) { return wxColour(c.r, c.g, c.b, c.a); }
+
+wxArrayString layerNames() {
+    wxArrayString names;
+    for (int i = 0; i < 10; ++i) names.Add(wxString::Format("bg%d", i));
+    for (int i = 0; i < 10; ++i) names.Add(wxString::Format("fg%d", i));
+    return names;
+}
+
+} // namespace
+
+PropertiesPanel::PropertiesPanel(wxWindow* parent, StudioState& state) : wxPanel(parent, wxID_ANY), state_(state) {
+    SetName("properties");
+    grid_ = new wxPropertyGrid(this, wxID_ANY, wxDefaultPosition, wxDefaultSize, wxPG_SPLITTER_AUTO_CENTER | wxPG_DEFAULT_STYLE);
+    auto* sizer = new wxBoxSizer(wxVERTICAL);
+    sizer->Add(grid_, 1, wxEXPAND);
+    SetSizer(sizer);
+    grid_->Bind(wxEVT_PG_CHANGED, &PropertiesPanel::changed, this);
+    state_.listen([this](int changes) {
+        if (changes & (static_cast<int>(Change::Document) | static_cast<int>(Change::Selection))) rebuild();
+    });
+}
+
+void PropertiesPanel::rebuild() {
+    if (building_ || !state_.hasDocument()) return;
+    building_ = true;
+    grid_->Clear();
+    const Face& face = state_.document().face();
+    wxArrayString params;
+    params.Add("(none)");
+    for (const auto& p : face.profile.parameters()) params.Add(wxString::FromUTF8(p.id));
+    if (auto pt = state_.selectedPoint()) {
+        const Component* c = face.find(pt->component);
+        if (c && pt->index < c->points.size()) {
+            const ControlPoint& p = c->points[pt->index];
+            grid_->Append(new wxPropertyCategory(wxString::Format("Point %zu of %s", pt->index, wxString::FromUTF8(c->id))));
+            wxArrayString kinds;
+            for (const char* k : {"master", "slave", "frozen", "fixed"}) kinds.Add(k);
+            grid_->Append(new wxEnumProperty("Kind", "pt.kind", kinds, wxArrayInt(), static_cast<int>(p.kind)));
+            grid_->Append(new wxStringProperty("Id", "pt.id", wxString::FromUTF8(p.id)));
+            grid_->Append(new wxStringProperty("Label", "pt.label", wxString::FromUTF8(p.label)));
+            grid_->Append(new wxFloatProperty("Granularity", "pt.step", p.step));
+            if (p.kind == PointKind::Slave) grid_->Append(new wxStringProperty("Master", "pt.master", wxString::FromUTF8(p.master)));
+            for (char axis : {'x', 'y'}) {
+                const Drive& d = axis == 'x' ? p.x : p.y;
+                int sel = 0;
+                if (d.active())
+                    if (auto i = face.profile.indexOf(d.parameter)) sel = static_cast<int>(*i) + 1;
+                const std::string a(1, axis);
+                grid_->Append(new wxEnumProperty(a + " parameter", "pt." + a + ".param", params, wxArrayInt(), sel));
+                grid_->Append(new wxFloatProperty(a + " at min", "pt." + a + ".min", d.active() ? d.atMin : (axis == 'x' ? p.rest.x : p.rest.y)));
+                grid_->Append(new wxFloatProperty(a + " at max", "pt." + a + ".max", d.active() ? d.atMax : (axis == 'x' ? p.rest.x : p.rest.y)));
+            }
+        }
+    } else if (state_.selection().ids().size() == 1) {
+        const Component* c = face.find(state_.selection().ids().front());
+        if (c) {
+            grid_->Append(new wxPropertyCategory(wxString::FromUTF8(c->type().displayName + " " + c->id)));
+            auto* layer = grid_->Append(new wxEnumProperty("Layer", "layer", layerNames(), wxArrayInt(), c->layer.order()));
+            if (face.indexOf(c->id) < 0) layer->Enable(false); // a part draws in its composite's layer
+            std::vector<PropertySpec> specs = styleProperties();
+            for (const auto& s : c->type().properties) specs.push_back(s);
+            for (const auto& s : specs) {
+                const auto value = c->property(s.key);
+                if (!value) continue;
+                const wxString label = wxString::FromUTF8(s.label), key = wxString::FromUTF8("p." + s.key);
+                wxPGProperty* prop = nullptr;
+                using K = PropertySpec::Kind;
+                switch (s.kind) {
+                case K::Boolean: prop = new wxBoolProperty(label, key, *value == "true"); break;
+                case K::Colour: {
+                    auto col = Colour::parse(*value);
+                    prop = new wxColourProperty(label, key, toWx(col.value_or(Colour{})));
+                    break;
+                }
+                case K::Number:
+                case K::Integer: prop = new wxFloatProperty(label, key, parseNumber(*value).value_or(0)); break;
+                case K::Choice: {
+                    wxArrayString choices;
+                    int sel = 0;
+                    for (std::size_t i = 0; i < s.choices.size(); ++i) {
+                        choices.Add(wxString::FromUTF8(s.choices[i]));
+                        if (s.choices[i] == *value) sel = static_cast<int>(i);
+                    }
+                    prop = new wxEnumProperty(label, key, choices, wxArrayInt(), sel);
+                    break;
+                }
+                case K::File: prop = new wxFileProperty(label, key, wxString::FromUTF8(*value)); break;
+                case K::Text: prop = new wxStringProperty(label, key, wxString::FromUTF8(*value)); break;
+                }
+                prop->SetHelpString(wxString::FromUTF8(s.description));
+                grid_->Append(prop);
+            }
+        }
+    }
+    building_ = false;
+}
+
+void PropertiesPanel::changed(wxPropertyGridEvent& e) {
+    if (building_) return;
+    const std::string key = e.GetPropertyName().utf8_string();
+    wxPGProperty* prop = e.GetProperty();
+    auto& doc = state_.document();
+    const Face& face = doc.face();
+    if (key.rfind("pt.", 0) == 0 && state_.selectedPoint()) {
+        const PointRef pt = *state_.selectedPoint();
+        const ControlPoint p = face.find(pt.component)->points[pt.index];
+        if (key == "pt.kind") {
+            const auto kind = static_cast<PointKind>(prop->GetValue().GetLong());
+            // A new slave follows the nearest master of its component, if it has one.
+            std::string master;
+            if (kind == PointKind::Slave)
+                for (const auto& q : face.find(pt.component)->points)
+                    if (q.kind == PointKind::Master && !q.id.empty()) master = q.id;
+            state_.run([&] { core::setPointKind(doc, pt.component, pt.index, kind, master); });
+        } else if (key == "pt.id") {
+            state_.run([&] { core::setPointId(doc, pt.component, pt.index, prop->GetValueAsString().utf8_string()); });
+        } else if (key == "pt.label") {
+            state_.run([&] { core::setPointLabel(doc, pt.component, pt.index, prop->GetValueAsString().utf8_string()); });
+        } else if (key == "pt.step") {
+            state_.run([&] { core::setPointGranularity(doc, pt.component, pt.index, prop->GetValue().GetDouble()); });
+        } else if (key == "pt.master") {
+            state_.run([&] { core::setPointKind(doc, pt.component, pt.index, PointKind::Slave, prop->GetValueAsString().utf8_string()); });
+        } else {
+            const char axis = key[3];
+            Drive d = axis == 'x' ? p.x : p.y;
+            const double rest = axis == 'x' ? p.rest.x : p.rest.y;
+            if (key.ends_with(".param")) {
+                const long i = prop->GetValue().GetLong();
+                if (i == 0) d = Drive{};
+                else {
+                    d.parameter = face.profile[static_cast<std::size_t>(i - 1)].id;
+                    if (!d.contains(rest) || d.atMin == d.atMax) d.atMin = rest - 10, d.atMax = rest + 10;
+                }
+            } else if (key.ends_with(".min")) {
+                d.atMin = prop->GetValue().GetDouble();
+            } else {
+                d.atMax = prop->GetValue().GetDouble();
+            }
+            if (d.active() && p.kind != PointKind::Master)
+                state_.run([&] { core::setPointKind(doc, pt.component, pt.index, PointKind::Master); });
+            state_.run([&] { core::setPointDrive(doc, pt.component, pt.index, axis, d); });
+        }
+        return;
+    }
+    if (state_.selection().ids().size() != 1) return;
+    const std::string id = state_.selection().ids().front();
+    if (key == "layer") {
+        const int order = static_cast<int>(prop->GetValue().GetLong());
+        Layer l{order < 10 ? Layer::Kind::Background : Layer::Kind::Foreground, order % 10};
+        state_.run([&] { core::setLayer(doc, {id}, l); });
+        return;
+    }
+    if (key.rfind("p.", 0) != 0) return;
+    const std::string property = key.substr(2);
+    std::string value;
+    wxVariant v = prop->GetValue();
+    if (v.GetType() == "bool") value = v.GetBool() ? "true" : "false";
+    else if (v.GetType() == "double") value = formatNumber(v.GetDouble());
+    else if (v.GetType() == "long" && prop->GetChoices().IsOk()) value = prop->GetChoices().GetLabel(static_cast<unsigned>(v.GetLong())).utf8_string();
+    else if (v.GetType() == "wxColour") {
+        wxColour c;
+        c << v;
+        value = Colour{c.Red(), c.Green(), c.Blue(), c.Alpha()}.toString();
+    } else value = prop->GetValueAsString().utf8_string();
+    state_.run([&] { core::setProperty(doc, id, property, value); });
+}
+
+} // namespace chartoon::studio

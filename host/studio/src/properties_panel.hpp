@@ -1,0 +1,27 @@
+// The property grid: a component's layer, style and type properties (from its type's
+// schema), or the selected point's kind, label, granularity and ranges.
+#pragma once
+
+#include "studio_state.hpp"
+
+#include <wx/panel.h>
+
+class wxPropertyGrid;
+class wxPropertyGridEvent;
+
+namespace chartoon::studio {
+
+class PropertiesPanel : public wxPanel {
+public:
+    PropertiesPanel(wxWindow* parent, StudioState& state);
+    void rebuild();
+    wxPropertyGrid* grid() { return grid_; }
+
+private:
+    void changed(wxPropertyGridEvent& e);
+    StudioState& state_;
+    wxPropertyGrid* grid_;
+    bool building_ = false;
+};
+
+} // namespace chartoon::studio

@@ -1,0 +1,38 @@
+// chartoon-studio [FILE]: the Face Editor; with no file it opens the default repertoire face.
+#include "main_frame.hpp"
+
+#include <chartoon/core/part_library.hpp>
+#include <chartoon/plugin_loader.hpp>
+
+#include <wx/app.h>
+#include <wx/image.h>
+
+namespace {
+
+class StudioApp : public wxApp {
+public:
+    bool OnInit() override {
+        SetAppName("chartoon-studio");
+        wxInitAllImageHandlers();
+        chartoon::loadPlugins(registry_, chartoon::defaultPluginDirectories());
+        state_ = std::make_unique<chartoon::studio::StudioState>(registry_);
+        std::filesystem::path file = argc > 1 ? std::filesystem::path(argv[1].utf8_string())
+                                              : chartoon::core::PartLibrary::bundledRepertoire() / "faces/default.ctface";
+        auto* frame = new chartoon::studio::MainFrame(*state_, file);
+        frame->Show();
+        if (!registry_.rejectedPlugins().empty()) {
+            std::string why = "Some plugins were refused:";
+            for (const auto& r : registry_.rejectedPlugins()) why += "\n" + r.file + ": " + r.reason;
+            frame->showError(why);
+        }
+        return true;
+    }
+
+private:
+    chartoon::Registry registry_;
+    std::unique_ptr<chartoon::studio::StudioState> state_;
+};
+
+} // namespace
+
+wxIMPLEMENT_APP(StudioApp);

@@ -1,0 +1,59 @@
+#include "studio_state.hpp"
+
+#include <chartoon/error.hpp>
+
+namespace chartoon::studio {
+
+StudioState::StudioState(Registry& registry) : registry_(registry), library_(core::PartLibrary::standard()) {
+    library_.scan(registry_);
+}
+
+void StudioState::setDocument(core::Document doc) {
+    document_ = std::make_unique<core::Document>(std::move(doc));
+    testValues.clear();
+    selection_.clear();
+    point_.reset();
+    changed(Change::All);
+}
+
+const Pose& StudioState::pose() {
+    if (!pose_) {
+        ParameterValues neutral(document_->face().profile);
+        pose_ = chartoon::pose(document_->face(), testMode ? values() : neutral);
+    }
+    return *pose_;
+}
+
+bool StudioState::run(const std::function<void()>& command) {
+    try {
+        command();
+        changed(Change::Document | Change::Selection);
+        return true;
+    } catch (const Error& e) {
+        if (onError) onError(e.what());
+        return false;
+    }
+}
+
+ParameterValues StudioState::values() const {
+    ParameterValues v(document_->face().profile);
+    for (const auto& [id, value] : testValues)
+        if (document_->face().profile.find(id)) v.set(id, value);
+    return v;
+}
+
+void StudioState::setValues(const ParameterValues& v) {
+    for (std::size_t i = 0; i < v.size(); ++i) testValues[v.profile()[i].id] = v.at(i);
+}
+
+void StudioState::changed(int changes) {
+    if (changes & static_cast<int>(Change::Document)) {
+        const Face& f = document_->face();
+        selection_.prune(f);
+        if (point_ && (!f.find(point_->component) || point_->index >= f.find(point_->component)->points.size())) point_.reset();
+    }
+    pose_.reset();
+    for (auto& l : listeners_) l(changes);
+}
+
+} // namespace chartoon::studio
