@@ -13,3 +13,8 @@ mkdir -p out
   --size 640x480 -o out/default.mp4
 echo "Rendered the default face: $(pwd)/out/default.png (neutral), $(pwd)/out/default-surprised.png,"
 echo "and its animation as a video: $(pwd)/out/default.mp4"
+# With a display, the studio opens on the default face.
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${CI:-}" ]; then
+  echo "Opening the studio (chartoon-studio) on the default face…"
+  exec ./build/bin/chartoon-studio repertoire/faces/default.ctface
+fi

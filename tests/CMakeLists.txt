@@ -3,10 +3,12 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # One compiled Catch2 main shared by every suite (the single header is slow to compile).
-add_library(chartoon-test-main STATIC support/catch_main.cpp support/test_support.cpp)
-target_include_directories(chartoon-test-main PUBLIC support)
-target_link_libraries(chartoon-test-main PUBLIC Catch2::Catch2 chartoon-sdk PRIVATE chartoon_warnings)
-target_compile_definitions(chartoon-test-main PUBLIC
+add_library(chartoon-test-support STATIC support/test_support.cpp)
+target_include_directories(chartoon-test-support PUBLIC support)
+target_link_libraries(chartoon-test-support PUBLIC chartoon-sdk PRIVATE chartoon_warnings)
+add_library(chartoon-test-main STATIC support/catch_main.cpp)
+target_link_libraries(chartoon-test-main PUBLIC Catch2::Catch2 chartoon-test-support)
+target_compile_definitions(chartoon-test-support PUBLIC
   CHARTOON_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CHARTOON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CHARTOON_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -81,3 +83,13 @@ add_test(NAME out-of-tree-plugin
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/out_of_tree_plugin_test.cmake)
 set_tests_properties(out-of-tree-plugin PROPERTIES TIMEOUT 600)
+
+# The studio driven as a person would, in a real window on a virtual display.
+add_executable(studio-tests gui/studio_gui_tests.cpp)
+target_link_libraries(studio-tests PRIVATE chartoon-studio-ui chartoon-test-support Catch2::Catch2 chartoon_warnings)
+add_dependencies(studio-tests chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
+  chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME studio-gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:studio-tests>)
+set_tests_properties(studio-gui PROPERTIES TIMEOUT 300
+  ENVIRONMENT "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/data;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/config;NO_AT_BRIDGE=1")

@@ -237,7 +237,10 @@ TEST_CASE("live sources: each owns its parameters, the latest push wins, frames 
     CHECK(mixer.snapshot().get("mouth.open") == 0.5);
     CHECK(mixer.snapshot().get("eye.left.open") == 1); // untouched: neutral
 
-    // Each source pushes pairs that belong together; no snapshot may see half a push.
+    // Each source pushes pairs that belong together; no snapshot may see half a push. The
+    // pairs start equal, so any difference the reader sees is a torn frame.
+    mouth->push({{"mouth.open", 0}, {"mouth.smile", 0}});
+    eyes->push({{"gaze.x", 0}, {"gaze.y", 0}});
     std::atomic<bool> stop{false};
     std::atomic<long> torn{0}, seen{0};
     auto writer = [&](std::shared_ptr<LiveSource> s, std::string a, std::string b) {

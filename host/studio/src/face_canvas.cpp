@@ -34,8 +34,9 @@ void FaceCanvas::setTool(Tool t) {
     Refresh();
 }
 
-Affine FaceCanvas::view() const {
-    const wxSize s = GetClientSize();
+Affine FaceCanvas::view() const { return viewFor(GetClientSize()); }
+
+Affine FaceCanvas::viewFor(wxSize s) const {
     const Face& f = state_.document().face();
     Affine fit = fitTransform(f.width, f.height, std::max(1, s.x) - 20, std::max(1, s.y) - 20);
     return Affine::translation(10 + pan_.x, 10 + pan_.y) * Affine::scalingAbout({(s.x - 20) / 2.0, (s.y - 20) / 2.0}, zoom_, zoom_) * fit;
@@ -64,12 +65,11 @@ Point FaceCanvas::snapped(Point p) const {
     return {std::round(p.x / overlay_.gridStep) * overlay_.gridStep, std::round(p.y / overlay_.gridStep) * overlay_.gridStep};
 }
 
-void FaceCanvas::render(wxImage& out, int w, int h) {
+void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {
     RasterCanvas canvas(std::max(1, w), std::max(1, h));
     canvas.clear(Colour{0x7d, 0x80, 0x86, 255});
     cairo_t* cr = cairo_create(canvas.surface());
     const Face& face = state_.document().face();
-    const Affine v = view();
     // The face's canvas, with its background (a checker-free white when it has none).
     Colour bg = face.background.value_or(Colour{255, 255, 255, 255});
     Point a = v.apply({0, 0}), b = v.apply({face.width, face.height});
@@ -128,7 +128,13 @@ void FaceCanvas::render(wxImage& out, int w, int h) {
 wxImage FaceCanvas::snapshot() {
     wxImage img;
     const wxSize s = GetClientSize();
-    render(img, std::max(1, s.x), std::max(1, s.y));
+    render(img, std::max(1, s.x), std::max(1, s.y), view());
+    return img;
+}
+
+wxImage FaceCanvas::snapshot(int w, int h) {
+    wxImage img;
+    render(img, w, h, viewFor({w, h}));
     return img;
 }
 
@@ -138,7 +144,7 @@ void FaceCanvas::paint(wxPaintEvent&) {
     const wxSize s = GetClientSize();
     if (s.x <= 0 || s.y <= 0) return;
     wxImage img;
-    render(img, s.x, s.y);
+    render(img, s.x, s.y, view());
     dc.DrawBitmap(wxBitmap(img), 0, 0);
 }
 
@@ -201,6 +207,7 @@ void FaceCanvas::press(wxPoint at, bool shift) {
         return false;
     }();
     if (!wasSelected || shift) state_.selection().click(face, hit, shift);
+    else reachIn_ = hit; // a press on the selection may start a move; a click reaches in
     state_.selectedPoint().reset();
     drag_ = state_.selection().empty() || state_.testMode ? Drag::None : Drag::Move;
     state_.changed(Change::Selection);
@@ -220,6 +227,7 @@ void FaceCanvas::drag(wxPoint at) {
     case Drag::Move: {
         const Point d = p - lastDrawing_;
         if (d == Point{}) return;
+        reachIn_.clear();
         lastDrawing_ = p;
         state_.run([&] { core::moveComponents(state_.document(), state_.selection().ids(), d, key); });
         return;
@@ -252,6 +260,11 @@ void FaceCanvas::drag(wxPoint at) {
 }
 
 void FaceCanvas::release() {
+    if (!reachIn_.empty() && state_.hasDocument()) {
+        state_.selection().click(state_.document().face(), reachIn_, false);
+        state_.changed(Change::Selection);
+    }
+    reachIn_.clear();
     drag_ = Drag::None;
     dragRange_.reset();
     if (state_.hasDocument()) state_.document().history().breakMerge();
@@ -283,6 +296,7 @@ void FaceCanvas::finishContour() {
 void FaceCanvas::mouse(wxMouseEvent& e) {
     if (!state_.hasDocument()) return;
     const wxEventType t = e.GetEventType();
+
     if (t == wxEVT_MOUSEWHEEL) {
         zoomBy(e.GetWheelRotation() > 0 ? 1.15 : 1 / 1.15);
     } else if (t == wxEVT_LEFT_DOWN) {
@@ -290,7 +304,14 @@ void FaceCanvas::mouse(wxMouseEvent& e) {
         if (!HasCapture()) CaptureMouse();
         press(e.GetPosition(), e.ShiftDown());
     } else if (t == wxEVT_LEFT_DCLICK) {
-        if (tool_ != Tool::Select) finishContour();
+        // The second press of a quick pair comes as a double-click: for the select tool it is
+        // a press like any other (it is how one reaches into a composite).
+        if (tool_ != Tool::Select) {
+            finishContour();
+        } else {
+            if (!HasCapture()) CaptureMouse();
+            press(e.GetPosition(), e.ShiftDown());
+        }
     } else if (t == wxEVT_LEFT_UP) {
         if (HasCapture()) ReleaseMouse();
         release();

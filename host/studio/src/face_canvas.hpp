@@ -27,10 +27,13 @@ public:
     void fit();
     // Drawing ↔ window pixels.
     Affine view() const;
+    Affine viewFor(wxSize size) const;
     Point toDrawing(wxPoint p) const;
     wxPoint toWindow(Point p) const;
     // The canvas as it is drawn now (for screenshots and tests).
     wxImage snapshot();
+    // The same drawing at a given size, independent of the window's (for goldens).
+    wxImage snapshot(int w, int h);
     std::function<void(Point)> onPointer; // drawing coordinates under the pointer
 
     // Gestures, also callable by tests: press, drag, release in window pixels.
@@ -41,7 +44,7 @@ public:
 
 private:
     void paint(wxPaintEvent&);
-    void render(wxImage& out, int w, int h);
+    void render(wxImage& out, int w, int h, const Affine& view);
     void mouse(wxMouseEvent& e);
     void key(wxKeyEvent& e);
     void contextMenu(wxPoint at);
@@ -59,6 +62,7 @@ private:
     std::optional<PointRef> dragPoint_;
     std::optional<RangeHandle> dragRange_;
     int gesture_ = 0;
+    std::string reachIn_; // pressed on what is selected: released without moving, go one level in
     std::vector<Point> contour_; // the polygon tool's points so far
     Point hover_;
 };

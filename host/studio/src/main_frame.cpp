@@ -230,15 +230,15 @@ void MainFrame::updateMenus() {
 void MainFrame::buildMenus() {
     auto* file = new wxMenu;
     file->Append(wxID_NEW, "&New\tCtrl+N");
-    file->Append(wxID_OPEN, "&Open…\tCtrl+O");
+    file->Append(wxID_OPEN, wxString::FromUTF8("&Open…\tCtrl+O"));
     auto* recent = new wxMenu;
     file->AppendSubMenu(recent, "Open &recent");
     history_.UseMenu(recent);
     file->Append(wxID_SAVE, "&Save\tCtrl+S");
-    file->Append(wxID_SAVEAS, "Save &as…\tCtrl+Shift+S");
+    file->Append(wxID_SAVEAS, wxString::FromUTF8("Save &as…\tCtrl+Shift+S"));
     file->Append(IdRevert, "&Revert to saved");
     file->AppendSeparator();
-    file->Append(IdSavePart, "Save selection as a &part…");
+    file->Append(IdSavePart, wxString::FromUTF8("Save selection as a &part…"));
     file->AppendSeparator();
     file->Append(wxID_EXIT, "&Quit\tCtrl+Q");
     auto* edit = new wxMenu;
@@ -273,7 +273,7 @@ void MainFrame::buildMenus() {
     tools->AppendCheckItem(IdTestMode, "&Test Mode\tCtrl+T");
     tools->Append(IdResetNeutral, "&Reset to neutral\tCtrl+R");
     auto* help = new wxMenu;
-    help->Append(IdPlugins, "&Plugins…");
+    help->Append(IdPlugins, wxString::FromUTF8("&Plugins…"));
     auto* bar = new wxMenuBar;
     bar->Append(file, "&File");
     bar->Append(edit, "&Edit");

@@ -51,7 +51,16 @@ void ParametersPanel::rebuild() {
         state_.testValues.clear();
         state_.changed(Change::Values);
     });
-    sizer->Add(reset, 0, wxALL, 4);
+    auto* add = new wxButton(this, wxID_ANY, wxString::FromUTF8("New parameter…"));
+    add->SetName("new-parameter");
+    add->Bind(wxEVT_BUTTON, [this](wxCommandEvent&) {
+        wxTextEntryDialog d(this, "Id of the new parameter (e.g. brow.left.y):", "New parameter", "");
+        if (d.ShowModal() == wxID_OK) addParameter(d.GetValue().utf8_string());
+    });
+    auto* buttons = new wxBoxSizer(wxHORIZONTAL);
+    buttons->Add(reset, 0, wxALL, 4);
+    buttons->Add(add, 0, wxALL, 4);
+    sizer->Add(buttons, 0);
     std::string group = "\x01";
     for (const auto& p : prof.parameters()) {
         if (p.group != group) {
@@ -102,11 +111,17 @@ void ParametersPanel::syncValues() {
     }
 }
 
+bool ParametersPanel::addParameter(const std::string& id) {
+    Parameter p;
+    p.id = id;
+    return state_.run([&] { core::addParameter(state_.document(), p); });
+}
+
 void ParametersPanel::editParameter(const std::string& id) {
     wxMenu menu;
-    menu.Append(1, "Rename…");
-    menu.Append(2, "Range (min neutral max step)…");
-    menu.Append(3, "Label and group…");
+    menu.Append(1, wxString::FromUTF8("Rename…"));
+    menu.Append(2, wxString::FromUTF8("Range (min neutral max step)…"));
+    menu.Append(3, wxString::FromUTF8("Label and group…"));
     const int chosen = GetPopupMenuSelectionFromUser(menu);
     auto& doc = state_.document();
     const Parameter* p = doc.face().profile.find(id);

@@ -16,6 +16,8 @@ public:
     ParametersPanel(wxWindow* parent, StudioState& state);
     void rebuild();
     void syncValues();
+    // A new parameter (-1, 0, 1); an id in use is refused with a message.
+    bool addParameter(const std::string& id);
     // The slider of a parameter (for tests).
     wxSlider* slider(const std::string& id);
 

@@ -1,0 +1,236 @@
+// The studio in a real window on a virtual display, driven by simulated mouse and keys as a
+// person would drive it: draw a polygon, give it a control point and a range, try it in
+// Test Mode, undo, save and reopen; open every repertoire face; compare the editor's drawing
+// with goldens.
+#define CATCH_CONFIG_RUNNER
+#include <catch2/catch.hpp>
+
+#include "layers_panel.hpp"
+#include "main_frame.hpp"
+#include "parameters_panel.hpp"
+#include "properties_panel.hpp"
+#include "test_support.hpp"
+
+#include <chartoon/core/commands.hpp>
+#include <chartoon/face_io.hpp>
+#include <chartoon/plugin_loader.hpp>
+#include <chartoon/xml.hpp>
+
+#include <wx/app.h>
+#include <wx/image.h>
+#include <wx/propgrid/propgrid.h>
+#include <wx/slider.h>
+#include <wx/uiaction.h>
+#include <wx/utils.h>
+
+#include <chrono>
+#include <thread>
+
+using namespace chartoon;
+using namespace chartoon::studio;
+namespace fs = std::filesystem;
+
+namespace {
+
+Registry* registry = nullptr;
+
+// Lets the window system and wx deliver what is pending.
+void settle(int ms = 60) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+    do {
+        wxYield();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    } while (std::chrono::steady_clock::now() < end);
+}
+
+struct Studio {
+    StudioState state{*registry};
+    MainFrame* frame;
+    explicit Studio(const fs::path& file) {
+        frame = new MainFrame(state, file);
+        frame->SetSize(1280, 800);
+        frame->Show();
+        frame->Raise();
+        settle(400);
+    }
+    ~Studio() {
+        state.document().history().clear(); // nothing to ask about on close
+        frame->Destroy();
+        settle(100);
+    }
+    // Screen position of a drawing point on the canvas.
+    wxPoint screen(Point p) { return frame->canvas()->ClientToScreen(frame->canvas()->toWindow(p)); }
+};
+
+void click(wxUIActionSimulator& sim, wxPoint at) {
+    sim.MouseMove(at);
+    settle(30);
+    sim.MouseClick();
+    settle(60);
+}
+
+void dragTo(wxUIActionSimulator& sim, wxPoint from, wxPoint to) {
+    sim.MouseMove(from);
+    settle(40);
+    sim.MouseDown();
+    settle(40);
+    for (int i = 1; i <= 8; ++i) {
+        sim.MouseMove(from + (to - from) * i / 8);
+        settle(20);
+    }
+    sim.MouseUp();
+    settle(80);
+}
+
+std::string saved(const Face& f) { return writeXmlText(faceToXml(f, CHARTOON_SOURCE_DIR)); }
+
+fs::path blankFace() {
+    auto file = test::outputDir() / "gui-blank.ctface";
+    test::writeFile(file, "<chartoon-face format=\"1\" width=\"400\" height=\"500\" background=\"#ffffff\"><parameters/><components/></chartoon-face>\n");
+    return file;
+}
+
+} // namespace
+
+TEST_CASE("studio: draw a polygon, give it a control point with a range, try it, undo, save and reopen") {
+    Studio s(blankFace());
+    wxUIActionSimulator sim;
+    FaceCanvas* canvas = s.frame->canvas();
+
+    // Draw a polygon by clicking its corners, then press Enter.
+    canvas->setTool(FaceCanvas::Tool::Polygon);
+    const std::vector<Point> corners{{100, 100}, {300, 100}, {300, 300}, {100, 300}};
+    for (Point p : corners) click(sim, s.screen(p));
+    canvas->SetFocus();
+    sim.Char(WXK_RETURN);
+    settle(150);
+    const Component* poly = s.state.document().face().find("polygon");
+    REQUIRE(poly);
+    REQUIRE(poly->points.size() == 4);
+    for (std::size_t i = 0; i < 4; ++i) {
+        CHECK(poly->points[i].rest.x == Approx(corners[i].x).margin(1.5));
+        CHECK(poly->points[i].rest.y == Approx(corners[i].y).margin(1.5));
+    }
+    CHECK(s.state.selection().ids() == std::vector<std::string>{"polygon"});
+
+    // A parameter, then the top-right corner becomes a master driven by it.
+    REQUIRE(s.frame->parameters()->addParameter("corner.y"));
+    settle();
+    click(sim, s.screen(s.state.document().face().find("polygon")->points[1].rest));
+    REQUIRE(s.state.selectedPoint());
+    CHECK(s.state.selectedPoint()->index == 1);
+    wxPropertyGrid* grid = s.frame->properties()->grid();
+    grid->ChangePropertyValue("pt.kind", 0L); // master
+    settle();
+    grid->ChangePropertyValue("pt.y.param", 1L); // the first parameter: corner.y
+    settle();
+    const ControlPoint& master = s.state.document().face().find("polygon")->points[1];
+    REQUIRE(master.kind == PointKind::Master);
+    REQUIRE(master.y.parameter == "corner.y");
+    const double restY = master.rest.y;
+    CHECK(master.y.atMin == Approx(restY - 10)); // a default range round the rest value
+    CHECK(master.y.atMax == Approx(restY + 10));
+
+    // Drag the range's upper end (its green cross) further up: the range widens.
+    s.state.selection().set({"polygon"});
+    s.state.changed(Change::Selection);
+    settle();
+    dragTo(sim, s.screen({master.rest.x, restY + 10}), s.screen({master.rest.x, restY + 60}));
+    const ControlPoint& widened = s.state.document().face().find("polygon")->points[1];
+    CHECK(widened.y.atMax == Approx(restY + 60).margin(2));
+    const std::string beforeTest = saved(s.state.document().face());
+
+    // Test Mode: drag the corner down; the parameter follows, no further than the range.
+    s.state.testMode = true;
+    s.state.changed(Change::Values);
+    settle();
+    dragTo(sim, s.screen(widened.rest), s.screen({widened.rest.x, 450}));
+    const double value = s.state.values().get("corner.y");
+    CHECK(value == Approx(1));
+    const Pose& posed = s.state.pose();
+    CHECK(posed.find("polygon")->points[1].y == Approx(widened.y.atMax).margin(0.01));
+    CHECK(s.frame->parameters()->slider("corner.y")->GetValue() == 1000);
+    // Test Mode changes no document.
+    CHECK(saved(s.state.document().face()) == beforeTest);
+    s.state.testMode = false;
+
+    // Undo the range drag with the keyboard: the range is back to ±10.
+    canvas->SetFocus();
+    sim.Char('z', wxMOD_CONTROL);
+    settle(150);
+    CHECK(s.state.document().face().find("polygon")->points[1].y.atMax == Approx(restY + 10));
+
+    // Save, reopen, and the file is the same document.
+    auto file = test::outputDir() / "gui-made.ctface";
+    REQUIRE(s.frame->saveAs(file));
+    CHECK_FALSE(s.state.document().modified());
+    const std::string before = saved(s.state.document().face());
+    REQUIRE(s.frame->open(file));
+    CHECK(saved(s.state.document().face()) == before);
+    CHECK(test::readFile(file).find("<y param=\"corner.y\" at-min=\"" + formatNumber(restY - 10) + "\" at-max=\"" +
+                                    formatNumber(restY + 10) + "\"/>") != std::string::npos);
+}
+
+TEST_CASE("studio: every repertoire face opens and draws") {
+    Studio s(blankFace());
+    for (const auto& e : fs::directory_iterator(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces")) {
+        if (e.path().extension() != ".ctface") continue;
+        INFO(e.path());
+        REQUIRE(s.frame->open(e.path()));
+        CHECK(s.frame->lastError().empty());
+        settle(80);
+        wxImage img = s.frame->canvas()->snapshot(200, 250);
+        // Something of the face is drawn at its middle (not the grey round it).
+        const unsigned char* px = img.GetData() + (125 * 200 + 100) * 3;
+        CHECK_FALSE((px[0] == 0x7d && px[1] == 0x80 && px[2] == 0x86));
+    }
+    // A broken face is refused with its message; the open one stays.
+    const std::string before = saved(s.state.document().face());
+    CHECK_FALSE(s.frame->open(fs::path(CHARTOON_TEST_DATA_DIR) / "malformed/unknown-type.ctface"));
+    CHECK_THAT(s.frame->lastError(), Catch::Contains("unknown component type 'chartoon.nope'"));
+    CHECK(saved(s.state.document().face()) == before);
+}
+
+TEST_CASE("studio: a click selects the composite, a second the part inside; the editor's drawing matches its golden") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/round.ctface");
+    wxUIActionSimulator sim;
+    // On the right iris, away from its points (once the eye is selected they can be grabbed).
+    click(sim, s.screen({262, 245}));
+    CHECK(s.state.selection().ids() == std::vector<std::string>{"right.eye"});
+    click(sim, s.screen({262, 245}));
+    CHECK(s.state.selection().ids() == std::vector<std::string>{"right.iris"});
+    click(sim, s.screen({200, 360})); // the mouth's lips
+    CHECK(s.state.selection().ids() == std::vector<std::string>{"mouth"});
+    settle();
+    wxImage shot = s.frame->canvas()->snapshot(400, 500);
+    auto golden = fs::path(CHARTOON_GOLDEN_DIR) / "studio-round-selected.png";
+    auto actual = test::outputDir() / "studio-round-selected.png";
+    shot.SaveFile(wxString(actual.string()), wxBITMAP_TYPE_PNG);
+    if (std::getenv("CHARTOON_UPDATE_GOLDENS")) {
+        shot.SaveFile(wxString(golden.string()), wxBITMAP_TYPE_PNG);
+        return;
+    }
+    REQUIRE(fs::exists(golden));
+    RasterCanvas a = RasterCanvas::readPng(actual), b = RasterCanvas::readPng(golden);
+    auto d = test::compareImages(a, b, 3, test::outputDir() / "studio-round-selected-diff.png");
+    INFO("actual " << actual << ", diff in " << test::outputDir());
+    CHECK(d.differing <= 25);
+}
+
+int main(int argc, char** argv) {
+    wxApp::SetInstance(new wxApp());
+    int wxArgc = 1;
+    char* wxArgv[] = {argv[0], nullptr};
+    if (!wxEntryStart(wxArgc, wxArgv)) {
+        std::fprintf(stderr, "studio-tests: no display (run under xvfb-run)\n");
+        return 1;
+    }
+    wxInitAllImageHandlers();
+    Registry r;
+    loadPlugins(r, defaultPluginDirectories());
+    registry = &r;
+    const int result = Catch::Session().run(argc, argv);
+    registry = nullptr;
+    wxEntryCleanup();
+    return result;
+}
