@@ -7,6 +7,7 @@
 
 #include "layers_panel.hpp"
 #include "main_frame.hpp"
+#include "palette_panel.hpp"
 #include "parameters_panel.hpp"
 #include "properties_panel.hpp"
 #include "test_support.hpp"
@@ -215,6 +216,112 @@ TEST_CASE("studio: a click selects the composite, a second the part inside; the 
     auto d = test::compareImages(a, b, 3, test::outputDir() / "studio-round-selected-diff.png");
     INFO("actual " << actual << ", diff in " << test::outputDir());
     CHECK(d.differing <= 25);
+}
+
+TEST_CASE("studio: build a small animated face from nothing, try it, save it, render it with chartoon") {
+    Studio s(blankFace());
+    wxUIActionSimulator sim;
+    FaceCanvas* canvas = s.frame->canvas();
+    auto& doc = s.state.document();
+    auto grid = [&] { return s.frame->properties()->grid(); };
+
+    // A head: a polygon drawn by clicking, moved to a background layer and coloured.
+    canvas->setTool(FaceCanvas::Tool::Polygon);
+    for (Point p : {Point{120, 80}, Point{280, 80}, Point{330, 260}, Point{200, 440}, Point{70, 260}}) click(sim, s.screen(p));
+    canvas->SetFocus();
+    sim.Char(WXK_RETURN);
+    settle(150);
+    REQUIRE(doc.face().find("polygon"));
+    grid()->ChangePropertyValue("layer", 0L); // bg0
+    settle();
+    wxVariant fill;
+    fill << wxColour(240, 200, 160);
+    grid()->ChangePropertyValue("p.fill", fill);
+    settle();
+    CHECK(doc.face().find("polygon")->layer.toString() == "bg0");
+    CHECK(doc.face().find("polygon")->style.fill == Colour{240, 200, 160, 255});
+
+    // An eye from the repertoire, with its own parameters.
+    s.frame->palette()->askPrefix = [](const std::string&) { return std::optional<std::string>("left."); };
+    REQUIRE(s.frame->palette()->insert("part:" + (fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eye.ctpart").string(), {150, 220}, s.frame));
+    settle();
+    CHECK(doc.face().find("left.eye"));
+    CHECK(doc.face().profile.find("left.eye.open"));
+
+    // A brow as a point skeleton: its outer end stays (a fixed skeleton point: the joint),
+    // its middle becomes a control point driven by a new parameter.
+    REQUIRE(s.frame->palette()->insert("type:chartoon.point-skeleton", {220, 160}, s.frame));
+    settle();
+    const std::string brow = s.state.selection().ids().front();
+    REQUIRE(s.frame->parameters()->addParameter("brow.y"));
+    settle();
+    s.state.selection().set({brow});
+    s.state.changed(Change::Selection);
+    settle();
+    click(sim, s.screen(doc.face().find(brow)->points[1].rest));
+    REQUIRE(s.state.selectedPoint());
+    CHECK(s.state.selectedPoint()->index == 1);
+    grid()->ChangePropertyValue("pt.kind", 0L);
+    settle();
+    const long browParam = static_cast<long>(*doc.face().profile.indexOf("brow.y")) + 1;
+    grid()->ChangePropertyValue("pt.y.param", browParam);
+    settle();
+    REQUIRE(doc.face().find(brow)->points[1].y.parameter == "brow.y");
+    // Up is smaller y: swap the range so that the parameter's max raises the brow.
+    grid()->ChangePropertyValue("pt.y.max", wxVariant(doc.face().find(brow)->points[1].rest.y - 12));
+    settle();
+    grid()->ChangePropertyValue("pt.y.min", wxVariant(doc.face().find(brow)->points[1].rest.y + 5));
+    settle();
+
+    // Test Mode: drag the brow's middle up; the parameter goes to its max; the joint's side stays.
+    s.state.testMode = true;
+    s.state.changed(Change::Values);
+    settle();
+    const Point middle = doc.face().find(brow)->points[1].rest;
+    const Point outerBody = s.state.pose().find(brow)->pointSets.at(0).points.at(0);
+    dragTo(sim, s.screen(middle), s.screen({middle.x, middle.y - 40}));
+    CHECK(s.state.values().get("brow.y") == Approx(1));
+    const auto& body = s.state.pose().find(brow)->pointSets.at(0).points;
+    CHECK(body.at(0) == outerBody);             // bound to the fixed point: stays
+    CHECK(body.at(1).y == Approx(middle.y - 12 - 5)); // the body above the middle (5 above it) follows it up by 12
+    wxImage shot = s.frame->canvas()->snapshot(400, 500);
+    shot.SaveFile(wxString((test::outputDir() / "studio-from-nothing.png").string()), wxBITMAP_TYPE_PNG);
+    s.state.testMode = false;
+
+    // Saved, and rendered by the command with the brow raised.
+    auto file = test::outputDir() / "gui-from-nothing.ctface";
+    REQUIRE(s.frame->saveAs(file));
+    auto png = test::outputDir() / "gui-from-nothing.png";
+    auto r = test::runChartoon("render '" + file.string() + "' --set brow.y=1 --set left.eye.open=0 -o '" + png.string() + "'");
+    INFO(r.err);
+    CHECK(r.status == 0);
+    CHECK(test::runChartoon("validate '" + file.string() + "'").status == 0);
+}
+
+TEST_CASE("studio: scale by a corner handle, copy by Ctrl+drag") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    wxUIActionSimulator sim;
+    auto& doc = s.state.document();
+    click(sim, s.screen({200, 300})); // the nose
+    REQUIRE(s.state.selection().ids() == std::vector<std::string>{"nose"});
+    Bounds before = selectionBounds(s.state);
+    // The bottom-right corner dragged out by 20 units each way doubles neither side but grows both.
+    dragTo(sim, s.screen({before.maxX, before.maxY}), s.screen({before.maxX + 20, before.maxY + 20}));
+    Bounds after = selectionBounds(s.state);
+    CHECK(after.minX == Approx(before.minX).margin(0.5));
+    CHECK(after.maxX == Approx(before.maxX + 20).margin(1.5));
+    CHECK(after.maxY == Approx(before.maxY + 20).margin(1.5));
+    CHECK(doc.history().undoDescription() == "Scale nose");
+    CHECK(doc.history().undoCount() == 1); // one drag, one step
+    // Ctrl+drag leaves the nose and moves a copy.
+    const Point nose0 = doc.face().find("nose")->points[0].rest;
+    sim.KeyDown(WXK_CONTROL);
+    dragTo(sim, s.screen({205, 300}), s.screen({265, 300}));
+    sim.KeyUp(WXK_CONTROL);
+    settle();
+    REQUIRE(doc.face().find("nose-2"));
+    CHECK(doc.face().find("nose")->points[0].rest == nose0);
+    CHECK(doc.face().find("nose-2")->points[0].rest.x == Approx(nose0.x + 60).margin(2));
 }
 
 int main(int argc, char** argv) {

@@ -36,6 +36,18 @@ std::vector<RangeHandle> rangeHandles(StudioState& state, const std::string& id)
     return out;
 }
 
+Bounds selectionBounds(StudioState& state) {
+    const Face& face = state.document().face();
+    Bounds b;
+    for (const auto& pc : state.pose().components)
+        for (int n = pc.node; n >= 0; n = face.nodes()[static_cast<std::size_t>(n)].parent)
+            if (state.selection().contains(face.nodes()[static_cast<std::size_t>(n)].component->id)) {
+                b.include(pc.bounds());
+                break;
+            }
+    return b;
+}
+
 void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const OverlayOptions& o, double canvasW, double canvasH) {
     const Face& face = state.document().face();
     const Pose& pose = state.pose();
@@ -75,6 +87,19 @@ void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const Over
         cairo_rectangle(cr, std::round(a.x) - 3.5, std::round(a.y) - 3.5, std::round(c.x - a.x) + 7, std::round(c.y - a.y) + 7);
         cairo_stroke(cr);
         cairo_set_dash(cr, nullptr, 0, 0);
+    }
+    // Scale handles at the corners of the whole selection (not in Test Mode).
+    if (!state.testMode && !state.selection().empty()) {
+        Bounds b = selectionBounds(state);
+        if (!b.empty())
+            for (Point c : {Point{b.minX, b.minY}, Point{b.maxX, b.minY}, Point{b.maxX, b.maxY}, Point{b.minX, b.maxY}}) {
+                Point d = dev(c);
+                colour(cr, 1, 1, 1);
+                cairo_rectangle(cr, std::round(d.x) - 4.5, std::round(d.y) - 4.5, 9, 9);
+                cairo_fill_preserve(cr);
+                colour(cr, 0.1, 0.35, 0.95);
+                cairo_stroke(cr);
+            }
     }
     // Points of the selected leaves (or of every part of a selected composite).
     for (const auto& pc : pose.components) {

@@ -27,6 +27,10 @@ struct RangeHandle {
 
 std::vector<RangeHandle> rangeHandles(StudioState& state, const std::string& componentId);
 
+// The rest bounds of what is selected (drawing coordinates), for the scale handles at its
+// corners.
+Bounds selectionBounds(StudioState& state);
+
 void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const OverlayOptions& o, double canvasW, double canvasH);
 
 } // namespace chartoon::studio

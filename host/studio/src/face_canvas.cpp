@@ -148,7 +148,7 @@ void FaceCanvas::paint(wxPaintEvent&) {
     dc.DrawBitmap(wxBitmap(img), 0, 0);
 }
 
-void FaceCanvas::press(wxPoint at, bool shift) {
+void FaceCanvas::press(wxPoint at, bool shift, bool copy) {
     const Point p = toDrawing(at);
     const Pose& pose = state_.pose();
     const Face& face = state_.document().face();
@@ -188,6 +188,18 @@ void FaceCanvas::press(wxPoint at, bool shift) {
                     drag_ = Drag::Range;
                 }
     if (drag_ == Drag::Range) return;
+    // A corner of the selection's box scales it about the opposite corner.
+    if (!state_.testMode && !state_.selection().empty() && !nearest) {
+        Bounds b = selectionBounds(state_);
+        const Point corners[] = {{b.minX, b.minY}, {b.maxX, b.minY}, {b.maxX, b.maxY}, {b.minX, b.maxY}};
+        for (int k = 0; k < 4 && !b.empty(); ++k)
+            if (distance(corners[k], p) < best) {
+                scaleAnchor_ = corners[(k + 2) % 4];
+                lastDrawing_ = corners[k];
+                drag_ = Drag::Scale;
+                return;
+            }
+    }
     if (nearest) {
         state_.selectedPoint() = nearest;
         dragPoint_ = nearest;
@@ -210,6 +222,11 @@ void FaceCanvas::press(wxPoint at, bool shift) {
     else reachIn_ = hit; // a press on the selection may start a move; a click reaches in
     state_.selectedPoint().reset();
     drag_ = state_.selection().empty() || state_.testMode ? Drag::None : Drag::Move;
+    // Ctrl+drag moves a copy and leaves the original where it was.
+    if (copy && drag_ == Drag::Move && !hit.empty()) {
+        reachIn_.clear();
+        state_.run([&] { state_.selection().set(core::duplicateComponents(state_.document(), state_.selection().ids(), {}, state_.registry())); });
+    }
     state_.changed(Change::Selection);
 }
 
@@ -230,6 +247,17 @@ void FaceCanvas::drag(wxPoint at) {
         reachIn_.clear();
         lastDrawing_ = p;
         state_.run([&] { core::moveComponents(state_.document(), state_.selection().ids(), d, key); });
+        return;
+    }
+    case Drag::Scale: {
+        // Each step scales by the ratio of the pointer's distance from the anchor now to
+        // before, per axis; tiny distances are ignored rather than flatten the selection.
+        const Point before = lastDrawing_ - scaleAnchor_, now = p - scaleAnchor_;
+        if (std::abs(before.x) < 1e-3 || std::abs(before.y) < 1e-3 || std::abs(now.x) < 1 || std::abs(now.y) < 1) return;
+        const double sx = now.x / before.x, sy = now.y / before.y;
+        if (sx <= 0 || sy <= 0) return;
+        lastDrawing_ = p;
+        state_.run([&] { core::scaleComponents(state_.document(), state_.selection().ids(), sx, sy, scaleAnchor_, key); });
         return;
     }
     case Drag::Point:
@@ -302,7 +330,7 @@ void FaceCanvas::mouse(wxMouseEvent& e) {
     } else if (t == wxEVT_LEFT_DOWN) {
         SetFocus();
         if (!HasCapture()) CaptureMouse();
-        press(e.GetPosition(), e.ShiftDown());
+        press(e.GetPosition(), e.ShiftDown(), e.ControlDown());
     } else if (t == wxEVT_LEFT_DCLICK) {
         // The second press of a quick pair comes as a double-click: for the select tool it is
         // a press like any other (it is how one reaches into a composite).

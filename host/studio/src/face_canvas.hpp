@@ -37,7 +37,7 @@ public:
     std::function<void(Point)> onPointer; // drawing coordinates under the pointer
 
     // Gestures, also callable by tests: press, drag, release in window pixels.
-    void press(wxPoint p, bool shift);
+    void press(wxPoint p, bool shift, bool copy = false);
     void drag(wxPoint p);
     void release();
     void finishContour(); // the polygon tool's points become a component
@@ -56,7 +56,8 @@ private:
     double zoom_ = 1;
     Point pan_;
     // The gesture under way.
-    enum class Drag { None, Move, Point, Range, Test, Pan } drag_ = Drag::None;
+    enum class Drag { None, Move, Point, Range, Test, Pan, Scale } drag_ = Drag::None;
+    Point scaleAnchor_; // the corner opposite the one dragged
     Point dragStart_, lastDrawing_;
     wxPoint panStart_;
     std::optional<PointRef> dragPoint_;

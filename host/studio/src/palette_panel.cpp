@@ -164,11 +164,17 @@ bool PalettePanel::insert(const std::string& what, Point p, wxWindow* parent) {
             return false;
         }
         // Parameters are shared when they are the same, unless a prefix keeps them apart.
-        wxTextEntryDialog d(parent, "Prefix for its parameters and components (e.g. left.), or empty:", "Insert " + wxString::FromUTF8(part.name), "");
-        if (d.ShowModal() != wxID_OK) return false;
+        std::optional<std::string> prefix;
+        if (askPrefix) {
+            prefix = askPrefix(part.name);
+        } else {
+            wxTextEntryDialog d(parent, "Prefix for its parameters and components (e.g. left.), or empty:", "Insert " + wxString::FromUTF8(part.name), "");
+            if (d.ShowModal() == wxID_OK) prefix = d.GetValue().utf8_string();
+        }
+        if (!prefix) return false;
         core::InsertOptions o;
         o.at = p;
-        o.prefix = d.GetValue().utf8_string();
+        o.prefix = *prefix;
         std::string id;
         if (!state_.run([&] { id = core::insertPart(doc, part, o, state_.registry()); })) return false;
         state_.selection().set({id});

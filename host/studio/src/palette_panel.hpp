@@ -7,6 +7,9 @@
 
 #include <wx/panel.h>
 
+#include <functional>
+#include <optional>
+
 class wxListCtrl;
 
 namespace chartoon::studio {
@@ -17,6 +20,8 @@ public:
     void rebuild();
     // "type:chartoon.polygon" or "part:/path/to/eye.ctpart", inserted at p (drawing units).
     bool insert(const std::string& what, Point p, wxWindow* parentForDialogs);
+    // Asks for a part's prefix (nullopt: cancelled). A dialog unless replaced (tests do).
+    std::function<std::optional<std::string>(const std::string& partName)> askPrefix;
 
 private:
     StudioState& state_;

@@ -149,8 +149,12 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
                 }
             } else if (key.ends_with(".min")) {
                 d.atMin = prop->GetValue().GetDouble();
+                // Turning a range round: the other end comes to the rest value first, so that
+                // every step keeps the rest inside the range.
+                if (!d.contains(rest)) d.atMax = rest;
             } else {
                 d.atMax = prop->GetValue().GetDouble();
+                if (!d.contains(rest)) d.atMin = rest;
             }
             if (d.active() && p.kind != PointKind::Master)
                 state_.run([&] { core::setPointKind(doc, pt.component, pt.index, PointKind::Master); });
