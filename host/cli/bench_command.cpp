@@ -3,6 +3,8 @@
 #include "commands.hpp"
 
 #include <chartoon/cairo_renderer.hpp>
+#include <chartoon/core/commands.hpp>
+#include <chartoon/core/document.hpp>
 #include <chartoon/core/part_library.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/player/frame_export.hpp>
@@ -171,6 +173,23 @@ Row measure(const Face& face, std::size_t frames) {
     return r;
 }
 
+// One step of dragging a component in the editor: the move command (merging into the
+// gesture's undo step), posing, and drawing the whole canvas — what the studio does per
+// mouse event (it then hands the image to the window).
+double editorDragStepMs(const Face& face, std::size_t steps) {
+    core::Document doc{Face(face)};
+    const std::string id = face.components().at(face.components().size() / 2)->id;
+    RasterCanvas canvas(1000, 700);
+    const Affine view = fitTransform(face.width, face.height, 1000, 700);
+    ParameterValues neutral(doc.face().profile);
+    auto t0 = Clock::now();
+    for (std::size_t i = 0; i < steps; ++i) {
+        core::moveComponents(doc, {id}, {0.25, 0}, "bench drag");
+        renderPose(pose(doc.face(), neutral), canvas, view, Colour{255, 255, 255, 255});
+    }
+    return since(t0) / static_cast<double>(steps) * 1e3;
+}
+
 // The default face's animation, looped, for an export of any length.
 class Looped final : public player::ValueSource {
 public:
@@ -215,6 +234,10 @@ Action addBenchCommand(CLI::App& app) {
                           r.components, r.poseMicros, 1e6 / r.poseMicros, r.playerFps, r.replayFps, r.replayFps / r.playerFps);
             std::cout << line << std::flush;
         }
+        const double dragMs = editorDragStepMs(faces.back(), 200);
+        std::snprintf(line, sizeof line, "\neditor drag step, synthetic-100 (move command + pose + draw 1000x700): %.2f ms (%.0f steps/s; 60 fps needs <= 16.7 ms)\n",
+                      dragMs, 1000 / dragMs);
+        std::cout << line;
         // Export throughput: the default face's animation looped to the frame count.
         fs::path faceFile = dir / "default.ctface";
         fs::path animFile = dir.parent_path() / "animations/default.ctanim";
@@ -239,7 +262,7 @@ Action addBenchCommand(CLI::App& app) {
             std::cout << line;
         }
         std::cout << "\ntargets: posing a 100-parameter face < 50 µs; player / Cairo ≤ 1.15 (a player frame no more than 1.15× the replay); "
-                     "1500-frame MP4 < 10 s\n";
+                     "1500-frame MP4 < 10 s; an editor drag step ≤ 16.7 ms (60 fps) on a 100-component face\n";
         return 0;
     };
 }

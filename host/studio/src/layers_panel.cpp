@@ -69,6 +69,13 @@ LayersPanel::LayersPanel(wxWindow* parent, StudioState& state) : wxPanel(parent,
 
 void LayersPanel::rebuild() {
     if (!state_.hasDocument()) return;
+    // A drag changes the document on every mouse motion but not what this list shows.
+    std::string shown;
+    for (const auto& n : state_.document().face().nodes())
+        shown += n.component->id + "\t" + n.component->layer.toString() + "\t" + std::to_string(n.depth) + "\n";
+    for (const auto& id : state_.selection().ids()) shown += "*" + id;
+    if (shown == shown_) return;
+    shown_ = shown;
     building_ = true;
     list_->DeleteAllItems();
     rows_.clear();

@@ -24,6 +24,7 @@ private:
     wxCheckBox* hidden_;
     wxCheckBox* locked_;
     std::vector<std::string> rows_;
+    std::string shown_; // what the list shows, to skip rebuilding it during drags
     bool building_ = false;
 };
 

@@ -38,9 +38,28 @@ PropertiesPanel::PropertiesPanel(wxWindow* parent, StudioState& state) : wxPanel
 
 void PropertiesPanel::rebuild() {
     if (building_ || !state_.hasDocument()) return;
+    const Face& face = state_.document().face();
+    // What would be shown, in short: rebuilding the grid on every step of a drag is slow.
+    std::string shown;
+    for (const auto& p : face.profile.parameters()) shown += p.id + ",";
+    if (auto pt = state_.selectedPoint()) {
+        if (const Component* c = face.find(pt->component); c && pt->index < c->points.size()) {
+            const ControlPoint& p = c->points[pt->index];
+            shown += "point " + c->id + "/" + std::to_string(pt->index) + " " + std::string(toString(p.kind)) + " " + p.id + " " + p.label + " " +
+                     formatNumber(p.step) + " " + p.master + " " + p.x.parameter + formatNumber(p.x.atMin) + formatNumber(p.x.atMax) + " " +
+                     p.y.parameter + formatNumber(p.y.atMin) + formatNumber(p.y.atMax) + formatNumber(p.rest.x) + formatNumber(p.rest.y);
+        }
+    } else if (state_.selection().ids().size() == 1) {
+        if (const Component* c = face.find(state_.selection().ids().front())) {
+            shown += "component " + c->id + " " + c->layer.toString();
+            for (const auto& s : styleProperties()) shown += " " + c->property(s.key).value_or("");
+            for (const auto& s : c->type().properties) shown += " " + c->property(s.key).value_or("");
+        }
+    }
+    if (shown == shown_) return;
+    shown_ = shown;
     building_ = true;
     grid_->Clear();
-    const Face& face = state_.document().face();
     wxArrayString params;
     params.Add("(none)");
     for (const auto& p : face.profile.parameters()) params.Add(wxString::FromUTF8(p.id));

@@ -22,6 +22,7 @@ private:
     StudioState& state_;
     wxPropertyGrid* grid_;
     bool building_ = false;
+    std::string shown_; // what the grid shows, to skip rebuilding it when nothing it shows changed
 };
 
 } // namespace chartoon::studio
