@@ -324,6 +324,34 @@ TEST_CASE("studio: scale by a corner handle, copy by Ctrl+drag") {
     CHECK(doc.face().find("nose-2")->points[0].rest.x == Approx(nose0.x + 60).margin(2));
 }
 
+TEST_CASE("studio: face settings, an image from the palette, autosave") {
+    Studio s(blankFace());
+    auto& doc = s.state.document();
+    wxPropertyGrid* grid = s.frame->properties()->grid();
+    // Nothing selected: the grid shows the face.
+    REQUIRE(grid->GetProperty("face.width"));
+    grid->ChangePropertyValue("face.width", wxVariant(600.0));
+    settle();
+    CHECK(doc.face().width == 600);
+    CHECK(doc.history().undoDescription() == "Change the face's settings");
+    // An image, its file asked for.
+    s.frame->palette()->askImage = [] { return std::optional<std::string>((fs::path(CHARTOON_SOURCE_DIR) / "repertoire/images/flower.png").string()); };
+    REQUIRE(s.frame->palette()->insert("type:chartoon.image", {300, 200}, s.frame));
+    REQUIRE(doc.face().find("image"));
+    CHECK(doc.face().find("image")->points.size() == 2);
+    // The autosave holds the unsaved work, and loads.
+    s.frame->autosaveNow();
+    REQUIRE(fs::exists(s.frame->autosaveFile()));
+    Face back = loadFace(s.frame->autosaveFile(), *registry);
+    CHECK(back.width == 600);
+    CHECK(back.find("image"));
+    // Saving properly removes it, also when saved under another name.
+    const fs::path autosaved = s.frame->autosaveFile();
+    REQUIRE(s.frame->saveAs(test::outputDir() / "gui-settings.ctface"));
+    CHECK_FALSE(fs::exists(autosaved));
+    CHECK_FALSE(fs::exists(s.frame->autosaveFile()));
+}
+
 int main(int argc, char** argv) {
     wxApp::SetInstance(new wxApp());
     int wxArgc = 1;

@@ -15,6 +15,17 @@ std::size_t indexOrThrow(const Face& f, const std::string& id) {
 
 } // namespace
 
+void setFaceInfo(Document& doc, const std::string& name, double width, double height, std::optional<Colour> background) {
+    if (!(width > 0) || !(height > 0)) throw Error("the canvas needs a positive width and height");
+    Commit commit(doc);
+    Face& f = commit.face();
+    f.name = name;
+    f.width = width;
+    f.height = height;
+    f.background = background;
+    commit.push("Change the face's settings");
+}
+
 void addParameter(Document& doc, const Parameter& p) {
     Commit commit(doc);
     commit.face().profile.add(p);

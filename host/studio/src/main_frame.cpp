@@ -178,6 +178,7 @@ bool MainFrame::save() {
 }
 
 bool MainFrame::saveAs(const std::filesystem::path& file) {
+    const auto previousAutosave = autosaveFile(); // named after the file it was saved as before
     try {
         state_.document().saveAs(file);
     } catch (const Error& e) {
@@ -185,6 +186,7 @@ bool MainFrame::saveAs(const std::filesystem::path& file) {
         return false;
     }
     std::error_code ec;
+    std::filesystem::remove(previousAutosave, ec);
     std::filesystem::remove(autosaveFile(), ec);
     history_.AddFileToHistory(wxString::FromUTF8(std::filesystem::absolute(file).string()));
     state_.changed(Change::View);

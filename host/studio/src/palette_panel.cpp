@@ -2,6 +2,7 @@
 
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/core/commands.hpp>
+#include <chartoon/core/part_library.hpp>
 #include <chartoon/core/parts.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
@@ -10,6 +11,7 @@
 #include <chartoon/registry.hpp>
 
 #include <wx/dnd.h>
+#include <wx/filedlg.h>
 #include <wx/imaglist.h>
 #include <wx/listctrl.h>
 #include <wx/sizer.h>
@@ -112,7 +114,18 @@ void PalettePanel::rebuild() {
     auto* images = new wxImageList(thumb, thumb);
     for (const auto* t : state_.registry().componentTypes()) {
         ComponentPtr sample = makeDefaultComponent(state_.registry(), t->id, {40, 30});
-        if (!sample || sample->points.size() < 3) continue;
+        if (t->id == "chartoon.image") {
+            // No sample to draw without a file: the flower of the repertoire stands in.
+            sample = state_.registry().create(t->id);
+            if (!sample->setProperty("src", (core::PartLibrary::bundledRepertoire() / "images/flower.png").string())) continue;
+            for (Point q : {Point{20, 10}, Point{60, 50}}) {
+                ControlPoint cp;
+                cp.kind = PointKind::Frozen;
+                cp.rest = q;
+                sample->points.push_back(cp);
+            }
+        }
+        if (!sample || sample->points.size() < 2) continue;
         Face f;
         f.width = 80;
         f.height = 60;
@@ -143,6 +156,34 @@ void PalettePanel::rebuild() {
 
 bool PalettePanel::insert(const std::string& what, Point p, wxWindow* parent) {
     auto& doc = state_.document();
+    if (what == "type:chartoon.image") {
+        std::optional<std::string> file;
+        if (askImage) {
+            file = askImage();
+        } else {
+            wxFileDialog d(parent, "Image for the new component", "", "", "Images (*.png;*.jpg;*.jpeg;*.gif)|*.png;*.jpg;*.jpeg;*.gif",
+                           wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+            if (d.ShowModal() == wxID_OK) file = d.GetPath().utf8_string();
+        }
+        if (!file) return false;
+        ComponentPtr c = state_.registry().create("chartoon.image");
+        c->id = "image";
+        if (!c->setProperty("src", *file)) {
+            if (state_.onError) state_.onError("cannot read the image " + *file);
+            return false;
+        }
+        for (Point q : {Point{p.x - 32, p.y - 32}, Point{p.x + 32, p.y + 32}}) {
+            ControlPoint cp;
+            cp.kind = PointKind::Frozen;
+            cp.rest = q;
+            c->points.push_back(cp);
+        }
+        std::string id;
+        if (!state_.run([&] { id = core::addComponent(doc, c); })) return false;
+        state_.selection().set({id});
+        state_.changed(Change::Selection);
+        return true;
+    }
     if (what.rfind("type:", 0) == 0) {
         ComponentPtr c = makeDefaultComponent(state_.registry(), what.substr(5), p);
         if (!c) {

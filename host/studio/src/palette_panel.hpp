@@ -22,6 +22,8 @@ public:
     bool insert(const std::string& what, Point p, wxWindow* parentForDialogs);
     // Asks for a part's prefix (nullopt: cancelled). A dialog unless replaced (tests do).
     std::function<std::optional<std::string>(const std::string& partName)> askPrefix;
+    // Asks for an image file for a new image component (nullopt: cancelled).
+    std::function<std::optional<std::string>()> askImage;
 
 private:
     StudioState& state_;

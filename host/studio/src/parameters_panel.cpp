@@ -122,6 +122,7 @@ void ParametersPanel::editParameter(const std::string& id) {
     menu.Append(1, wxString::FromUTF8("Rename…"));
     menu.Append(2, wxString::FromUTF8("Range (min neutral max step)…"));
     menu.Append(3, wxString::FromUTF8("Label and group…"));
+    menu.Append(4, "Delete (when nothing uses it)");
     const int chosen = GetPopupMenuSelectionFromUser(menu);
     auto& doc = state_.document();
     const Parameter* p = doc.face().profile.find(id);
@@ -141,6 +142,8 @@ void ParametersPanel::editParameter(const std::string& id) {
         }
         in >> st;
         state_.run([&] { core::setParameterRange(doc, id, mn, ne, mx, st); });
+    } else if (chosen == 4) {
+        state_.run([&] { core::removeParameter(doc, id); });
     } else if (chosen == 3) {
         wxTextEntryDialog d(this, "label | group:", "Describe parameter", wxString::FromUTF8(p->label + " | " + p->group));
         if (d.ShowModal() != wxID_OK) return;

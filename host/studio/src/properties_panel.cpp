@@ -56,10 +56,21 @@ void PropertiesPanel::rebuild() {
             for (const auto& s : c->type().properties) shown += " " + c->property(s.key).value_or("");
         }
     }
+    if (state_.selection().empty() && !state_.selectedPoint())
+        shown += "face " + face.name + formatNumber(face.width) + "x" + formatNumber(face.height) + (face.background ? face.background->toString() : "none");
     if (shown == shown_) return;
     shown_ = shown;
     building_ = true;
     grid_->Clear();
+    if (state_.selection().empty() && !state_.selectedPoint()) {
+        // Nothing selected: the face itself.
+        grid_->Append(new wxPropertyCategory("Face"));
+        grid_->Append(new wxStringProperty("Name", "face.name", wxString::FromUTF8(face.name)));
+        grid_->Append(new wxFloatProperty("Canvas width", "face.width", face.width));
+        grid_->Append(new wxFloatProperty("Canvas height", "face.height", face.height));
+        grid_->Append(new wxBoolProperty("Background", "face.hasBackground", face.background.has_value()));
+        grid_->Append(new wxColourProperty("Background colour", "face.background", toWx(face.background.value_or(Colour{255, 255, 255, 255}))));
+    }
     wxArrayString params;
     params.Add("(none)");
     for (const auto& p : face.profile.parameters()) params.Add(wxString::FromUTF8(p.id));
@@ -136,6 +147,22 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
     wxPGProperty* prop = e.GetProperty();
     auto& doc = state_.document();
     const Face& face = doc.face();
+    if (key.rfind("face.", 0) == 0) {
+        std::string name = face.name;
+        double w = face.width, h = face.height;
+        std::optional<Colour> bg = face.background;
+        if (key == "face.name") name = prop->GetValueAsString().utf8_string();
+        else if (key == "face.width") w = prop->GetValue().GetDouble();
+        else if (key == "face.height") h = prop->GetValue().GetDouble();
+        else if (key == "face.hasBackground") bg = prop->GetValue().GetBool() ? std::optional<Colour>(bg.value_or(Colour{255, 255, 255, 255})) : std::nullopt;
+        else if (key == "face.background") {
+            wxColour c;
+            c << prop->GetValue();
+            bg = Colour{c.Red(), c.Green(), c.Blue(), 255};
+        }
+        state_.run([&] { core::setFaceInfo(doc, name, w, h, bg); });
+        return;
+    }
     if (key.rfind("pt.", 0) == 0 && state_.selectedPoint()) {
         const PointRef pt = *state_.selectedPoint();
         const ControlPoint p = face.find(pt.component)->points[pt.index];

@@ -7,6 +7,7 @@
 #include <chartoon/layer.hpp>
 #include <chartoon/point.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ void setPointLabel(Document& doc, const std::string& id, std::size_t index, cons
 void setPointId(Document& doc, const std::string& id, std::size_t index, const std::string& pointId);
 void setSegmentSmooth(Document& doc, const std::string& id, int segment, bool on);
 void setSegmentInvisible(Document& doc, const std::string& id, int segment, bool on);
+
+// The face itself: name, canvas size, background (none: transparent).
+void setFaceInfo(Document& doc, const std::string& name, double width, double height, std::optional<Colour> background);
 
 // Parameters
 void addParameter(Document& doc, const Parameter& p);
