@@ -155,6 +155,17 @@ void SkeletonComponent::transformRest(const Affine& m) {
     }
 }
 
+std::vector<ControlPoint>* SkeletonComponent::editablePoints(std::string_view list) {
+    return list == "body" ? &body : nullptr;
+}
+
+void SkeletonComponent::editedPoint(std::string_view list, std::size_t index) {
+    if (list != "body" || index >= body.size()) return;
+    std::vector<PointBinding> fresh = bindBody(kind_, skeletonRest(), skeletonClosed, std::span(body).subspan(index, 1));
+    if (binding.size() != body.size()) binding.resize(body.size());
+    binding[index] = fresh.front();
+}
+
 std::vector<ComponentAction> SkeletonComponent::actions() const {
     return {{"rebind", "Re-bind the body to the skeleton"}};
 }

@@ -21,6 +21,9 @@ public:
     void check(const XmlReader& reader, Diagnostics& out) const override;
     void pose(const PoseContext& ctx, std::span<const Point> skeleton, PosedComponent& out) const override;
     void transformRest(const Affine& m) override;
+    std::vector<ControlPoint>* editablePoints(std::string_view list) override;
+    // A moved body point is bound anew from its new place (the rest of the binding stays).
+    void editedPoint(std::string_view list, std::size_t index) override;
     std::vector<ComponentAction> actions() const override;
     bool runAction(std::string_view key) override;
     std::optional<std::string> property(std::string_view key) const override;

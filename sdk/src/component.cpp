@@ -25,6 +25,9 @@ bool Component::animated() const {
     return false;
 }
 
+std::vector<ControlPoint>* Component::editablePoints(std::string_view) { return nullptr; }
+void Component::editedPoint(std::string_view, std::size_t) {}
+
 std::vector<ComponentAction> Component::actions() const { return {}; }
 bool Component::runAction(std::string_view) { return false; }
 

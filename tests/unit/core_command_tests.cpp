@@ -211,3 +211,29 @@ TEST_CASE("a click selects the outermost composite, a second click reaches the p
     s.prune(doc.face());
     CHECK(s.empty());
 }
+
+TEST_CASE("a skeleton's body point is shaped in place and bound anew; the rest of the binding stays") {
+    Document doc = openRepertoire("round.ctface");
+    const std::string before = saved(doc);
+    auto bodyOf = [&] {
+        ParameterValues v(doc.face().profile);
+        return pose(doc.face(), v).find("left.brow")->pointSets.at(0);
+    };
+    const PosedPointSet original = bodyOf();
+    // Body point 2 (above the arch) goes up by 3, to (0, -14) in the brow's frame.
+    moveListPoint(doc, "left.brow", "body", 2, {0, -14}, "drag body");
+    const PosedPointSet set = bodyOf();
+    // It sits where it was put (placed by the composite: scale 1.1 about (143, 180)).
+    CHECK(set.points.at(2).x == Approx(143).margin(1e-9));
+    CHECK(set.points.at(2).y == Approx(180 - 14 * 1.1).margin(1e-9));
+    // It was bound anew (to the arch's master, its nearest skeleton point), the others not.
+    CHECK(set.bindings.at(2).kind == PointBinding::Kind::Point);
+    CHECK(set.bindings.at(2).target == 1);
+    CHECK(set.bindings.at(2).offset.y == Approx(-8));
+    CHECK(set.bindings.at(3).offset == original.bindings.at(3).offset);
+    CHECK(set.points.at(3) == original.points.at(3));
+    // One undo step; undone exactly.
+    REQUIRE(doc.undo());
+    CHECK(saved(doc) == before);
+    CHECK_THROWS_WITH(moveListPoint(doc, "left.eye", "body", 0, {0, 0}), Catch::Contains("has no body points to edit"));
+}

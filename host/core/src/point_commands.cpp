@@ -71,6 +71,18 @@ void movePoint(Document& doc, const std::string& id, std::size_t index, Point re
     commit.push("Move " + pointName(c, index), mergeKey);
 }
 
+void moveListPoint(Document& doc, const std::string& id, const std::string& list, std::size_t index, Point rest,
+                   const std::string& mergeKey) {
+    Commit commit(doc);
+    Component& c = commit.modify(id);
+    std::vector<ControlPoint>* pts = c.editablePoints(list);
+    if (!pts) throw Error("component '" + id + "' has no " + list + " points to edit");
+    if (index >= pts->size()) throw Error("component '" + id + "' has no " + list + " point " + std::to_string(index));
+    (*pts)[index].rest = rest;
+    c.editedPoint(list, index);
+    commit.push("Move " + id + " " + list + " point " + std::to_string(index), mergeKey);
+}
+
 void deletePoint(Document& doc, const std::string& id, std::size_t index) {
     Commit commit(doc);
     Component& c = commit.modify(id);

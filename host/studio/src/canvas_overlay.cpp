@@ -117,6 +117,15 @@ void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const Over
                 else cairo_line_to(cr, p.x, p.y);
             }
             cairo_stroke(cr);
+            // The body's points, to shape it (outside Test Mode).
+            if (selected && !state.testMode)
+                for (const auto& set : pc.pointSets)
+                    for (Point q : set.points) {
+                        Point d = dev(q);
+                        colour(cr, 0.55, 0.3, 0.7);
+                        cairo_arc(cr, d.x, d.y, 3.5, 0, 2 * M_PI);
+                        cairo_stroke(cr);
+                    }
         }
         if (!o.pointKinds || !(selected || showAll)) continue;
         for (std::size_t i = 0; i < pc.points.size(); ++i) {

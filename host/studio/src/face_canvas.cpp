@@ -188,6 +188,20 @@ void FaceCanvas::press(wxPoint at, bool shift, bool copy) {
                     drag_ = Drag::Range;
                 }
     if (drag_ == Drag::Range) return;
+    // A selected skeleton's body points are shaped directly (outside Test Mode).
+    if (!state_.testMode && !nearest)
+        for (const auto& pc : pose.components) {
+            if (!state_.selection().contains(pc.component->id)) continue;
+            for (const auto& set : pc.pointSets)
+                for (std::size_t i = 0; i < set.points.size(); ++i)
+                    if (distance(set.points[i], p) < best) {
+                        best = distance(set.points[i], p);
+                        dragPoint_ = PointRef{pc.component->id, i};
+                        dragList_ = set.name;
+                        drag_ = Drag::ListPoint;
+                    }
+        }
+    if (drag_ == Drag::ListPoint) return;
     // A corner of the selection's box scales it about the opposite corner.
     if (!state_.testMode && !state_.selection().empty() && !nearest) {
         Bounds b = selectionBounds(state_);
@@ -263,6 +277,13 @@ void FaceCanvas::drag(wxPoint at) {
     case Drag::Point:
         state_.run([&] { core::movePoint(state_.document(), dragPoint_->component, dragPoint_->index, p, key); });
         return;
+    case Drag::ListPoint: {
+        // Into the component's own frame (behaviours and composites), where its points live.
+        const PosedComponent* pc = state_.pose().find(dragPoint_->component);
+        const Point local = pc ? pc->transform.inverse().apply(p) : p;
+        state_.run([&] { core::moveListPoint(state_.document(), dragPoint_->component, dragList_, dragPoint_->index, local, key); });
+        return;
+    }
     case Drag::Range: {
         const RangeHandle& h = *dragRange_;
         const Component* c = state_.document().face().find(h.point.component);

@@ -56,7 +56,8 @@ private:
     double zoom_ = 1;
     Point pan_;
     // The gesture under way.
-    enum class Drag { None, Move, Point, Range, Test, Pan, Scale } drag_ = Drag::None;
+    enum class Drag { None, Move, Point, Range, Test, Pan, Scale, ListPoint } drag_ = Drag::None;
+    std::string dragList_; // the point list of a ListPoint drag ("body")
     Point scaleAnchor_; // the corner opposite the one dragged
     Point dragStart_, lastDrawing_;
     wxPoint panStart_;

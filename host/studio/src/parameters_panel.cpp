@@ -11,6 +11,7 @@
 #include <wx/textdlg.h>
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace chartoon::studio {
@@ -61,6 +62,9 @@ void ParametersPanel::rebuild() {
     buttons->Add(reset, 0, wxALL, 4);
     buttons->Add(add, 0, wxALL, 4);
     sizer->Add(buttons, 0);
+    // Two eyes made from one feature share labels ("Eye open"): those rows show their ids.
+    std::map<std::string, int> labelUses;
+    for (const auto& p : prof.parameters()) ++labelUses[p.label];
     std::string group = "\x01";
     for (const auto& p : prof.parameters()) {
         if (p.group != group) {
@@ -70,7 +74,8 @@ void ParametersPanel::rebuild() {
             sizer->Add(head, 0, wxLEFT | wxTOP, 6);
         }
         auto* row = new wxBoxSizer(wxHORIZONTAL);
-        auto* label = new wxStaticText(this, wxID_ANY, wxString::FromUTF8(p.label.empty() ? p.id : p.label), wxDefaultPosition, wxSize(130, -1),
+        const bool ambiguous = p.label.empty() || labelUses[p.label] > 1;
+        auto* label = new wxStaticText(this, wxID_ANY, wxString::FromUTF8(ambiguous ? p.id : p.label), wxDefaultPosition, wxSize(130, -1),
                                        wxST_ELLIPSIZE_END);
         label->SetToolTip(wxString::FromUTF8(p.id));
         auto* s = new wxSlider(this, wxID_ANY, 0, 0, steps, wxDefaultPosition, wxSize(140, -1));

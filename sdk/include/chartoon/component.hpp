@@ -98,6 +98,12 @@ public:
     // references override and call the base.
     virtual void renameReferences(const Renamer& r);
 
+    // Further point lists a type lets editors edit (a skeleton's "body"): named as the
+    // PosedPointSet it reports. nullptr when there is no such list.
+    virtual std::vector<ControlPoint>* editablePoints(std::string_view list);
+    // Called after an editor moved point `index` of that list (a skeleton binds it anew).
+    virtual void editedPoint(std::string_view list, std::size_t index);
+
     // The type's own operations, and running one by key (false: unknown key).
     virtual std::vector<ComponentAction> actions() const;
     virtual bool runAction(std::string_view key);

@@ -53,6 +53,9 @@ void addPoint(Document& doc, const std::string& id, std::size_t index, const Con
 // Moves the rest position; a master's ranges move with it.
 void movePoint(Document& doc, const std::string& id, std::size_t index, Point rest, const std::string& mergeKey = {});
 void deletePoint(Document& doc, const std::string& id, std::size_t index);
+// A point of a further list a type lets editors edit (a skeleton's "body").
+void moveListPoint(Document& doc, const std::string& id, const std::string& list, std::size_t index, Point rest,
+                   const std::string& mergeKey = {});
 // To master: no drives yet; to slave: `master` names it; to frozen or fixed: drives dropped.
 void setPointKind(Document& doc, const std::string& id, std::size_t index, PointKind kind, const std::string& master = {});
 // axis 'x' or 'y'; a drive without a parameter removes it.
