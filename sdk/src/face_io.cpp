@@ -89,9 +89,7 @@ XmlElement parameterToXml(const Parameter& p) {
     return e;
 }
 
-namespace {
-
-void readParameters(const XmlElement& list, const XmlReader& r, Profile& profile, Diagnostics& diag) {
+void readParameterList(const XmlElement& list, const XmlReader& r, Profile& profile, Diagnostics& diag) {
     std::unordered_map<std::string, int> lines;
     for (const auto& pe : list.children) {
         try {
@@ -105,8 +103,6 @@ void readParameters(const XmlElement& list, const XmlReader& r, Profile& profile
         }
     }
 }
-
-} // namespace
 
 Face readFace(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base) {
     XmlReader r(doc.file);
@@ -126,7 +122,7 @@ Face readFace(const XmlDocument& doc, const Registry& registry, const std::files
     Diagnostics diag;
     for (const auto& child : root.children) {
         if (child.name == "parameters") {
-            readParameters(child, r, face.profile, diag);
+            readParameterList(child, r, face.profile, diag);
         } else if (child.name == "components") {
             for (const auto& ce : child.children) {
                 try {
@@ -186,7 +182,7 @@ Profile loadProfile(const std::filesystem::path& file) {
     r.expectRoot(doc.root, "chartoon-profile", profileFormatVersion, "profile");
     Profile profile;
     Diagnostics diag;
-    readParameters(doc.root, r, profile, diag);
+    readParameterList(doc.root, r, profile, diag);
     diag.throwIfAny();
     return profile;
 }

@@ -81,12 +81,7 @@ Part readPart(const XmlDocument& doc, const Registry& registry, const std::files
             if (c.name == "description") {
                 part.description = c.text;
             } else if (c.name == "parameters") {
-                for (const auto& pe : c.children) {
-                    if (pe.name != "parameter") r.fail(pe, "unknown element <" + pe.name + "> in <parameters>");
-                    Parameter p = readParameter(pe, r);
-                    if (part.parameters.find(p.id)) r.fail(pe, "parameter '" + p.id + "' is declared twice");
-                    part.parameters.add(std::move(p));
-                }
+                readParameterList(c, r, part.parameters, diag);
             } else if (c.name == "components") {
                 for (const auto& ce : c.children) {
                     try {

@@ -36,5 +36,8 @@ CHARTOON_API XmlElement componentToXml(const Component& c, const std::filesystem
 // Reading parameters (shared by faces, profiles and parts).
 CHARTOON_API Parameter readParameter(const XmlElement& e, const XmlReader& reader);
 CHARTOON_API XmlElement parameterToXml(const Parameter& p);
+// Every <parameter> child of `list` into the profile; each problem (an invalid or repeated
+// parameter, another element) goes to `out`, the good ones are kept.
+CHARTOON_API void readParameterList(const XmlElement& list, const XmlReader& reader, Profile& profile, Diagnostics& out);
 
 } // namespace chartoon
