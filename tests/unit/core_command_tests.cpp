@@ -237,3 +237,26 @@ TEST_CASE("a skeleton's body point is shaped in place and bound anew; the rest o
     CHECK(saved(doc) == before);
     CHECK_THROWS_WITH(moveListPoint(doc, "left.eye", "body", 0, {0, 0}), Catch::Contains("has no body points to edit"));
 }
+
+TEST_CASE("a point added to or deleted from a skeleton re-binds its body; the body's segments stay") {
+    Document doc = openRepertoire("round.ctface");
+    const std::string smooth = *doc.face().find("left.brow")->property("smooth");
+    ControlPoint extra;
+    extra.kind = PointKind::Fixed;
+    extra.rest = {17, -2};
+    addPoint(doc, "left.brow", 2, extra);
+    const Component& brow = *doc.face().find("left.brow");
+    CHECK(brow.points.size() == 4);
+    CHECK(*brow.property("smooth") == smooth);
+    CHECK(doc.history().undoDescription() == "Add a fixed point to left.brow (its body bound anew)");
+    ParameterValues v(doc.face().profile);
+    const Pose posed = pose(doc.face(), v);
+    for (const auto& b : posed.find("left.brow")->pointSets.at(0).bindings) CHECK(b.target < 4); // every binding names a point that exists
+    deletePoint(doc, "left.brow", 0);
+    CHECK(doc.face().find("left.brow")->points.size() == 3);
+    CHECK(*doc.face().find("left.brow")->property("smooth") == smooth);
+    doc.undo();
+    doc.undo();
+    CHECK(doc.face().find("left.brow")->points.size() == 3);
+    CHECK(doc.face().find("left.brow")->points[0].id == "joint");
+}

@@ -51,13 +51,20 @@ void shiftSegments(Component& c, std::size_t index, bool inserted) {
 
 } // namespace
 
+// A component whose points drive another list (a skeleton and its body): its segment lists
+// belong to that list, and its binding names its points by number, so a point added or
+// removed means binding anew.
+bool drivesAnotherList(Component& c) { return c.editablePoints("body") != nullptr; }
+
 void addPoint(Document& doc, const std::string& id, std::size_t index, const ControlPoint& p) {
     Commit commit(doc);
     Component& c = commit.modify(id);
     if (index > c.points.size()) index = c.points.size();
     c.points.insert(c.points.begin() + static_cast<std::ptrdiff_t>(index), p);
-    shiftSegments(c, index, true);
-    commit.push("Add a " + std::string(toString(p.kind)) + " point to " + id);
+    const bool skeleton = drivesAnotherList(c);
+    if (skeleton) c.runAction("rebind");
+    else shiftSegments(c, index, true);
+    commit.push("Add a " + std::string(toString(p.kind)) + " point to " + id + (skeleton ? " (its body bound anew)" : ""));
 }
 
 void movePoint(Document& doc, const std::string& id, std::size_t index, Point rest, const std::string& mergeKey) {
@@ -89,8 +96,10 @@ void deletePoint(Document& doc, const std::string& id, std::size_t index) {
     pointOf(c, index);
     std::string name = pointName(c, index);
     c.points.erase(c.points.begin() + static_cast<std::ptrdiff_t>(index));
-    shiftSegments(c, index, false);
-    commit.push("Delete " + name);
+    const bool skeleton = drivesAnotherList(c);
+    if (skeleton) c.runAction("rebind");
+    else shiftSegments(c, index, false);
+    commit.push("Delete " + name + (skeleton ? " (the body bound anew)" : ""));
 }
 
 void setPointKind(Document& doc, const std::string& id, std::size_t index, PointKind kind, const std::string& master) {
