@@ -13,7 +13,7 @@ packages=(
   # the studio
   libwxgtk3.2-dev
   # tests (the studio's under a virtual display)
-  catch2 python3 xvfb xauth
+  catch2 python3 xvfb xauth ffmpeg
 )
 
 missing=()

@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <thread>
@@ -188,6 +189,33 @@ TEST_CASE("sound is muxed into MP4 and WebM, cut to the video's length") {
         CHECK(info.audioDuration == Approx(51.0 / 25).margin(0.08));
     }
     CHECK_THROWS_WITH(VideoSink(test::outputDir() / "x.gif", VideoOptions{wav, 23}), Catch::Contains("a GIF has no sound"));
+}
+
+TEST_CASE("OGG and FLAC sound mux as well as WAV") {
+    // The ffmpeg command (a test package) turns the generated tone into the other formats.
+    auto wav = test::outputDir() / "tone-src.wav";
+    writeWav(wav, 1.5, 44100);
+    for (const char* ext : {"ogg", "flac"}) {
+        INFO(ext);
+        auto sound = test::outputDir() / (std::string("tone.") + ext);
+        fs::remove(sound);
+        const std::string cmd = "ffmpeg -v error -y -i '" + wav.string() + "' '" + sound.string() + "'";
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        AnimationSource src = animation();
+        ExportOptions o;
+        o.width = 64;
+        o.height = 64;
+        o.fps = 10;
+        o.to = 1;
+        VideoOptions vo;
+        vo.audio = sound;
+        auto file = test::outputDir() / (std::string("sound-") + ext + ".webm");
+        VideoSink sink(file, vo);
+        exportFrames(face(), src, o, sink);
+        VideoInfo info = probeVideo(file);
+        CHECK(info.audioCodec == "opus");
+        CHECK(info.audioDuration == Approx(11.0 / 10).margin(0.08));
+    }
 }
 
 TEST_CASE("a real WAV from a lip-sync tool muxes too") {
