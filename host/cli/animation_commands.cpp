@@ -58,8 +58,7 @@ Action addSampleCommand(CLI::App& app) {
 }
 
 Action addOpsCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("ops", "List every animation operator with its arguments");
-    (void)cmd;
+    app.add_subcommand("ops", "List every animation operator with its arguments");
     return [] {
         for (const auto* op : registry().operatorTypes()) {
             std::cout << op->id << "  —  " << op->description << (op->usesSlice ? "" : " (whole animation)") << "\n";

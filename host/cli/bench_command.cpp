@@ -130,15 +130,14 @@ Row measure(const Face& face, std::size_t frames) {
     // Posing alone.
     std::size_t poses = 0;
     auto t0 = Clock::now();
-    double sink = 0;
+    volatile std::size_t sink = 0; // keeps the poses from being optimised away
     while (since(t0) < 0.5) {
         for (int k = 0; k < 50; ++k, ++poses) {
             sweep(face, poses, v);
-            sink += static_cast<double>(pose(face, v).components.size());
+            sink = sink + pose(face, v).components.size();
         }
     }
     r.poseMicros = since(t0) / static_cast<double>(poses) * 1e6;
-    if (sink < 0) std::cout << "";
     // The player: pose the foreground, paint over the cached background.
     FramePainter painter(face, 640, 480, face.background);
     RasterCanvas canvas(640, 480);

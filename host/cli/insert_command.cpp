@@ -76,8 +76,7 @@ Action addInsertCommand(CLI::App& app) {
 }
 
 Action addLibraryCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("library", "List the parts of the library: bundled features, CHARTOON_LIBRARY_PATH and the user's folder");
-    (void)cmd;
+    app.add_subcommand("library", "List the parts of the library: bundled features, CHARTOON_LIBRARY_PATH and the user's folder");
     return [] {
         core::PartLibrary lib = core::PartLibrary::standard();
         lib.scan(registry());

@@ -9,8 +9,7 @@
 namespace chartoon::cli {
 
 Action addPluginsCommand(CLI::App& app) {
-    CLI::App* cmd = app.add_subcommand("plugins", "List the loaded plugins and the types they register, and every rejected plugin with its reason");
-    (void)cmd;
+    app.add_subcommand("plugins", "List the loaded plugins and the types they register, and every rejected plugin with its reason");
     return [] {
         Registry& reg = registry(true);
         std::cout << "Plugin folders:\n";

@@ -48,7 +48,7 @@ Bounds selectionBounds(StudioState& state) {
     return b;
 }
 
-void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const OverlayOptions& o, double canvasW, double canvasH) {
+void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const OverlayOptions& o) {
     const Face& face = state.document().face();
     const Pose& pose = state.pose();
     auto dev = [&](Point p) { return view.apply(p); };
@@ -68,8 +68,6 @@ void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const Over
         }
         cairo_stroke(cr);
     }
-    (void)canvasW;
-    (void)canvasH;
     // The selection: a dashed box round each selected component (composites: round their parts).
     const double dash[] = {4, 3};
     for (const auto& id : state.selection().ids()) {

@@ -31,6 +31,6 @@ std::vector<RangeHandle> rangeHandles(StudioState& state, const std::string& com
 // corners.
 Bounds selectionBounds(StudioState& state);
 
-void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const OverlayOptions& o, double canvasW, double canvasH);
+void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const OverlayOptions& o);
 
 } // namespace chartoon::studio

@@ -91,7 +91,7 @@ void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {
         r.restore();
         cairo_restore(cr);
     }
-    drawOverlay(cr, state_, v, overlay_, w, h);
+    drawOverlay(cr, state_, v, overlay_);
     // The polygon tool's points so far, and the segment to the pointer.
     if (!contour_.empty()) {
         cairo_set_source_rgb(cr, 0.9, 0.2, 0.5);
@@ -154,7 +154,7 @@ void FaceCanvas::press(wxPoint at, bool shift, bool copy) {
     const Face& face = state_.document().face();
     const double grab = 7 / std::max(1e-9, view().a);
     ++gesture_;
-    dragStart_ = lastDrawing_ = p;
+    lastDrawing_ = p;
     if (tool_ != Tool::Select) {
         contour_.push_back(snapped(p));
         Refresh();

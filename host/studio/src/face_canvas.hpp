@@ -59,7 +59,7 @@ private:
     enum class Drag { None, Move, Point, Range, Test, Pan, Scale, ListPoint } drag_ = Drag::None;
     std::string dragList_; // the point list of a ListPoint drag ("body")
     Point scaleAnchor_; // the corner opposite the one dragged
-    Point dragStart_, lastDrawing_;
+    Point lastDrawing_;
     wxPoint panStart_;
     std::optional<PointRef> dragPoint_;
     std::optional<RangeHandle> dragRange_;
