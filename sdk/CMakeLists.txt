@@ -2,12 +2,14 @@
 add_library(chartoon-sdk SHARED
   src/error.cpp
   src/xml.cpp
+  src/input_file.cpp
   src/geometry.cpp
   src/path.cpp
   src/style.cpp
   src/parameter.cpp
   src/layer_and_points.cpp
   src/component.cpp
+  src/mirroring.cpp
   src/component_io.cpp
   src/registry.cpp
   src/face.cpp

@@ -36,7 +36,9 @@ chartoon_add_test_suite(model-tests
   unit/component_pose_tests.cpp
   unit/behaviour_tests.cpp
   unit/face_file_tests.cpp
-  unit/malformed_file_tests.cpp)
+  unit/malformed_file_tests.cpp
+  unit/semantics_tests.cpp)
+target_link_libraries(model-tests PRIVATE chartoon-core)
 
 chartoon_add_test_suite(structure-tests
   unit/skeleton_tests.cpp

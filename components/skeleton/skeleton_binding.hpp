@@ -1,5 +1,5 @@
 // Binding a skeleton's body to it (computed once from the rest pose) and posing the body
-// from the posed skeleton, as DESIGN §3 defines for point and edge skeletons.
+// from the posed skeleton, as docs/architecture.md ("Model: skeletons") defines for point and edge skeletons.
 #pragma once
 
 #include <chartoon/geometry.hpp>

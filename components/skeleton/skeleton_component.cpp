@@ -2,7 +2,12 @@
 
 #include <chartoon/component_io.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/face.hpp>
+#include <chartoon/parameter.hpp>
+#include <chartoon/pose.hpp>
 #include <chartoon/xml.hpp>
+
+#include <algorithm>
 
 namespace chartoon::components {
 
@@ -37,7 +42,22 @@ void SkeletonComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
     bodyClosed = readShape(e, r, "body", true);
     smooth = readIndexRanges(e, r, "smooth");
     invisible = readIndexRanges(e, r, "invisible");
-    r.rejectOtherChildren(e, {"style", "points", "behaviours", "body", "binding"}, "a " + typeId() + " component");
+    r.rejectOtherChildren(e, {"style", "points", "behaviours", "body", "binding", "skeleton-drawing"}, "a " + typeId() + " component");
+    if (const XmlElement* d = e.child("skeleton-drawing")) {
+        const std::string when = r.requireString(*d, "show");
+        if (when == "never") skeletonDrawing.when = SkeletonDrawing::When::Never;
+        else if (when == "always") skeletonDrawing.when = SkeletonDrawing::When::Always;
+        else if (when == "while") skeletonDrawing.when = SkeletonDrawing::When::While;
+        else r.fail(*d, "<skeleton-drawing> show must be never, always or while, not '" + when + "'");
+        if (skeletonDrawing.when == SkeletonDrawing::When::While) {
+            skeletonDrawing.parameter = r.requireString(*d, "param");
+            skeletonDrawing.from = r.requireNumber(*d, "from");
+            skeletonDrawing.to = r.requireNumber(*d, "to");
+            if (skeletonDrawing.from > skeletonDrawing.to) r.fail(*d, "<skeleton-drawing> from must not be above to");
+        }
+        r.rejectOtherChildren(*d, {"style"});
+        if (const XmlElement* st = d->child("style")) skeletonDrawing.style = readStyle(*st, r);
+    }
     const XmlElement* bindingElement = e.child("binding");
     if (const XmlElement* b = e.child("body")) body = readPoints(*b, r);
     if (!bindingElement) {
@@ -71,6 +91,13 @@ void SkeletonComponent::save(XmlElement& e, const SaveContext&) const {
     if (!smooth.empty()) e.set("smooth", smooth.toString());
     if (!invisible.empty()) e.set("invisible", invisible.toString());
     e.add(pointsToXml(body, "body"));
+    if (skeletonDrawing.when != SkeletonDrawing::When::Never) {
+        XmlElement& d = e.addChild("skeleton-drawing");
+        d.set("show", std::string(skeletonDrawing.when == SkeletonDrawing::When::Always ? "always" : "while"));
+        if (skeletonDrawing.when == SkeletonDrawing::When::While)
+            d.set("param", skeletonDrawing.parameter).set("from", skeletonDrawing.from).set("to", skeletonDrawing.to);
+        d.add(styleToXml(skeletonDrawing.style));
+    }
     XmlElement& list = e.addChild("binding");
     for (const auto& b : binding) {
         XmlElement& be = list.addChild("bind");
@@ -122,7 +149,19 @@ void SkeletonComponent::check(const XmlReader& r, Diagnostics& out) const {
     if (invisible.maxIndex() >= segs) problem("invisible segment " + std::to_string(invisible.maxIndex()) + " does not exist in the body");
 }
 
-void SkeletonComponent::pose(const PoseContext&, std::span<const Point> skeleton, PosedComponent& out) const {
+bool SkeletonComponent::skeletonShown(const PoseContext& ctx) const {
+    switch (skeletonDrawing.when) {
+    case SkeletonDrawing::When::Never: return false;
+    case SkeletonDrawing::When::Always: return true;
+    case SkeletonDrawing::When::While: break;
+    }
+    const auto i = ctx.face.profile.indexOf(skeletonDrawing.parameter);
+    if (!i) return false;
+    const double v = ctx.face.profile[*i].quantize(ctx.values.at(*i));
+    return v >= skeletonDrawing.from && v <= skeletonDrawing.to;
+}
+
+void SkeletonComponent::pose(const PoseContext& ctx, std::span<const Point> skeleton, PosedComponent& out) const {
     std::vector<Point> posedBody = poseBody(skeleton, skeletonClosed, body, binding);
     ContourPaths paths = buildContour(posedBody, bodyClosed, smooth, invisible);
     Drawable& d = out.drawables.emplace_back();
@@ -131,6 +170,25 @@ void SkeletonComponent::pose(const PoseContext&, std::span<const Point> skeleton
     d.strokeIsFill = paths.strokeIsFill;
     d.style = style;
     out.pointSets.push_back({"body", std::move(posedBody), binding});
+    if (skeleton.size() >= 2 && skeletonShown(ctx)) {
+        ContourPaths bones = buildContour(skeleton, skeletonClosed, {}, {});
+        Drawable& sd = out.drawables.emplace_back();
+        sd.fill = std::move(bones.fill);
+        sd.stroke = std::move(bones.stroke);
+        sd.strokeIsFill = bones.strokeIsFill;
+        sd.style = skeletonDrawing.style;
+    }
+}
+
+void SkeletonComponent::collectParameters(std::vector<std::string>& out) const {
+    Component::collectParameters(out);
+    const std::string& p = skeletonDrawing.parameter;
+    if (!p.empty() && std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+}
+
+void SkeletonComponent::renameReferences(const Renamer& r) {
+    Component::renameReferences(r);
+    if (!skeletonDrawing.parameter.empty() && r.parameter) skeletonDrawing.parameter = r.parameter(skeletonDrawing.parameter);
 }
 
 void SkeletonComponent::transformRest(const Affine& m) {

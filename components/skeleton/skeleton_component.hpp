@@ -40,7 +40,26 @@ public:
     IndexRanges smooth, invisible; // body segments
     std::vector<PointBinding> binding; // one per body point
 
+    // Whether the skeleton itself is drawn, over the body and in its own style: never (the
+    // default), always, or while a parameter is within [from, to] (raw values).
+    struct SkeletonDrawing {
+        enum class When { Never, Always, While };
+        When when = When::Never;
+        std::string parameter;
+        double from = 0, to = 0;
+        Style style;
+        SkeletonDrawing() {
+            style.filled = false;
+            style.stroke = Colour{0x55, 0x55, 0x55};
+            style.strokeWidth = 1;
+        }
+    } skeletonDrawing;
+
+    void collectParameters(std::vector<std::string>& out) const override;
+    void renameReferences(const Renamer& r) override;
+
 private:
+    bool skeletonShown(const PoseContext& ctx) const;
     SkeletonKind kind_;
 };
 

@@ -43,13 +43,13 @@ Action addSampleCommand(CLI::App& app) {
     cmd->add_option("--fps", a->fps, "Frames per second (default 25)")->check(CLI::PositiveNumber);
     cmd->add_option("--from", a->from, "Start time in seconds (default 0)");
     cmd->add_option("--to", a->to, "End time in seconds (default: the animation's end)");
-    cmd->add_option("--face", a->face, "A .ctface whose every parameter gets a column (neutral where not animated)");
+    cmd->add_option("--face", a->face, "A .ctface or .ctprofile whose every parameter gets a column (neutral where not animated)");
     cmd->add_option("-o,--output", a->output, "The .ctmovie to write")->required();
     return [a] {
         Animation anim = loadAnimation(a->anim);
-        std::optional<Face> face;
-        if (!a->face.empty()) face = loadFace(a->face, registry());
-        MovieScript m = sampleAnimation(anim, face ? &face->profile : nullptr, a->fps, a->from, a->to);
+        std::optional<Profile> profile;
+        if (!a->face.empty()) profile = loadProfileOf(a->face);
+        MovieScript m = sampleAnimation(anim, profile ? &*profile : nullptr, a->fps, a->from, a->to);
         saveMovieScript(m, a->output);
         std::cout << "wrote " << a->output << ": " << m.frames() << " frames at " << formatNumber(m.fps) << " fps, "
                   << m.columns.size() << " columns\n";
@@ -90,7 +90,7 @@ Action addOpCommand(CLI::App& app) {
     cmd->add_option("--to", a->to, "Slice end in seconds (default: the end)");
     cmd->add_option("--channels", a->channels, "Channels to change, ID,ID,… (default: all)");
     cmd->add_option("--arg", a->args, "An operator argument, KEY=VALUE (repeatable)")->type_name("KEY=VALUE");
-    cmd->add_option("--face", a->face, "A .ctface: its parameters' neutrals and ranges (for flips, exaggerate, clamping)");
+    cmd->add_option("--face", a->face, "A .ctface or .ctprofile: its parameters' neutrals and ranges (for flips, exaggerate, clamping)");
     cmd->add_option("--clip", a->clip, "Where cut and copy write the slice (.ctanim)");
     cmd->add_option("-o,--output", a->output, "The .ctanim to write")->required();
     return [a] {
@@ -106,10 +106,10 @@ Action addOpCommand(CLI::App& app) {
             if (eq == std::string::npos || eq == 0) throw UserError("--arg takes KEY=VALUE, not '" + kv + "'");
             call.args[kv.substr(0, eq)] = kv.substr(eq + 1);
         }
-        std::optional<Face> face;
+        std::optional<Profile> profile;
         if (!a->face.empty()) {
-            face = loadFace(a->face, registry());
-            call.profile = &face->profile;
+            profile = loadProfileOf(a->face);
+            call.profile = &*profile;
         }
         std::optional<Animation> source;
         if (auto it = call.args.find("from"); it != call.args.end()) {

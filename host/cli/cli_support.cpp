@@ -1,5 +1,6 @@
 #include "cli_support.hpp"
 
+#include <chartoon/face_io.hpp>
 #include <chartoon/plugin_loader.hpp>
 #include <chartoon/xml.hpp>
 
@@ -50,6 +51,13 @@ std::optional<Colour> parseBackground(const std::string& text) {
     if (!c) throw UserError("--background takes a colour like #ffffff, or none, not '" + text + "'");
     if (c->transparent()) return std::nullopt;
     return c;
+}
+
+Profile loadProfileOf(const std::string& file) {
+    const std::string ext = std::filesystem::path(file).extension().string();
+    if (ext == ".ctprofile") return loadProfile(file);
+    if (ext == ".ctface") return loadFace(file, registry()).profile;
+    throw UserError("--face takes a .ctface or a .ctprofile, not '" + file + "'");
 }
 
 void addSetOption(CLI::App& cmd, std::vector<std::string>& sets) {

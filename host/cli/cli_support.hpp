@@ -33,6 +33,9 @@ std::pair<int, int> parseSize(const std::string& text);
 // A colour, or "none" for transparent.
 std::optional<Colour> parseBackground(const std::string& text);
 
+// The parameters the animation tools work with: a .ctprofile, or the profile of a .ctface.
+Profile loadProfileOf(const std::string& file);
+
 // Adds the --set option to a subcommand.
 void addSetOption(CLI::App& cmd, std::vector<std::string>& sets);
 

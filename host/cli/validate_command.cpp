@@ -1,8 +1,10 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 
+#include <chartoon/animation.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/movie_script.hpp>
 #include <chartoon/part.hpp>
 
 #include <iostream>
@@ -13,25 +15,34 @@ namespace chartoon::cli {
 Action addValidateCommand(CLI::App& app) {
     auto files = std::make_shared<std::vector<std::string>>();
     CLI::App* cmd = app.add_subcommand(
-        "validate", "Check CharToon files (.ctface, .ctprofile, .ctpart); prints file:line: message for each problem, exit 1 if any");
+        "validate",
+        "Check CharToon files (.ctface, .ctprofile, .ctpart, .ctanim, .ctmovie); prints file:line: message for each problem "
+        "and each warning, exit 1 if any problem");
     cmd->add_option("FILE", *files, "Files to check")->required();
     return [files] {
         int bad = 0;
         for (const auto& f : *files) {
             std::filesystem::path p(f);
+            Diagnostics warnings;
+            bool ok = true;
             try {
-                std::error_code ec;
-                if (!std::filesystem::is_regular_file(p, ec)) throw Error("no such file", f);
                 std::string ext = p.extension().string();
-                if (ext == ".ctface") loadFace(p, registry());
-                else if (ext == ".ctprofile") loadProfile(p);
-                else if (ext == ".ctpart") loadPart(p, registry());
-                else throw Error("unknown kind of file '" + ext + "' (expected .ctface, .ctprofile or .ctpart)", f);
-                std::cout << f << ": ok\n";
+                if (ext == ".ctface") loadFace(p, registry(), &warnings);
+                else if (ext == ".ctprofile") loadProfile(p, &warnings);
+                else if (ext == ".ctpart") loadPart(p, registry(), &warnings);
+                else if (ext == ".ctanim") loadAnimation(p, &warnings);
+                else if (ext == ".ctmovie") loadMovieScript(p);
+                else throw Error("unknown kind of file '" + ext + "' (expected .ctface, .ctprofile, .ctpart, .ctanim or .ctmovie)", f);
             } catch (const Error& e) {
                 std::cerr << e.what() << "\n";
+                ok = false;
                 ++bad;
             }
+            for (const auto& w : warnings.warnings()) {
+                const std::string where = w.file().empty() ? f : w.file() + (w.line() ? ":" + std::to_string(w.line()) : "");
+                std::cerr << where << ": warning: " << w.message() << "\n";
+            }
+            if (ok) std::cout << f << ": ok" << (warnings.warnings().empty() ? "" : " (with warnings)") << "\n";
         }
         return bad ? 1 : 0;
     };

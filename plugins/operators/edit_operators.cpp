@@ -2,9 +2,11 @@
 #include "slice_support.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/parameter.hpp>
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace chartoon::operators {
@@ -25,6 +27,43 @@ Animation sliceOf(Animation& a, const OperatorCall& call, double t0, double t1) 
         clip.channels.push_back(std::move(out));
     });
     return clip;
+}
+
+// Where the channel is just before t: at a step, the first of the knots there.
+double valueBefore(const Channel& c, double t) {
+    for (const auto& k : c.knots)
+        if (k.time == t) return k.value;
+    return c.valueAt(t, 0);
+}
+
+// The clip's channel laid exactly over [at, at + len] (held at its ends to fill the slice),
+// the original exactly outside it — unchanged before `at`, and after the slice either as it
+// was (overwrite) or moved later by `len` (insert) — with a step at each end where the two
+// differ. An empty original is the parameter's neutral when the profile says what it is.
+std::vector<Knot> pastedKnots(const Channel& original, const Channel& clip, double at, double len, bool insert,
+                              std::optional<double> neutral) {
+    Channel orig = original;
+    if (orig.knots.empty() && neutral) orig.knots.push_back({at, *neutral});
+    std::vector<Knot> inside;
+    if (clip.knots.front().time > 0) inside.push_back({0, clip.knots.front().value});
+    inside.insert(inside.end(), clip.knots.begin(), clip.knots.end());
+    if (inside.back().time < len) inside.push_back({len, inside.back().value});
+
+    std::vector<Knot> out;
+    for (const auto& k : orig.knots)
+        if (k.time < at) out.push_back(k);
+    const bool hasOriginal = !orig.knots.empty();
+    if (hasOriginal && valueBefore(orig, at) != inside.front().value) out.push_back({at, valueBefore(orig, at)});
+    for (const auto& k : inside) out.push_back({at + k.time, k.value});
+    if (hasOriginal) {
+        const double resume = insert ? orig.valueAt(at, 0) : orig.valueAt(at + len, 0);
+        if (resume != inside.back().value) out.push_back({at + len, resume});
+        for (const auto& k : orig.knots) {
+            if (insert && k.time > at) out.push_back({k.time + len, k.value});
+            if (!insert && k.time > at + len) out.push_back(k);
+        }
+    }
+    return out;
 }
 
 } // namespace
@@ -100,19 +139,9 @@ OperatorType pasteOperator() {
                                                            : src.parameter;
             if (!call.selected(target) || src.knots.empty()) continue;
             Channel& c = a.channel(target);
-            if (!c.knots.empty()) {
-                const double hold = c.valueAt(at, 0);
-                if (insert) {
-                    splitSlice(c, at, at);
-                    for (auto& k : c.knots)
-                        if (k.time > at) k.time += len;
-                    if (c.startTime() <= at && c.endTime() > at) c.insert({at + len, hold});
-                } else {
-                    splitSlice(c, at, at + len);
-                    std::erase_if(c.knots, [&](const Knot& k) { return k.time > at && k.time < at + len; });
-                }
-            }
-            for (const auto& k : src.knots) c.insert({at + k.time, k.value});
+            std::optional<double> neutral;
+            if (const Parameter* par = call.profile ? call.profile->find(target) : nullptr) neutral = par->neutral;
+            c.knots = pastedKnots(c, src, at, len, insert, neutral);
         }
     };
     return op;

@@ -1,5 +1,6 @@
 #include <chartoon/animation.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/parameter.hpp>
 
 #include <algorithm>
@@ -83,6 +84,9 @@ Animation readAnimation(const XmlDocument& doc) {
                 if (ke.name != "knot") r.fail(ke, "unknown element <" + ke.name + "> in <channel>");
                 Knot k{r.requireNumber(ke, "t"), r.requireNumber(ke, "v")};
                 if (k.time < 0) r.fail(ke, "knot time " + formatNumber(k.time) + " is before 0");
+                if (k.time > limits::duration)
+                    r.fail(ke, "knot time " + formatNumber(k.time) + " s is beyond the longest animation CharToon plays (" +
+                                   formatNumber(limits::duration) + " s)");
                 if (!c.knots.empty() && k.time < c.knots.back().time)
                     r.fail(ke, "knot at " + formatNumber(k.time) + " s comes after one at " + formatNumber(c.knots.back().time) +
                                    " s; knots must be in time order");
@@ -97,7 +101,12 @@ Animation readAnimation(const XmlDocument& doc) {
     return a;
 }
 
-Animation loadAnimation(const std::filesystem::path& file) { return readAnimation(readXmlFile(file)); }
+Animation loadAnimation(const std::filesystem::path& file, Diagnostics* warnings) {
+    XmlDocument doc = readXmlFile(file);
+    Animation a = readAnimation(doc);
+    if (warnings) reportUnread(doc.root, doc.file, *warnings);
+    return a;
+}
 
 XmlElement animationToXml(const Animation& a) {
     XmlElement root("chartoon-animation");

@@ -1,4 +1,5 @@
 #include <chartoon/component_io.hpp>
+#include <chartoon/error.hpp>
 
 namespace chartoon {
 namespace {
@@ -33,6 +34,7 @@ void rejectUnknownChild(const XmlElement& parent, const XmlElement& child, const
 } // namespace
 
 Style readStyle(const XmlElement& e, const XmlReader& r) {
+    e.markRead();
     Style s;
     s.filled = r.boolean(e, "filled", s.filled);
     s.fill = readColour(e, r, "fill", s.fill);
@@ -52,37 +54,82 @@ XmlElement styleToXml(const Style& s) {
     return e;
 }
 
-std::vector<ControlPoint> readPoints(const XmlElement& list, const XmlReader& r) {
-    std::vector<ControlPoint> out;
-    for (const auto& pe : list.children) {
-        if (pe.name != "point") rejectUnknownChild(list, pe, r);
-        ControlPoint p;
-        p.line = pe.line;
-        p.id = r.string(pe, "id");
+namespace {
+
+// One point; a problem goes to `out` and the point is kept with what could be read, so that
+// the checks after reading still see every point (a polygon keeps its count).
+ControlPoint readPoint(const XmlElement& pe, const XmlReader& r, Diagnostics& out) {
+    ControlPoint p;
+    p.line = pe.line;
+    auto attempt = [&](auto&& f) {
+        try {
+            f();
+        } catch (const Error& e) {
+            out.add(e);
+        }
+    };
+    attempt([&] { p.id = r.string(pe, "id"); });
+    attempt([&] { p.master = r.string(pe, "master"); });
+    bool knownKind = false;
+    attempt([&] {
         const std::string& kind = r.requireString(pe, "kind");
         auto k = parsePointKind(kind);
+        // Reported, then guessed from the rest of the point, so that nothing else is blamed on it.
+        p.kind = !p.master.empty() ? PointKind::Slave : !pe.children.empty() ? PointKind::Master : PointKind::Frozen;
         if (!k) r.fail(pe, "unknown point kind '" + kind + "' (master, slave, frozen or fixed)");
         p.kind = *k;
-        p.rest = {r.requireNumber(pe, "x"), r.requireNumber(pe, "y")};
-        p.label = r.string(pe, "label");
+        knownKind = true;
+    });
+    attempt([&] { p.rest = {r.requireNumber(pe, "x"), r.requireNumber(pe, "y")}; });
+    attempt([&] { p.label = r.string(pe, "label"); });
+    attempt([&] {
         p.step = r.number(pe, "step", 0);
-        if (p.step < 0) r.fail(pe, "<point> step must not be negative");
-        p.master = r.string(pe, "master");
-        if (p.kind == PointKind::Slave && p.master.empty())
-            r.fail(pe, "slave point '" + p.id + "' has no master (add master=\"point\" or \"component/point\")");
-        if (p.kind != PointKind::Slave && !p.master.empty())
-            r.fail(pe, "only a slave point has a master; this one is " + std::string(toString(p.kind)));
-        for (const auto& de : pe.children) {
+        if (p.step < 0) {
+            p.step = 0;
+            r.fail(pe, "<point> step must not be negative");
+        }
+    });
+    if (knownKind) {
+        attempt([&] {
+            if (p.kind == PointKind::Slave && p.master.empty())
+                r.fail(pe, "slave point '" + p.id + "' has no master (add master=\"point\" or \"component/point\")");
+            if (p.kind != PointKind::Slave && !p.master.empty())
+                r.fail(pe, "only a slave point has a master; this one is " + std::string(toString(p.kind)));
+        });
+    }
+    for (const auto& de : pe.children) {
+        attempt([&] {
             if (de.name != "x" && de.name != "y") rejectUnknownChild(pe, de, r);
             if (p.kind != PointKind::Master)
                 r.fail(de, "a " + std::string(toString(p.kind)) + " point cannot be driven by a parameter; only a master can");
             Drive& d = de.name == "x" ? p.x : p.y;
             if (d.active()) r.fail(de, "<point> has two <" + de.name + "> drives");
             d = readDrive(de, r);
-        }
-        out.push_back(std::move(p));
+        });
     }
-    return out;
+    return p;
+}
+
+} // namespace
+
+std::vector<ControlPoint> readPoints(const XmlElement& list, const XmlReader& r, Diagnostics& out) {
+    list.markRead();
+    std::vector<ControlPoint> pts;
+    for (const auto& pe : list.children) {
+        if (pe.name != "point") {
+            out.add(r.error(pe, "unknown element <" + pe.name + "> in <" + list.name + ">"));
+            continue;
+        }
+        pts.push_back(readPoint(pe, r, out));
+    }
+    return pts;
+}
+
+std::vector<ControlPoint> readPoints(const XmlElement& list, const XmlReader& r) {
+    Diagnostics diag;
+    auto pts = readPoints(list, r, diag);
+    diag.throwIfAny();
+    return pts;
 }
 
 XmlElement pointsToXml(const std::vector<ControlPoint>& pts, const char* name) {
@@ -101,6 +148,7 @@ XmlElement pointsToXml(const std::vector<ControlPoint>& pts, const char* name) {
 }
 
 Behaviours readBehaviours(const XmlElement& e, const XmlReader& r) {
+    e.markRead();
     Behaviours b;
     for (const auto& c : e.children) {
         if (c.name == "translate" || c.name == "scale") {

@@ -3,7 +3,12 @@
 #include <chartoon/registry.hpp>
 #include <chartoon/xml.hpp>
 
+#include <chartoon/face_io.hpp>
+#include <chartoon/input_file.hpp>
+
 #include <algorithm>
+#include <cmath>
+#include <set>
 #include <unordered_map>
 
 namespace chartoon {
@@ -83,6 +88,20 @@ struct Checker {
     Diagnostics& out;
     XmlReader reader;
     std::vector<FaceNode>& nodes;
+    const std::set<std::string>& unreadable; // declarations whose problem was reported already
+    std::set<std::string> reportedUnknown;
+
+    // What a type refers to beyond the drives the SDK knows (a skeleton drawn while a
+    // parameter is in a range) must exist too.
+    void checkOtherReferences(const Component& c) {
+        std::vector<std::string> used;
+        c.collectParameters(used);
+        for (const auto& p : used) {
+            if (face.profile.find(p) || unreadable.count(p) || reportedUnknown.count(p)) continue;
+            problem(c.line, "component '" + c.id + "' refers to the unknown parameter '" + p + "'");
+            reportedUnknown.insert(p);
+        }
+    }
 
     void problem(int line, const std::string& message) { out.add(face.sourceFile, line, message); }
 
@@ -91,7 +110,8 @@ struct Checker {
         if (!d.active()) return;
         auto idx = face.profile.indexOf(d.parameter);
         if (!idx) {
-            problem(line, what + " refers to the unknown parameter '" + d.parameter + "'");
+            if (!unreadable.count(d.parameter)) problem(line, what + " refers to the unknown parameter '" + d.parameter + "'");
+            reportedUnknown.insert(d.parameter);
             return;
         }
         d.parameterIndex = static_cast<int>(*idx);
@@ -103,8 +123,32 @@ struct Checker {
     void flatten(Component& c, int parent, int topLevel, int depth) {
         int self = static_cast<int>(nodes.size());
         nodes.push_back({&c, parent, topLevel, depth});
-        if (auto* kids = c.mutableChildren())
-            for (auto& k : *kids) flatten(*k, self, topLevel, depth + 1);
+        auto* kids = c.mutableChildren();
+        if (!kids || kids->empty()) return;
+        // Loading refuses deeper files; this catches faces built deeper in memory, before
+        // posing recurses through them.
+        if (depth + 1 > limits::compositeDepth) {
+            problem(c.line, "component '" + c.id + "': composites are nested more than " +
+                                std::to_string(limits::compositeDepth) + " deep");
+            return;
+        }
+        for (auto& k : *kids) flatten(*k, self, topLevel, depth + 1);
+    }
+
+    // A step that does not divide the way from the rest to an end cannot reach that end.
+    void warnAboutPointStep(const ControlPoint& p, const Drive& d, int line, const std::string& what) {
+        if (!(p.step > 0) || !d.active()) return;
+        const double rest = &d == &p.x ? p.rest.x : p.rest.y;
+        for (double side : {d.high() - rest, rest - d.low()}) {
+            const double steps = side / p.step;
+            if (std::abs(steps - std::round(steps)) > 1e-6) {
+                out.warn(Error(what + ": its step " + formatNumber(p.step) + " does not divide its range [" +
+                                   formatNumber(d.low()) + ", " + formatNumber(d.high()) + "] from the rest value " +
+                                   formatNumber(rest) + "; the end is not reached",
+                               face.sourceFile, line));
+                return;
+            }
+        }
     }
 
     int nodeOf(const std::string& id) const {
@@ -128,6 +172,8 @@ struct Checker {
                 problem(line, what + " is " + std::string(toString(p.kind)) + " but driven by a parameter; only a master point can be");
             resolve(p.x, line, what + " x", p.rest.x);
             resolve(p.y, line, what + " y", p.rest.y);
+            warnAboutPointStep(p, p.x, line, what + " x");
+            warnAboutPointStep(p, p.y, line, what + " y");
         }
     }
 
@@ -149,7 +195,8 @@ struct Checker {
             }
             int mn = compId == c.id ? self : nodeOf(compId);
             if (mn < 0) {
-                problem(line, what + ": its master '" + p.master + "' names no component '" + compId + "'");
+                if (!unreadable.count(compId))
+                    problem(line, what + ": its master '" + p.master + "' names no component '" + compId + "'");
                 continue;
             }
             const Component& owner = *nodes[static_cast<std::size_t>(mn)].component;
@@ -179,21 +226,31 @@ struct Checker {
         if (b.visibility.active()) {
             if (auto idx = face.profile.indexOf(b.visibility.parameter))
                 b.visibility.parameterIndex = static_cast<int>(*idx);
-            else
+            else if (!unreadable.count(b.visibility.parameter)) {
+                reportedUnknown.insert(b.visibility.parameter);
                 problem(c.line, who + " visibility refers to the unknown parameter '" + b.visibility.parameter + "'");
+            }
         }
     }
 };
 
 } // namespace
 
-void Face::check(Diagnostics& out) {
+void Face::check(Diagnostics& out) { check(out, {}); }
+
+void Face::check(Diagnostics& out, const std::set<std::string>& alreadyReported) {
     bound_ = false;
     nodes_.clear();
-    Checker ck{*this, out, XmlReader(sourceFile), nodes_};
+    Checker ck{*this, out, XmlReader(sourceFile), nodes_, alreadyReported};
+    for (const auto& p : profile.parameters()) warnAboutStep(p, sourceFile, out);
     if (!(width > 0) || !(height > 0)) ck.problem(0, "the canvas needs a positive width and height");
     for (std::size_t i = 0; i < components_.size(); ++i) ck.flatten(*components_[i], -1, static_cast<int>(i), 0);
 
+    std::size_t pointTotal = 0;
+    for (const auto& n : nodes_) pointTotal += n.component->points.size();
+    if (pointTotal > limits::pointCount)
+        ck.problem(0, "the face has " + std::to_string(pointTotal) + " points; at most " + std::to_string(limits::pointCount) +
+                          " are allowed");
     std::unordered_map<std::string, int> firstLine;
     for (const auto& n : nodes_) {
         const Component& c = *n.component;
@@ -208,6 +265,7 @@ void Face::check(Diagnostics& out) {
         ck.checkPoints(c);
         ck.checkSlaves(c, static_cast<int>(ni));
         ck.checkBehaviours(c);
+        ck.checkOtherReferences(c);
         if (nodes_[ni].parent < 0 && c.layer.background() && c.animated())
             ck.problem(c.line, "component '" + c.id + "' is animated but sits in background layer " + c.layer.toString() +
                                    "; background layers hold static components only (use a foreground layer fg0–fg9)");

@@ -3,16 +3,21 @@
 #include <chartoon/face_io.hpp>
 #include <chartoon/registry.hpp>
 
+#include <chartoon/input_file.hpp>
+
+#include <cmath>
+#include <set>
 #include <unordered_map>
 
 namespace chartoon {
 namespace {
 
+// Problems in the component's points go to `diag` and the component is still returned, so
+// that the face's rules are checked with it; any other problem throws.
 ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Registry& registry,
-                           const std::filesystem::path& base);
-
-ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Registry& registry,
-                           const std::filesystem::path& base) {
+                           const std::filesystem::path& base, Diagnostics& diag, int depth) {
+    if (depth > limits::compositeDepth)
+        r.fail(e, "components are nested more than " + std::to_string(limits::compositeDepth) + " deep");
     const std::string& typeId = r.requireString(e, "type");
     const ComponentType* type = registry.componentType(typeId);
     if (!type) r.fail(e, "unknown component type '" + typeId + "' (is its plugin installed? see `chartoon plugins`)");
@@ -28,14 +33,16 @@ ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Regist
     auto l = Layer::parse(layer);
     if (!l) r.fail(e, "unknown layer '" + layer + "' (bg0–bg9 or fg0–fg9)");
     c->layer = *l;
+    c->hidden = r.boolean(e, "hidden", false);
     for (const auto& child : e.children) {
         if (child.name == "style") c->style = readStyle(child, r);
-        else if (child.name == "points") c->points = readPoints(child, r);
+        else if (child.name == "points") c->points = readPoints(child, r, diag);
         else if (child.name == "behaviours") c->behaviours = readBehaviours(child, r);
     }
-    LoadContext ctx{r, base, [&r, &registry, &base](const XmlElement& child) {
+    LoadContext ctx{r, base, [&r, &registry, &base, &diag, depth](const XmlElement& child) {
                         if (child.name != "component") r.fail(child, "expected <component>, found <" + child.name + ">");
-                        return readComponent(child, r, registry, base);
+                        child.markRead();
+                        return readComponent(child, r, registry, base, diag, depth + 1);
                     }};
     try {
         c->load(e, ctx, version);
@@ -50,13 +57,23 @@ ComponentPtr readComponent(const XmlElement& e, const XmlReader& r, const Regist
 } // namespace
 
 ComponentPtr readComponentXml(const XmlElement& e, const XmlReader& reader, const Registry& registry,
+                              const std::filesystem::path& baseDirectory, Diagnostics& diag) {
+    e.markRead();
+    return readComponent(e, reader, registry, baseDirectory, diag, 0);
+}
+
+ComponentPtr readComponentXml(const XmlElement& e, const XmlReader& reader, const Registry& registry,
                               const std::filesystem::path& baseDirectory) {
-    return readComponent(e, reader, registry, baseDirectory);
+    Diagnostics diag;
+    ComponentPtr c = readComponentXml(e, reader, registry, baseDirectory, diag);
+    diag.throwIfAny();
+    return c;
 }
 
 XmlElement componentToXml(const Component& c, const std::filesystem::path& base) {
     XmlElement e("component");
     e.set("type", c.typeId()).set("version", c.typeVersion()).set("id", c.id).set("layer", c.layer.toString());
+    if (c.hidden) e.setBool("hidden", true);
     e.add(styleToXml(c.style));
     if (!c.points.empty()) e.add(pointsToXml(c.points));
     if (c.behaviours != Behaviours{}) e.add(behavioursToXml(c.behaviours));
@@ -75,6 +92,9 @@ Parameter readParameter(const XmlElement& e, const XmlReader& r) {
     p.neutral = r.number(e, "neutral", 0);
     p.max = r.number(e, "max", 1);
     p.step = r.number(e, "step", 0);
+    const std::string mirror = r.string(e, "mirror", "anatomical");
+    if (mirror == "screen") p.direction = Parameter::Direction::Screen;
+    else if (mirror != "anatomical") r.fail(e, "<parameter> mirror must be anatomical or screen, not '" + mirror + "'");
     if (auto why = p.problem(); !why.empty()) r.fail(e, why);
     return p;
 }
@@ -86,17 +106,22 @@ XmlElement parameterToXml(const Parameter& p) {
     if (!p.group.empty()) e.set("group", p.group);
     e.set("min", p.min).set("neutral", p.neutral).set("max", p.max);
     if (p.step != 0) e.set("step", p.step);
+    if (p.direction == Parameter::Direction::Screen) e.set("mirror", std::string("screen"));
     return e;
 }
 
-void readParameterList(const XmlElement& list, const XmlReader& r, Profile& profile, Diagnostics& diag) {
+void readParameterList(const XmlElement& list, const XmlReader& r, Profile& profile, Diagnostics& diag,
+                       std::set<std::string>* unreadable) {
+    list.markRead();
     std::unordered_map<std::string, int> lines;
     for (const auto& pe : list.children) {
+        if (unreadable && pe.attribute("id")) unreadable->insert(*pe.attribute("id"));
         try {
             if (pe.name != "parameter") r.fail(pe, "unknown element <" + pe.name + "> in <" + list.name + ">");
             Parameter p = readParameter(pe, r);
             if (auto [it, fresh] = lines.emplace(p.id, pe.line); !fresh)
                 r.fail(pe, "parameter '" + p.id + "' is declared twice (first at line " + std::to_string(it->second) + ")");
+            if (unreadable) unreadable->erase(p.id);
             profile.add(std::move(p));
         } catch (const Error& e) {
             diag.add(e);
@@ -104,31 +129,65 @@ void readParameterList(const XmlElement& list, const XmlReader& r, Profile& prof
     }
 }
 
-Face readFace(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base) {
+void warnAboutStep(const Parameter& p, const std::string& file, Diagnostics& out) {
+    if (!(p.step > 0)) return;
+    for (double side : {p.max - p.neutral, p.neutral - p.min}) {
+        const double steps = side / p.step;
+        if (std::abs(steps - std::round(steps)) > 1e-6) {
+            out.warn(Error("parameter '" + p.id + "': its step " + formatNumber(p.step) + " does not divide its range [" +
+                               formatNumber(p.min) + ", " + formatNumber(p.max) + "] from the neutral " +
+                               formatNumber(p.neutral) + "; the end is not reached",
+                           file, p.line));
+            return;
+        }
+    }
+}
+
+Face readFace(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base, Diagnostics* warnings) {
     XmlReader r(doc.file);
     const XmlElement& root = doc.root;
     r.expectRoot(root, "chartoon-face", faceFormatVersion, "file");
     Face face;
     face.sourceFile = doc.file;
-    face.name = r.string(root, "name");
-    face.width = r.number(root, "width", face.width);
-    face.height = r.number(root, "height", face.height);
-    if (!(face.width > 0) || !(face.height > 0)) r.fail(root, "width and height must be positive");
-    if (const std::string* bg = root.attribute("background")) {
-        auto c = Colour::parse(*bg);
-        if (!c) r.fail(root, "background is not a colour: '" + *bg + "'");
-        if (!c->transparent()) face.background = *c;
-    }
     Diagnostics diag;
+    auto attempt = [&](auto&& f) {
+        try {
+            f();
+        } catch (const Error& e) {
+            diag.add(e);
+        }
+    };
+    attempt([&] { face.name = r.string(root, "name"); });
+    attempt([&] {
+        face.width = r.number(root, "width", face.width);
+        face.height = r.number(root, "height", face.height);
+        if (!(face.width > 0) || !(face.height > 0)) r.fail(root, "width and height must be positive");
+        if (face.width > limits::canvasSide || face.height > limits::canvasSide)
+            r.fail(root, "the canvas may be at most " + formatNumber(limits::canvasSide) + " units on a side");
+    });
+    attempt([&] {
+        if (const std::string* bg = root.attribute("background")) {
+            auto c = Colour::parse(*bg);
+            if (!c) r.fail(root, "background is not a colour: '" + *bg + "'");
+            if (!c->transparent()) face.background = *c;
+        }
+    });
+    // Names whose declaration had a problem already reported: what refers to them is not
+    // blamed a second time.
+    std::set<std::string> unreadable;
     for (const auto& child : root.children) {
         if (child.name == "parameters") {
-            readParameterList(child, r, face.profile, diag);
+            readParameterList(child, r, face.profile, diag, &unreadable);
         } else if (child.name == "components") {
+            child.markRead();
             for (const auto& ce : child.children) {
                 try {
                     if (ce.name != "component") r.fail(ce, "unknown element <" + ce.name + "> in <components>");
-                    face.add(readComponent(ce, r, registry, base));
+                    face.add(readComponentXml(ce, r, registry, base, diag));
+                    if (face.components().size() > limits::componentCount)
+                        r.fail(ce, "a face may hold at most " + std::to_string(limits::componentCount) + " components");
                 } catch (const Error& e) {
+                    if (const std::string* id = ce.attribute("id")) unreadable.insert(*id);
                     diag.add(e);
                 }
             }
@@ -136,15 +195,19 @@ Face readFace(const XmlDocument& doc, const Registry& registry, const std::files
             diag.add(r.error(child, "unknown element <" + child.name + "> in <chartoon-face>"));
         }
     }
-    // Rules across the document only make sense once every part has been read.
-    if (diag.empty()) face.check(diag);
+    // Rules across the document, checked with whatever could be read.
+    face.check(diag, unreadable);
+    if (warnings) {
+        reportUnread(root, doc.file, *warnings);
+        for (const auto& w : diag.warnings()) warnings->warn(w);
+    }
     diag.throwIfAny();
     return face;
 }
 
-Face loadFace(const std::filesystem::path& file, const Registry& registry) {
+Face loadFace(const std::filesystem::path& file, const Registry& registry, Diagnostics* warnings) {
     XmlDocument doc = readXmlFile(file);
-    return readFace(doc, registry, file.parent_path());
+    return readFace(doc, registry, file.parent_path(), warnings);
 }
 
 XmlElement faceToXml(const Face& face, const std::filesystem::path& base) {
@@ -176,13 +239,19 @@ void saveProfile(const Profile& profile, const std::string& faceName, const std:
     writeXmlFile(file, profileToXml(profile, faceName));
 }
 
-Profile loadProfile(const std::filesystem::path& file) {
+Profile loadProfile(const std::filesystem::path& file, Diagnostics* warnings) {
     XmlDocument doc = readXmlFile(file);
     XmlReader r(doc.file);
     r.expectRoot(doc.root, "chartoon-profile", profileFormatVersion, "profile");
     Profile profile;
     Diagnostics diag;
+    r.string(doc.root, "face");
     readParameterList(doc.root, r, profile, diag);
+    for (const auto& p : profile.parameters()) warnAboutStep(p, doc.file, diag);
+    if (warnings) {
+        reportUnread(doc.root, doc.file, *warnings);
+        for (const auto& w : diag.warnings()) warnings->warn(w);
+    }
     diag.throwIfAny();
     return profile;
 }

@@ -1,4 +1,5 @@
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/parameter.hpp>
 
@@ -80,7 +81,8 @@ MovieScript readMovieScript(const std::string& textIn, const std::string& file, 
         if (trim(line).empty()) continue;
         if (line[0] == '#') {
             if (auto f = fpsOf(line); f && !fps) {
-                if (!(*f > 0)) throw Error("the frame rate must be positive", file, lineNo);
+                if (!(*f > 0) || *f > limits::frameRate)
+                    throw Error("the frame rate must be above 0 and at most " + formatNumber(limits::frameRate) + " fps", file, lineNo);
                 fps = *f;
             } else {
                 m.comments.push_back(line);
@@ -137,6 +139,8 @@ MovieScript readMovieScript(const std::string& textIn, const std::string& file, 
         }
         for (int c : keepColumn) row.push_back(number(static_cast<std::size_t>(c)));
         if (ok) m.rows.push_back(std::move(row));
+        if (m.rows.size() > limits::frameCount)
+            throw Error("more than " + std::to_string(limits::frameCount) + " frames; CharToon reads no longer movie scripts", file, lineNo);
         if (diag.errors().size() >= 20) break; // enough to see what is wrong
     }
     if (header.empty()) throw Error("no header row (frame, time, parameter ids…)", file, lineNo ? lineNo : 1);
@@ -145,6 +149,10 @@ MovieScript readMovieScript(const std::string& textIn, const std::string& file, 
         m.fps = *fps;
     } else if (times.size() >= 2 && times[1] > times[0]) {
         m.fps = 1.0 / (times[1] - times[0]);
+        if (!(m.fps <= limits::frameRate))
+            throw Error("the time column gives " + formatNumber(m.fps) + " fps; at most " + formatNumber(limits::frameRate) +
+                            " are allowed",
+                        file, 1);
     } else {
         throw Error("no frame rate: add a line \"# fps 25\" (or a time column)", file, 1);
     }
@@ -155,11 +163,7 @@ MovieScript readMovieScript(const std::string& textIn, const std::string& file, 
 }
 
 MovieScript loadMovieScript(const std::filesystem::path& file, const MovieReadOptions& o, MovieReadReport* report) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error("cannot open the file", file.string());
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return readMovieScript(ss.str(), file.string(), o, report);
+    return readMovieScript(readInputFile(file, limits::movieBytes, "movie script"), file.string(), o, report);
 }
 
 std::string writeMovieScript(const MovieScript& m) {
@@ -181,9 +185,15 @@ std::string writeMovieScript(const MovieScript& m) {
 void saveMovieScript(const MovieScript& m, const std::filesystem::path& file) { writeFileAtomically(file, writeMovieScript(m)); }
 
 MovieScript sampleAnimation(const Animation& a, const Profile* profile, double fps, double from, double to) {
-    if (!(fps > 0)) throw Error("the frame rate must be positive");
+    if (!(fps > 0) || fps > limits::frameRate)
+        throw Error("the frame rate must be above 0 and at most " + formatNumber(limits::frameRate) + " fps");
+    if (!std::isfinite(from) || !std::isfinite(to)) throw Error("the start and end times must be finite numbers");
+    if (from < 0) throw Error("the start time must not be negative");
     if (to < 0) to = a.duration();
     if (to < from) throw Error("the end time is before the start time");
+    if ((to - from) * fps >= static_cast<double>(limits::frameCount))
+        throw Error("that is " + formatNumber(std::floor((to - from) * fps) + 1) + " frames; at most " +
+                    std::to_string(limits::frameCount) + " are allowed");
     MovieScript m;
     m.fps = fps;
     std::vector<double> neutrals;

@@ -66,7 +66,7 @@ Face partAsFace(const Part& part) {
     return f;
 }
 
-Part readPart(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base) {
+Part readPart(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& base, Diagnostics* warnings) {
     XmlReader r(doc.file);
     const XmlElement& root = doc.root;
     r.expectRoot(root, "chartoon-part", partFormatVersion, "part");
@@ -79,14 +79,16 @@ Part readPart(const XmlDocument& doc, const Registry& registry, const std::files
     for (const auto& c : root.children) {
         try {
             if (c.name == "description") {
+                c.markRead();
                 part.description = c.text;
             } else if (c.name == "parameters") {
                 readParameterList(c, r, part.parameters, diag);
             } else if (c.name == "components") {
+                c.markRead();
                 for (const auto& ce : c.children) {
                     try {
                         if (ce.name != "component") r.fail(ce, "unknown element <" + ce.name + "> in <components>");
-                        part.components.push_back(readComponentXml(ce, r, registry, base));
+                        part.components.push_back(readComponentXml(ce, r, registry, base, diag));
                     } catch (const Error& e) {
                         diag.add(e);
                     }
@@ -99,6 +101,7 @@ Part readPart(const XmlDocument& doc, const Registry& registry, const std::files
         }
     }
     if (diag.empty() && part.components.empty()) diag.add(r.error(root, "the part holds no components"));
+    if (warnings) reportUnread(root, doc.file, *warnings);
     diag.throwIfAny();
     // Its own rules: the components must be valid with the part's parameters.
     Face check = facePlacedAsIs(part);
@@ -106,8 +109,8 @@ Part readPart(const XmlDocument& doc, const Registry& registry, const std::files
     return part;
 }
 
-Part loadPart(const std::filesystem::path& file, const Registry& registry) {
-    return readPart(readXmlFile(file), registry, file.parent_path());
+Part loadPart(const std::filesystem::path& file, const Registry& registry, Diagnostics* warnings) {
+    return readPart(readXmlFile(file), registry, file.parent_path(), warnings);
 }
 
 XmlElement partToXml(const Part& part, const std::filesystem::path& base) {

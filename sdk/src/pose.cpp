@@ -5,6 +5,7 @@
 #include <chartoon/pose.hpp>
 #include <chartoon/raster_image.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace chartoon {
@@ -37,8 +38,16 @@ double driven(const Drive& d, std::span<const double> t, double rest) {
     return mapPiecewise(t[static_cast<std::size_t>(d.parameterIndex)], d.atMin, rest, d.atMax);
 }
 
-double snapped(double displacement, double step) {
-    return step > 0 ? std::round(displacement / step) * step : displacement;
+// The displacement snapped to the point's granularity: the nearest whole number of steps
+// that stays inside the drive's range (so a range 50..58 with a step of 5 gives 55 at its
+// high end, never 60). The slack keeps 3 × 0.1 inside a range ending at 0.3.
+double snapped(double displacement, double step, const Drive& d, double rest) {
+    if (!(step > 0) || d.parameterIndex < 0) return displacement;
+    const double lo = d.low() - rest, hi = d.high() - rest, slack = step * 1e-9;
+    double k = std::round(displacement / step);
+    if (k * step > hi + slack) k = std::floor(hi / step + 1e-9);
+    if (k * step < lo - slack) k = std::ceil(lo / step - 1e-9);
+    return std::clamp(k * step, lo, hi);
 }
 
 } // namespace
@@ -67,24 +76,14 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
             const ControlPoint& p = pts[pi];
             out[pi] = p.rest;
             if (p.kind == PointKind::Master) {
-                out[pi].x += snapped(driven(p.x, normalized, p.rest.x) - p.rest.x, p.step);
-                out[pi].y += snapped(driven(p.y, normalized, p.rest.y) - p.rest.y, p.step);
+                out[pi].x += snapped(driven(p.x, normalized, p.rest.x) - p.rest.x, p.step, p.x, p.rest.x);
+                out[pi].y += snapped(driven(p.y, normalized, p.rest.y) - p.rest.y, p.step, p.y, p.rest.y);
             }
         }
     }
-    for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
-        const auto& pts = nodes[ni].component->points;
-        for (std::size_t pi = 0; pi < pts.size(); ++pi) {
-            const ControlPoint& p = pts[pi];
-            if (p.kind != PointKind::Slave || p.masterNode < 0) continue;
-            const auto mn = static_cast<std::size_t>(p.masterNode), mp = static_cast<std::size_t>(p.masterPoint);
-            posedOf(ni)[pi] = p.rest + (posedOf(mn)[mp] - nodes[mn].component->points[mp].rest);
-        }
-    }
-
     // Each node's transform into drawing coordinates and its visibility, parents first
     // (nodes are in depth-first order).
-    std::vector<Affine> own(nodes.size()), inner(nodes.size());
+    std::vector<Affine> own(nodes.size()), inner(nodes.size()), restInner(nodes.size());
     std::vector<char> visible(nodes.size(), 1);
     for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
         const Component& c = *nodes[ni].component;
@@ -96,13 +95,40 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
         Affine outer = parent < 0 ? Affine{} : inner[static_cast<std::size_t>(parent)];
         own[ni] = outer * behaviour;
         inner[ni] = own[ni] * c.childTransform();
-        bool on = parent < 0 || visible[static_cast<std::size_t>(parent)];
+        restInner[ni] = (parent < 0 ? Affine{} : restInner[static_cast<std::size_t>(parent)]) * c.childTransform();
+        bool on = !c.hidden && (parent < 0 || visible[static_cast<std::size_t>(parent)]);
         if (on && b.visibility.parameterIndex >= 0) {
             const auto pi = static_cast<std::size_t>(b.visibility.parameterIndex);
             double v = face.profile[pi].quantize(values.at(pi));
             on = v >= b.visibility.from && v <= b.visibility.to;
         }
         visible[ni] = on;
+    }
+
+    // Slaves move as their master does, seen from the slave's own frame: by how far the
+    // master's posed position (its drives and every behaviour above it) lies, in the slave's
+    // posed frame, from where its rest position lies in the slave's rest frame. So a slave of
+    // a pupil that translates follows the translation; a slave in the master's own component
+    // gets the drives only (their shared behaviours then move both); composites in between
+    // carry the displacement into the slave's frame (docs/architecture.md, "Model: points").
+    auto restFrame = [&](std::size_t ni) {
+        const int parent = nodes[ni].parent;
+        return parent < 0 ? Affine{} : restInner[static_cast<std::size_t>(parent)];
+    };
+    for (std::size_t ni = 0; ni < nodes.size(); ++ni) {
+        const auto& pts = nodes[ni].component->points;
+        bool any = false;
+        for (const auto& p : pts) any = any || (p.kind == PointKind::Slave && p.masterNode >= 0);
+        if (!any) continue;
+        const Affine posedInverse = own[ni].inverse(), restInverse = restFrame(ni).inverse();
+        for (std::size_t pi = 0; pi < pts.size(); ++pi) {
+            const ControlPoint& p = pts[pi];
+            if (p.kind != PointKind::Slave || p.masterNode < 0) continue;
+            const auto mn = static_cast<std::size_t>(p.masterNode), mp = static_cast<std::size_t>(p.masterPoint);
+            const Point posedInFace = own[mn].apply(posedOf(mn)[mp]);
+            const Point restInFace = restFrame(mn).apply(nodes[mn].component->points[mp].rest);
+            posedOf(ni)[pi] = p.rest + (posedInverse.apply(posedInFace) - restInverse.apply(restInFace));
+        }
     }
 
     PoseContext ctx{face, values, normalized};

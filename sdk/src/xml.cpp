@@ -1,3 +1,4 @@
+#include <chartoon/input_file.hpp>
 #include <chartoon/xml.hpp>
 
 #include <boost/property_tree/ptree.hpp>
@@ -19,10 +20,12 @@ namespace {
 // attribute holding its line, which the conversion below takes back out.
 constexpr const char* lineAttribute = "chartoon-source-line";
 
-std::string annotateLines(const std::string& in) {
+// Also refuses documents nested deeper than limits::xmlDepth before PropertyTree's recursive
+// parser sees them: a hostile file of 100,000 nested elements would overflow its stack.
+std::string annotateLines(const std::string& in, const std::string& fileName) {
     std::string out;
     out.reserve(in.size() + in.size() / 8);
-    int line = 1;
+    int line = 1, depth = 0;
     const std::size_t n = in.size();
     auto copyUntil = [&](std::size_t& i, std::string_view end) {
         std::size_t j = in.find(end, i);
@@ -44,7 +47,11 @@ std::string annotateLines(const std::string& in) {
         if (rest.starts_with("<!--")) { copyUntil(i, "-->"); continue; }
         if (rest.starts_with("<![CDATA[")) { copyUntil(i, "]]>"); continue; }
         if (rest.starts_with("<?")) { copyUntil(i, "?>"); continue; }
-        if (rest.starts_with("<!") || rest.starts_with("</")) { copyUntil(i, ">"); continue; }
+        if (rest.starts_with("</")) { --depth; copyUntil(i, ">"); continue; }
+        if (rest.starts_with("<!")) { copyUntil(i, ">"); continue; }
+        if (++depth > limits::xmlDepth)
+            throw Error("elements are nested more than " + std::to_string(limits::xmlDepth) + " deep; this is not a CharToon file",
+                        fileName, line);
         // A start tag: copy the name, add the line, then copy to the end of the tag while
         // respecting quoted attribute values.
         out += '<';
@@ -64,6 +71,7 @@ std::string annotateLines(const std::string& in) {
             } else if (c == '"' || c == '\'') {
                 quote = c;
             } else if (c == '>') {
+                if (in[i - 1] == '/') --depth; // <empty/> closes itself
                 ++i;
                 break;
             }
@@ -113,9 +121,38 @@ pt::ptree toTree(const XmlElement& e) {
 } // namespace
 
 const std::string* XmlElement::attribute(std::string_view key) const {
-    for (const auto& [k, v] : attributes)
-        if (k == key) return &v;
+    read = true;
+    for (std::size_t i = 0; i < attributes.size(); ++i) {
+        if (attributes[i].first != key) continue;
+        if (attributesRead.size() < attributes.size()) attributesRead.resize(attributes.size(), 0);
+        attributesRead[i] = 1;
+        return &attributes[i].second;
+    }
     return nullptr;
+}
+
+namespace {
+
+bool anythingRead(const XmlElement& e) {
+    if (e.read) return true;
+    for (const auto& c : e.children)
+        if (anythingRead(c)) return true;
+    return false;
+}
+
+} // namespace
+
+void reportUnread(const XmlElement& e, const std::string& file, Diagnostics& out) {
+    for (std::size_t i = 0; i < e.attributes.size(); ++i) {
+        const std::string& key = e.attributes[i].first;
+        if (key == "format") continue; // the root's, read before anything else
+        if (i >= e.attributesRead.size() || !e.attributesRead[i])
+            out.warn(Error("unknown attribute '" + key + "' on <" + e.name + "> is ignored", file, e.line));
+    }
+    for (const auto& c : e.children) {
+        if (!anythingRead(c)) out.warn(Error("unknown element <" + c.name + "> in <" + e.name + "> is ignored", file, c.line));
+        else reportUnread(c, file, out);
+    }
 }
 
 XmlElement& XmlElement::set(std::string_view key, std::string value) {
@@ -148,18 +185,24 @@ XmlElement& XmlElement::addChild(std::string n) {
 std::vector<const XmlElement*> XmlElement::childrenNamed(std::string_view n) const {
     std::vector<const XmlElement*> out;
     for (const auto& c : children)
-        if (c.name == n) out.push_back(&c);
+        if (c.name == n) {
+            c.read = true;
+            out.push_back(&c);
+        }
     return out;
 }
 
 const XmlElement* XmlElement::child(std::string_view n) const {
     for (const auto& c : children)
-        if (c.name == n) return &c;
+        if (c.name == n) {
+            c.read = true;
+            return &c;
+        }
     return nullptr;
 }
 
 XmlDocument readXmlText(const std::string& text, const std::string& fileName) {
-    std::istringstream in(annotateLines(text));
+    std::istringstream in(annotateLines(text, fileName));
     pt::ptree tree;
     try {
         pt::read_xml(in, tree, pt::xml_parser::no_comments);
@@ -179,11 +222,7 @@ XmlDocument readXmlText(const std::string& text, const std::string& fileName) {
 }
 
 XmlDocument readXmlFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot open the file", path.string());
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return readXmlText(ss.str(), path.string());
+    return readXmlText(readInputFile(path, limits::documentBytes, "CharToon document"), path.string());
 }
 
 std::string writeXmlText(const XmlElement& root) {

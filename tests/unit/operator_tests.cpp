@@ -81,21 +81,59 @@ TEST_CASE("copy fills the clip and changes nothing") {
     CHECK(knots(clip, "b") == Knots{{0, 2}, {1, 2}});
 }
 
-TEST_CASE("paste overwrites, inserts, maps and mirrors") {
+TEST_CASE("paste puts the clip exactly inside the slice and the original exactly outside") {
+    // The clip x: (0,10)→(1,20) pasted at t=1 over x: (0,0)→(4,4).
+    Animation base;
+    base.channels.push_back({"x", {{0, 0}, {4, 4}}});
+    Animation clip;
+    clip.channels.push_back({"x", {{0, 10}, {1, 20}}});
+    Animation over = run("paste", base, 1, 1, {{"from", "clip"}}, {}, nullptr, &clip);
+    const Channel& o = *over.find("x");
+    CHECK(o.valueAt(0.5, 0) == Approx(0.5)); // the original before the slice
+    CHECK(o.valueAt(1.5, 0) == Approx(15));  // the clip inside it
+    CHECK(o.valueAt(3, 0) == Approx(3));     // the original after it
+    // A step at each end: 1 → 10 at t=1, 20 → 2 at t=2.
+    CHECK(o.knots == Knots{{0, 0}, {1, 1}, {1, 10}, {2, 20}, {2, 2}, {4, 4}});
+
+    Animation ins = run("paste", base, 1, 1, {{"from", "clip"}, {"mode", "insert"}}, {}, nullptr, &clip);
+    const Channel& i = *ins.find("x");
+    CHECK(i.valueAt(1.5, 0) == Approx(15));
+    // What was at t (t ≥ 1) is now at t + 1: the original's 2 (at t=2) is at t=3.
+    CHECK(i.valueAt(3, 0) == Approx(2));
+    CHECK(i.valueAt(5, 0) == Approx(4));
+    CHECK(i.knots == Knots{{0, 0}, {1, 1}, {1, 10}, {2, 20}, {2, 1}, {5, 4}});
+
+    // Mapped and mirrored pastes obey the same rule on their target channels.
+    Animation side;
+    side.channels.push_back({"brow.right.y", {{0, 0}, {4, 4}}});
+    Animation leftClip;
+    leftClip.channels.push_back({"brow.left.y", {{0, 10}, {1, 20}}});
+    Animation mirrored = run("paste", side, 1, 1, {{"from", "x"}, {"mirror", "true"}}, {}, nullptr, &leftClip);
+    CHECK(mirrored.find("brow.right.y")->knots == Knots{{0, 0}, {1, 1}, {1, 10}, {2, 20}, {2, 2}, {4, 4}});
+    CHECK(mirrored.find("brow.left.y") == nullptr);
+    Animation mapped = run("paste", base, 1, 1, {{"from", "x"}, {"map", "x=y"}, {"mode", "insert"}}, {}, nullptr, &clip);
+    CHECK(mapped.find("x")->knots == Knots{{0, 0}, {4, 4}});
+    CHECK(mapped.find("y")->knots == Knots{{1, 10}, {2, 20}}); // no original, no profile: the clip alone
+}
+
+TEST_CASE("paste holds a short clip channel to the clip's end, and fills an empty channel with the neutral") {
     Animation clip;
     clip.channels.push_back({"a", {{0, 5}, {0.5, 6}}});
-    Animation over = run("paste", two(), 1, 1, {{"from", "clip"}}, {}, nullptr, &clip);
-    // Split at 1 and 1.5; knots strictly inside removed; the clip goes in at 1.
-    CHECK(knots(over, "a") == Knots{{0, 0}, {1, 1}, {1, 5}, {1.5, 0.5}, {1.5, 6}, {2, 0}, {3, 1}});
-    Animation ins = run("paste", two(), 1, 1, {{"from", "clip"}, {"mode", "insert"}}, {}, nullptr, &clip);
-    CHECK(knots(ins, "a") == Knots{{0, 0}, {1, 1}, {1, 5}, {1.5, 1}, {1.5, 6}, {2.5, 0}, {3.5, 1}});
-    CHECK(knots(ins, "b") == Knots{{0, 2}, {4, 2}}); // only the pasted channels move
-    Animation mapped = run("paste", two(), 0, 0, {{"from", "clip"}, {"map", "a=c"}}, {}, nullptr, &clip);
-    CHECK(knots(mapped, "c") == Knots{{0, 5}, {0.5, 6}});
-    Animation brow;
-    brow.channels.push_back({"brow.left.y", {{0, 1}}});
-    Animation mirrored = run("paste", Animation{}, 2, 2, {{"from", "x"}, {"mirror", "true"}}, {}, nullptr, &brow);
-    CHECK(knots(mirrored, "brow.right.y") == Knots{{2, 1}});
+    clip.channels.push_back({"b", {{0, 3}, {1, 3}}}); // the clip lasts 1 s
+    Profile p = profile();
+    Animation over = run("paste", two(), 1, 1, {{"from", "clip"}}, {}, &p, &clip);
+    // a: 0→1 up to t=1, the clip 5→6 over [1, 1.5] held at 6 to t=2, then a as it was at 2 (0).
+    CHECK(knots(over, "a") == Knots{{0, 0}, {1, 1}, {1, 5}, {1.5, 6}, {2, 6}, {2, 0}, {3, 1}});
+    // b was 2 throughout: 2 up to 1, 3 over [1, 2], 2 again.
+    CHECK(knots(over, "b") == Knots{{0, 2}, {1, 2}, {1, 3}, {2, 3}, {2, 2}, {4, 2}});
+    Animation empty;
+    empty.channels.push_back({"b", {}});
+    Animation filled = run("paste", empty, 1, 1, {{"from", "clip"}}, {"b"}, &p, &clip);
+    // b's neutral is 1: 1 before the slice, the clip inside, 1 after.
+    CHECK(knots(filled, "b") == Knots{{1, 1}, {1, 3}, {2, 3}, {2, 1}});
+}
+
+TEST_CASE("mirrored parameter ids") {
     CHECK(mirrorParameterId("left.eye.open") == "right.eye.open");
     CHECK(mirrorParameterId("leftover.x") == "leftover.x");
 }

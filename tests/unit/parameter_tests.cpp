@@ -1,4 +1,4 @@
-// The min/neutral/max piecewise mapping and granularity (DESIGN §3).
+// The min/neutral/max piecewise mapping and granularity (docs/architecture.md, "Model: parameters").
 #include <chartoon/error.hpp>
 #include <chartoon/parameter.hpp>
 

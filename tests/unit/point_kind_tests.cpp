@@ -1,4 +1,4 @@
-// The four point kinds, posed at neutral and at the extremes (DESIGN §3).
+// The four point kinds, posed at neutral and at the extremes (docs/architecture.md, "Model: points").
 #include "test_support.hpp"
 
 #include <chartoon/parameter.hpp>

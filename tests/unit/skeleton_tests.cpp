@@ -1,4 +1,4 @@
-// Point and edge skeletons posed against hand-computed numbers (DESIGN §3).
+// Point and edge skeletons posed against hand-computed numbers (docs/architecture.md, "Model: skeletons").
 #include "test_support.hpp"
 
 #include <chartoon/face_io.hpp>

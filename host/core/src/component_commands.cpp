@@ -2,6 +2,7 @@
 #include <chartoon/core/commit.hpp>
 #include <chartoon/core/parts.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/mirroring.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/part.hpp>
 #include <chartoon/pose.hpp>
@@ -121,7 +122,12 @@ void transformComponents(Document& doc, const Ids& ids, const Affine& m, const s
         for (int n = f.nodes()[static_cast<std::size_t>(node)].parent; n >= 0; n = f.nodes()[static_cast<std::size_t>(n)].parent)
             outer = f.nodes()[static_cast<std::size_t>(n)].component->childTransform() * outer;
         const Affine local = outer.isIdentity() ? m : outer.inverse() * m * outer;
-        commit.modify(id).transformRest(local);
+        Component& c = commit.modify(id);
+        c.transformRest(local);
+        keepScreenDirections(c, local, [&](const std::string& param) {
+            const Parameter* p = f.profile.find(param);
+            return p && p->direction == Parameter::Direction::Screen;
+        });
     }
     commit.push(description, mergeKey);
 }

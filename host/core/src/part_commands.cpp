@@ -2,6 +2,7 @@
 #include <chartoon/core/commit.hpp>
 #include <chartoon/core/parts.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/mirroring.hpp>
 #include <chartoon/registry.hpp>
 
 #include <cctype>
@@ -60,8 +61,13 @@ PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions
     composite->layer = o.layer;
     composite->setProperty("part", part.name);
     const double fx = o.flip == 'h' ? -1 : 1, fy = o.flip == 'v' ? -1 : 1;
-    composite->transformRest(Affine::translation(o.at.x, o.at.y) * Affine::scaling(o.scale * fx, o.scale * fy) *
-                             Affine::translation(-part.origin.x, -part.origin.y));
+    const Affine placement = Affine::translation(o.at.x, o.at.y) * Affine::scaling(o.scale * fx, o.scale * fy) *
+                             Affine::translation(-part.origin.x, -part.origin.y);
+    composite->transformRest(placement);
+    keepScreenDirections(*composite, placement, [&](const std::string& id) {
+        const Parameter* p = part.parameters.find(id.starts_with(prefix) ? id.substr(prefix.size()) : id);
+        return p && p->direction == Parameter::Direction::Screen;
+    });
     out.composite = std::move(composite);
     return out;
 }

@@ -1,6 +1,6 @@
 // Animations: one channel per parameter id, each a sorted list of knots (time in seconds,
 // value) joined by straight lines; before the first and after the last knot a channel holds
-// its end value, and a channel without knots is the neutral (DESIGN §3).
+// its end value, and a channel without knots is the neutral (docs/architecture.md, "Animations and movie scripts").
 #pragma once
 
 #include <chartoon/export.hpp>
@@ -57,7 +57,8 @@ public:
 constexpr int animationFormatVersion = 1;
 
 CHARTOON_API Animation readAnimation(const XmlDocument& doc);
-CHARTOON_API Animation loadAnimation(const std::filesystem::path& file);
+// Unknown attributes and elements are reported to `warnings` when given.
+CHARTOON_API Animation loadAnimation(const std::filesystem::path& file, Diagnostics* warnings = nullptr);
 CHARTOON_API XmlElement animationToXml(const Animation& a);
 CHARTOON_API void saveAnimation(const Animation& a, const std::filesystem::path& file);
 

@@ -1,5 +1,5 @@
 // What any component can do besides changing shape: translate, scale about an anchor, and
-// show or hide, each driven by a parameter (DESIGN §3).
+// show or hide, each driven by a parameter (docs/architecture.md, "Model: behaviours and visibility").
 #pragma once
 
 #include <chartoon/export.hpp>

@@ -120,6 +120,9 @@ public:
     Style style;
     std::vector<ControlPoint> points;
     Behaviours behaviours;
+    // Hidden for good (the paper's visibility "set forever"): kept in the file and posed, but
+    // never drawn; editors show it ghosted. Visibility by a parameter is in behaviours.
+    bool hidden = false;
     int line = 0; // where it was read from, for messages; not part of the document
 
     const ControlPoint* findPoint(std::string_view pointId) const;

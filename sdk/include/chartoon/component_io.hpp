@@ -17,6 +17,9 @@ CHARTOON_API XmlElement styleToXml(const Style& s);
 
 // <points><point id kind x y label step master><x param at-min at-max/><y …/></point>…
 CHARTOON_API std::vector<ControlPoint> readPoints(const XmlElement& pointsElement, const XmlReader& reader);
+// The same, reporting every problem to `out`; a point with a problem is kept with what could
+// be read of it, so that the rules checked after reading still see every point.
+CHARTOON_API std::vector<ControlPoint> readPoints(const XmlElement& pointsElement, const XmlReader& reader, Diagnostics& out);
 CHARTOON_API XmlElement pointsToXml(const std::vector<ControlPoint>& pts, const char* name = "points");
 
 CHARTOON_API Behaviours readBehaviours(const XmlElement& e, const XmlReader& reader);

@@ -44,13 +44,16 @@ public:
     void add(const std::string& file, int line, const std::string& message) {
         errors_.emplace_back(message, file, line);
     }
+    // Something that does not stop the file from being read but is probably a mistake.
+    void warn(Error e) { warnings_.push_back(std::move(e)); }
     bool empty() const noexcept { return errors_.empty(); }
     const std::vector<Error>& errors() const noexcept { return errors_; }
+    const std::vector<Error>& warnings() const noexcept { return warnings_; }
     // Throws the collected problems (an Error for one, an ErrorList for several).
     void throwIfAny() const;
 
 private:
-    std::vector<Error> errors_;
+    std::vector<Error> errors_, warnings_;
 };
 
 } // namespace chartoon

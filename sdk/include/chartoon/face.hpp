@@ -8,6 +8,7 @@
 #include <chartoon/style.hpp>
 
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -52,13 +53,17 @@ public:
     // Nothing nested: the components a face has directly.
     std::vector<ComponentPtr>& mutableComponents() { bound_ = false; return components_; }
 
-    // Checks every rule of DESIGN §3 — unique ids, parameters that exist, ranges that
+    // Checks every rule of docs/architecture.md ("Model: faces") — unique ids, parameters that exist, ranges that
     // contain their rest values, slaves with masters, no animated component in a background
     // layer, each type's own rules — and resolves references for posing. Throws Error (or
     // ErrorList) naming sourceFile and the lines; on failure the face may not be posed.
     void bind();
-    // The same checks without throwing.
+    // The same checks without throwing; warnings (steps that do not divide their ranges) go
+    // to out's warnings.
     void check(Diagnostics& out);
+    // Parameters and components named in alreadyReported had a problem reported while they
+    // were read: what refers to them is not blamed again.
+    void check(Diagnostics& out, const std::set<std::string>& alreadyReported);
     bool bound() const noexcept { return bound_; }
 
     // Node indices of the leaves in drawing order: background 0–9, foreground 0–9,

@@ -1,4 +1,4 @@
-// The 10 background and 10 foreground layers and their drawing order (DESIGN §3).
+// The 10 background and 10 foreground layers and their drawing order (docs/architecture.md, "Model: layers").
 #pragma once
 
 #include <chartoon/export.hpp>

@@ -1,6 +1,6 @@
 // Movie scripts (.ctmovie): an animation sampled at a frame rate — tab-separated text with
 // "#" comment lines (one of them "# fps 25"), a header row "frame time <param ids…>" and
-// one row per frame (DESIGN §5).
+// one row per frame (docs/architecture.md, "Animations and movie scripts").
 #pragma once
 
 #include <chartoon/animation.hpp>

@@ -1,5 +1,5 @@
 // Parameters, the face profile, and the piecewise min/neutral/max mapping that lets one
-// animation drive faces whose ranges differ (DESIGN §3).
+// animation drive faces whose ranges differ (docs/architecture.md, "Model: parameters").
 #pragma once
 
 #include <chartoon/export.hpp>
@@ -17,6 +17,10 @@ struct CHARTOON_API Parameter {
     std::string group;
     double min = -1, neutral = 0, max = 1;
     double step = 0; // granularity; 0 = continuous
+    // What a mirrored copy of a feature does with it: an anatomical direction ("brow inner
+    // end up") is mirrored with the shape; a screen direction ("look right") is kept.
+    enum class Direction { Anatomical, Screen };
+    Direction direction = Direction::Anatomical;
     int line = 0;    // where it was read from, for messages; not part of the document
 
     double clamp(double v) const;
@@ -30,7 +34,7 @@ struct CHARTOON_API Parameter {
     std::string problem() const;
     friend bool operator==(const Parameter& a, const Parameter& b) {
         return a.id == b.id && a.label == b.label && a.group == b.group && a.min == b.min &&
-               a.neutral == b.neutral && a.max == b.max && a.step == b.step;
+               a.neutral == b.neutral && a.max == b.max && a.step == b.step && a.direction == b.direction;
     }
 };
 

@@ -35,8 +35,10 @@ struct CHARTOON_API Part {
 
 // Reads and checks a part (its components must be valid with its own parameters); every
 // problem is "file:line: message".
-CHARTOON_API Part loadPart(const std::filesystem::path& file, const Registry& registry);
-CHARTOON_API Part readPart(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& baseDirectory);
+// Unknown attributes and elements are reported to `warnings` when given.
+CHARTOON_API Part loadPart(const std::filesystem::path& file, const Registry& registry, Diagnostics* warnings = nullptr);
+CHARTOON_API Part readPart(const XmlDocument& doc, const Registry& registry, const std::filesystem::path& baseDirectory,
+                           Diagnostics* warnings = nullptr);
 CHARTOON_API XmlElement partToXml(const Part& part, const std::filesystem::path& baseDirectory);
 CHARTOON_API void savePart(const Part& part, const std::filesystem::path& file);
 

@@ -1,5 +1,5 @@
 // What a plugin exports: one Boost.DLL alias returning a manifest, checked by the host
-// before anything else in the plugin runs (DESIGN §4).
+// before anything else in the plugin runs (docs/architecture.md, "Plugins and the registry").
 //
 //     static void registerTypes(chartoon::Registry& r) { r.addComponentType(...); }
 //     CHARTOON_PLUGIN("org.example.stars", "1.0.0", registerTypes)

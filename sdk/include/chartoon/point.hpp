@@ -1,5 +1,5 @@
 // The points components are made of: master and slave control points, frozen and fixed
-// points (DESIGN §3), and the parameter drives that move them.
+// points (docs/architecture.md, "Model: points"), and the parameter drives that move them.
 #pragma once
 
 #include <chartoon/export.hpp>

@@ -1,5 +1,5 @@
 // Evaluation: face + parameter values → Pose, the posed geometry ready to draw. Pure: it
-// never changes the face and may run on many threads at once (DESIGN §3).
+// never changes the face and may run on many threads at once (docs/architecture.md, "Posing").
 #pragma once
 
 #include <chartoon/export.hpp>

@@ -1,5 +1,5 @@
 // Editable properties described as data, so that property panels, undo and file I/O are
-// generic over component types (DESIGN §4).
+// generic over component types (docs/architecture.md, "Model: components").
 #pragma once
 
 #include <chartoon/export.hpp>

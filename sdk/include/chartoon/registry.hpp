@@ -1,5 +1,5 @@
 // The registry of everything plugins provide: component types (and, later, operators and
-// formats), with stable string ids and per-type versions (DESIGN §4).
+// formats), with stable string ids and per-type versions (docs/architecture.md, "Plugins and the registry").
 #pragma once
 
 #include <chartoon/component.hpp>

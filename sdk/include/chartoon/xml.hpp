@@ -20,6 +20,10 @@ struct CHARTOON_API XmlElement {
     std::vector<std::pair<std::string, std::string>> attributes; // in file order
     std::vector<XmlElement> children;
     std::string text;
+    // What readers looked at (attribute(), child(), childrenNamed(), markRead()), so that
+    // what no reader knows can be reported; not part of the document.
+    mutable bool read = false;
+    mutable std::vector<char> attributesRead;
 
     XmlElement() = default;
     explicit XmlElement(std::string n) : name(std::move(n)) {}
@@ -35,7 +39,13 @@ struct CHARTOON_API XmlElement {
     XmlElement& addChild(std::string name); // returns the new child
     std::vector<const XmlElement*> childrenNamed(std::string_view n) const;
     const XmlElement* child(std::string_view n) const;
+    // For readers that recognise an element by its name alone (it may have no attributes).
+    void markRead() const { read = true; }
 };
+
+// Warns (file:line) about every attribute and element under `root` that no reader looked at:
+// a misspelt attribute (tipz="5") is otherwise silently ignored.
+CHARTOON_API void reportUnread(const XmlElement& root, const std::string& file, Diagnostics& out);
 
 struct CHARTOON_API XmlDocument {
     std::string file; // as given, for messages
