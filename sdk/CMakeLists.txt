@@ -3,6 +3,7 @@ add_library(chartoon-sdk SHARED
   src/error.cpp
   src/xml.cpp
   src/input_file.cpp
+  src/output_file.cpp
   src/geometry.cpp
   src/path.cpp
   src/style.cpp

@@ -95,3 +95,4 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME studio-gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:studio-tests>)
 set_tests_properties(studio-gui PROPERTIES TIMEOUT 300
   ENVIRONMENT "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/data;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/config;NO_AT_BRIDGE=1")
+add_subdirectory(fuzz)

@@ -35,12 +35,13 @@ std::vector<std::string> splitList(const std::string& s) {
 Action addSampleCommand(CLI::App& app) {
     struct Args {
         std::string anim, output, face;
-        double fps = 25, from = 0, to = -1;
+        double fps = 25, from = 0;
+        std::optional<double> to;
     };
     auto a = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("sample", "Sample an animation at a frame rate into a movie script (.ctmovie)");
     cmd->add_option("ANIM", a->anim, "The .ctanim")->required()->check(CLI::ExistingFile);
-    cmd->add_option("--fps", a->fps, "Frames per second (default 25)")->check(CLI::PositiveNumber);
+    cmd->add_option("--fps", a->fps, "Frames per second (default 25)");
     cmd->add_option("--from", a->from, "Start time in seconds (default 0)");
     cmd->add_option("--to", a->to, "End time in seconds (default: the animation's end)");
     cmd->add_option("--face", a->face, "A .ctface or .ctprofile whose every parameter gets a column (neutral where not animated)");
@@ -49,7 +50,8 @@ Action addSampleCommand(CLI::App& app) {
         Animation anim = loadAnimation(a->anim);
         std::optional<Profile> profile;
         if (!a->face.empty()) profile = loadProfileOf(a->face);
-        MovieScript m = sampleAnimation(anim, profile ? &*profile : nullptr, a->fps, a->from, a->to);
+        if (a->to && !(*a->to >= 0)) throw UserError("--to must be a time of 0 s or later");
+        MovieScript m = sampleAnimation(anim, profile ? &*profile : nullptr, a->fps, a->from, a->to.value_or(-1));
         saveMovieScript(m, a->output);
         std::cout << "wrote " << a->output << ": " << m.frames() << " frames at " << formatNumber(m.fps) << " fps, "
                   << m.columns.size() << " columns\n";
@@ -111,8 +113,13 @@ Action addOpCommand(CLI::App& app) {
             profile = loadProfileOf(a->face);
             call.profile = &*profile;
         }
+        // Only the arguments the operator's schema declares as animation files are read.
         std::optional<Animation> source;
-        if (auto it = call.args.find("from"); it != call.args.end()) {
+        for (const auto& arg : op->arguments) {
+            if (arg.kind != OperatorArgument::Kind::File || arg.fileKind != "animation") continue;
+            auto it = call.args.find(arg.key);
+            if (it == call.args.end()) continue;
+            if (source) throw UserError("operator '" + op->id + "' takes more than one animation file; the command line passes one");
             source = readAnimationOrMovie(it->second);
             call.source = &*source;
         }

@@ -15,7 +15,7 @@
 
 namespace chartoon::cli {
 
-// A failure that is the user's to fix: printed as it is, exit status 1.
+// A misuse of the command that is the user's to fix: printed as it is, exit status 2.
 struct UserError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };

@@ -3,6 +3,9 @@
 #include "commands.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/output_file.hpp>
+
+#include <new>
 
 #include <iostream>
 #include <utility>
@@ -10,6 +13,7 @@
 
 int main(int argc, char** argv) {
     using namespace chartoon::cli;
+    chartoon::installSignalCleanup(); // Ctrl-C during an export leaves no temporary file
     CLI::App app{"chartoon — render, pose and check CharToon faces"};
     app.set_version_flag("--version", std::string("chartoon ") + CHARTOON_VERSION);
     app.require_subcommand(1, 1);
@@ -47,6 +51,9 @@ int main(int argc, char** argv) {
     } catch (const UserError& e) {
         std::cerr << "chartoon: " << e.what() << "\n";
         return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "chartoon: not enough memory for this; try a smaller size, fewer frames or fewer threads\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "chartoon: " << e.what() << "\n";
         return 1;

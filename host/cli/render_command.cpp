@@ -3,6 +3,7 @@
 
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/part.hpp>
 #include <chartoon/pose.hpp>
 #include <chartoon/svg_renderer.hpp>
@@ -23,7 +24,8 @@ namespace {
 struct RenderOptions {
     std::string face, output, size, background, animation, audio;
     std::vector<std::string> sets;
-    double fps = 25, from = 0, to = -1;
+    double fps = 25, from = 0;
+    std::optional<double> to;
     unsigned threads = 0;
 };
 
@@ -40,17 +42,34 @@ void showProgress(std::size_t done, std::size_t total) {
               << "] " << percent << "%  " << done << "/" << total << " frames" << (done == total ? "\n" : "") << std::flush;
 }
 
+// The face's canvas in whole pixels, or --size; refused past what can be drawn.
+std::pair<int, int> outputSize(const Face& face, const std::string& size) {
+    if (!size.empty()) return parseSize(size);
+    if (face.width > limits::outputSide || face.height > limits::outputSide)
+        throw UserError("the face's canvas is " + formatNumber(face.width) + "x" + formatNumber(face.height) +
+                        " units; give --size (at most " + std::to_string(limits::outputSide) + " pixels a side)");
+    return {std::max(1, static_cast<int>(std::lround(face.width))), std::max(1, static_cast<int>(std::lround(face.height)))};
+}
+
+void checkTimes(const RenderOptions& o) {
+    if (!std::isfinite(o.fps) || !(o.fps > 0) || o.fps > limits::frameRate)
+        throw UserError("--fps must be above 0 and at most " + formatNumber(limits::frameRate));
+    if (!std::isfinite(o.from) || o.from < 0) throw UserError("--from must be a time of 0 s or later");
+    if (o.to && (!std::isfinite(*o.to) || *o.to < 0)) throw UserError("--to must be a time of 0 s or later");
+    if (o.to && *o.to > limits::duration) throw UserError("--to may be at most " + formatNumber(limits::duration) + " s");
+}
+
 int runAnimated(const RenderOptions& o) {
+    checkTimes(o);
     Face face = loadFace(o.face, registry());
     std::vector<std::string> warnings;
     auto source = player::openValueSource(o.animation, face.profile, &warnings);
     for (const auto& w : warnings) std::cerr << "chartoon: warning: " << w << "\n";
     player::ExportOptions e;
-    std::tie(e.width, e.height) = o.size.empty() ? std::pair{static_cast<int>(std::lround(face.width)), static_cast<int>(std::lround(face.height))}
-                                                 : parseSize(o.size);
+    std::tie(e.width, e.height) = outputSize(face, o.size);
     e.fps = o.fps;
     e.from = o.from;
-    e.to = o.to;
+    e.to = o.to.value_or(-1);
     e.threads = o.threads;
     e.background = o.background.empty() ? face.background : parseBackground(o.background);
     std::unique_ptr<player::FrameSink> sink;
@@ -64,7 +83,7 @@ int runAnimated(const RenderOptions& o) {
     } else {
         throw UserError("-o with an animation takes OUT.mp4, OUT.webm, OUT.gif or a sequence like DIR/frame_%04d.png (or .svg), not '" + o.output + "'");
     }
-    const double to = o.to < 0 ? source->duration() : o.to;
+    const double to = o.to.value_or(source->duration());
     if (to < o.from) throw UserError("--to (" + formatNumber(to) + " s) is before --from (" + formatNumber(o.from) + " s)");
     player::ExportSummary s = player::exportFrames(face, *source, e, *sink, showProgress);
     std::cout << "wrote " << sink->describe() << ": " << s.frames << " frames, " << e.width << "x" << e.height << " at "
@@ -78,6 +97,7 @@ int runAnimated(const RenderOptions& o) {
 int runRender(const RenderOptions& o) {
     if (!o.animation.empty()) return runAnimated(o);
     if (!o.audio.empty()) throw UserError("--audio needs an animation (-a) and a video output");
+    if (o.to || o.from != 0 || o.fps != 25) throw UserError("--fps, --from and --to need an animation (-a)");
     std::filesystem::path out(o.output);
     std::string ext = out.extension().string();
     for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
@@ -90,8 +110,7 @@ int runRender(const RenderOptions& o) {
     ParameterValues values(face.profile);
     applyAssignments(face, values, o.sets);
 
-    int w = static_cast<int>(std::lround(face.width)), h = static_cast<int>(std::lround(face.height));
-    if (!o.size.empty()) std::tie(w, h) = parseSize(o.size);
+    auto [w, h] = outputSize(face, o.size);
     std::optional<Colour> bg = o.background.empty() ? face.background : parseBackground(o.background);
 
     Pose p = pose(face, values);
@@ -121,10 +140,10 @@ Action addRenderCommand(CLI::App& app) {
         ->required()
         ->type_name("OUT");
     cmd->add_option("-a,--animation", o->animation, "An animation (.ctanim) or movie script (.ctmovie) to play")->check(CLI::ExistingFile)->type_name("ANIM|MOVIE");
-    cmd->add_option("--fps", o->fps, "Frames per second (default 25)")->check(CLI::PositiveNumber);
-    cmd->add_option("--from", o->from, "Start time in seconds (default 0)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--fps", o->fps, "Frames per second (default 25)");
+    cmd->add_option("--from", o->from, "Start time in seconds (default 0)");
     cmd->add_option("--to", o->to, "End time in seconds (default: the animation's end)");
-    cmd->add_option("--threads", o->threads, "Rendering threads (default: every core)");
+    cmd->add_option("--threads", o->threads, "Rendering threads (default: every core; at most 4 per core)");
     cmd->add_option("--audio", o->audio, "A sound file (WAV, OGG, FLAC) to mux into the video")->check(CLI::ExistingFile)->type_name("FILE");
     return [o] { return runRender(*o); };
 }

@@ -4,6 +4,7 @@
 #include <chartoon/animation.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/part.hpp>
 
@@ -26,6 +27,7 @@ Action addValidateCommand(CLI::App& app) {
             Diagnostics warnings;
             bool ok = true;
             try {
+                checkInputFile(p, limits::movieBytes, "CharToon");
                 std::string ext = p.extension().string();
                 if (ext == ".ctface") loadFace(p, registry(), &warnings);
                 else if (ext == ".ctprofile") loadProfile(p, &warnings);

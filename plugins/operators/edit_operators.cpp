@@ -2,6 +2,7 @@
 #include "slice_support.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/parameter.hpp>
 
 #include <algorithm>
@@ -116,7 +117,7 @@ OperatorType pasteOperator() {
     op.displayName = "Paste";
     op.description = "Pastes a clip (another animation) at the slice's start, over what is there or pushing it later.";
     op.arguments = {
-        {"from", "Clip", K::File, "", true, {}, "the .ctanim to paste"},
+        {"from", "Clip", K::File, "", true, {}, "the .ctanim to paste", 0, 0, "animation"},
         {"mode", "Mode", K::Choice, "overwrite", false, {"overwrite", "insert"}, "overwrite what is there, or insert and push later knots back"},
         {"mirror", "Mirror", K::Boolean, "false", false, {}, "paste left channels onto right ones and back (brow.left.y → brow.right.y)"},
         {"map", "Channel map", K::Text, "", false, {}, "paste channels onto others: src=dst,src2=dst2"},
@@ -152,7 +153,7 @@ OperatorType shiftOperator() {
     op.id = "shift";
     op.displayName = "Shift in time";
     op.description = "Moves the slice's knots earlier or later; what they land on is replaced.";
-    op.arguments = {{"by", "By (s)", K::Number, "", true, {}, "seconds, negative moves earlier"}};
+    op.arguments = {{"by", "By (s)", K::Number, "", true, {}, "seconds, negative moves earlier", -limits::duration, limits::duration}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double by = call.number("by"), t0 = call.t0, t1 = sliceEnd(a, call);
         if (t0 + by < 0) throw Error("shifting by " + std::to_string(by) + " s would move knots before 0");

@@ -2,6 +2,8 @@
 #include "slice_support.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
+#include <chartoon/xml.hpp>
 
 #include <cmath>
 #include <random>
@@ -16,8 +18,8 @@ OperatorType smoothOperator() {
     op.displayName = "Smooth";
     op.description = "Averages each knot with its neighbours: takes the jitter out of captured data.";
     op.arguments = {
-        {"radius", "Radius (knots)", K::Integer, "2", false, {}, "neighbours on each side"},
-        {"passes", "Passes", K::Integer, "1", false, {}, "times to repeat"},
+        {"radius", "Radius (knots)", K::Integer, "2", false, {}, "neighbours on each side", 1, 1000},
+        {"passes", "Passes", K::Integer, "1", false, {}, "times to repeat", 1, 100},
     };
     op.run = [](Animation& a, const OperatorCall& call) {
         const int r = call.integer("radius"), passes = call.integer("passes");
@@ -47,8 +49,8 @@ OperatorType trembleOperator() {
     op.description = "Adds a seeded, reproducible random tremble to the slice.";
     op.arguments = {
         {"amplitude", "Amplitude", K::Number, "0.05", false, {}, "largest deviation, in parameter units"},
-        {"frequency", "Frequency (Hz)", K::Number, "8", false, {}, "tremble knots per second"},
-        {"seed", "Seed", K::Integer, "1", false, {}, "the same seed gives the same tremble"},
+        {"frequency", "Frequency (Hz)", K::Number, "8", false, {}, "tremble knots per second", 0.001, 1000},
+        {"seed", "Seed", K::Integer, "1", false, {}, "the same seed gives the same tremble", 0, 2147483647},
     };
     op.run = [](Animation& a, const OperatorCall& call) {
         const double amp = call.number("amplitude"), freq = call.number("frequency");
@@ -61,13 +63,27 @@ OperatorType trembleOperator() {
             for (char ch : c.parameter) seed = seed * 31u + static_cast<unsigned char>(ch);
             std::mt19937 gen(seed);
             auto noise = [&] { return static_cast<double>(gen()) / 4294967295.0 * 2 - 1; };
-            const Channel original = c;
-            const auto steps = static_cast<long>(std::floor((t1 - t0) * freq + 1e-9));
-            for (long i = 0; i <= steps; ++i) {
+            const double steps = std::floor((t1 - t0) * freq + 1e-9);
+            if (steps + static_cast<double>(c.knots.size()) > static_cast<double>(limits::knotCount))
+                throw Error("the tremble would make " + formatNumber(steps + 1) + " knots; lower the frequency or the slice");
+            // The tremble's knots replace any knot at the same time; built in one pass, as
+            // both lists are in time order.
+            std::vector<Knot> tremble;
+            tremble.reserve(static_cast<std::size_t>(steps) + 1);
+            for (long i = 0; i <= static_cast<long>(steps); ++i) {
                 const double t = t0 + static_cast<double>(i) / freq;
-                std::erase_if(c.knots, [&](const Knot& k) { return k.time == t; });
-                c.insert({t, call.clamp(c.parameter, original.valueAt(t, 0) + amp * noise())});
+                tremble.push_back({t, call.clamp(c.parameter, c.valueAt(t, 0) + amp * noise())});
             }
+            std::vector<Knot> merged;
+            merged.reserve(tremble.size() + c.knots.size());
+            std::size_t j = 0;
+            for (const auto& k : tremble) {
+                for (; j < c.knots.size() && c.knots[j].time <= k.time; ++j)
+                    if (c.knots[j].time != k.time) merged.push_back(c.knots[j]);
+                merged.push_back(k);
+            }
+            merged.insert(merged.end(), c.knots.begin() + static_cast<std::ptrdiff_t>(j), c.knots.end());
+            c.knots = std::move(merged);
         });
     };
     return op;
@@ -78,7 +94,7 @@ OperatorType sharpenOperator() {
     op.id = "sharpen";
     op.displayName = "Sharpen";
     op.description = "Turns each gradual change in the slice into a step: hold, then jump.";
-    op.arguments = {{"at", "Step at", K::Number, "0.5", false, {}, "where in each change the jump falls, 0–1"}};
+    op.arguments = {{"at", "Step at", K::Number, "0.5", false, {}, "where in each change the jump falls, 0–1", 0, 1}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double at = call.number("at");
         if (at < 0 || at > 1) throw Error("at must be between 0 and 1");
@@ -106,7 +122,7 @@ OperatorType simplifyOperator() {
     op.id = "simplify";
     op.displayName = "Simplify";
     op.description = "Drops knots of dense (tracked) data while staying within a tolerance of the original curve.";
-    op.arguments = {{"tolerance", "Tolerance", K::Number, "0.01", false, {}, "largest change of any value, in parameter units"}};
+    op.arguments = {{"tolerance", "Tolerance", K::Number, "0.01", false, {}, "largest change of any value, in parameter units", 0}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double tol = call.number("tolerance");
         if (tol < 0) throw Error("tolerance must not be negative");

@@ -14,7 +14,7 @@ OperatorType timeScaleOperator() {
     op.id = "time-scale";
     op.displayName = "Time scale";
     op.description = "Stretches (factor > 1) or compresses (< 1) the slice; later knots move by the change in its length.";
-    op.arguments = {{"factor", "Factor", K::Number, "", true, {}, "2 makes the slice twice as long"}};
+    op.arguments = {{"factor", "Factor", K::Number, "", true, {}, "2 makes the slice twice as long", 1e-6, 1e6}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double f = call.number("factor"), t0 = call.t0, t1 = sliceEnd(a, call);
         if (!(f > 0)) throw Error("factor must be positive");
@@ -53,7 +53,7 @@ OperatorType changeSpeedOperator() {
     op.displayName = "Change speed";
     op.description = "Plays the whole animation faster (factor > 1) or slower (< 1).";
     op.usesSlice = false;
-    op.arguments = {{"factor", "Factor", K::Number, "", true, {}, "2 plays twice as fast"}};
+    op.arguments = {{"factor", "Factor", K::Number, "", true, {}, "2 plays twice as fast", 1e-6, 1e6}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double f = call.number("factor");
         if (!(f > 0)) throw Error("factor must be positive");

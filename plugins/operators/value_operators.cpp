@@ -28,7 +28,7 @@ OperatorType valueScaleOperator() {
     op.id = "value-scale";
     op.displayName = "Value scale";
     op.description = "Scales the slice's values about the parameter's neutral.";
-    op.arguments = {{"factor", "Factor", K::Number, "", true, {}, "0.5 halves every deviation from the neutral"}};
+    op.arguments = {{"factor", "Factor", K::Number, "", true, {}, "0.5 halves every deviation from the neutral", -1e6, 1e6}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double f = call.number("factor");
         mapValues(a, call, [&](const std::string& p, double v) { return call.neutral(p) + f * (v - call.neutral(p)); });
@@ -52,7 +52,7 @@ OperatorType exaggerateOperator() {
     op.id = "exaggerate";
     op.displayName = "Exaggerate";
     op.description = "Scales how far the slice goes from the neutral, each side in proportion to its own range, clamped to the range.";
-    op.arguments = {{"factor", "Factor", K::Number, "1.5", false, {}, "1.5 goes half as far again"}};
+    op.arguments = {{"factor", "Factor", K::Number, "1.5", false, {}, "1.5 goes half as far again", -1e6, 1e6}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double f = call.number("factor");
         mapValues(a, call, [&](const std::string& p, double v) {

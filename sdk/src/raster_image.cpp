@@ -1,4 +1,5 @@
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/raster_image.hpp>
 
 #include <cairo.h>
@@ -11,7 +12,16 @@ RasterImage::RasterImage(int width, int height)
 
 std::shared_ptr<const RasterImage> RasterImage::load(const std::filesystem::path& file) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) throw Error("image file not found", file.string());
+    if (!std::filesystem::exists(file, ec)) throw Error("image file not found", file.string());
+    checkInputFile(file, limits::documentBytes, "image");
+    // The header's size first: a small file may declare a huge image (a decompression bomb).
+    int declaredW = 0, declaredH = 0;
+    if (!gdk_pixbuf_get_file_info(file.c_str(), &declaredW, &declaredH)) throw Error("cannot decode the image: not a PNG, JPEG or GIF CharToon can read", file.string());
+    if (declaredW <= 0 || declaredH <= 0 ||
+        static_cast<std::uint64_t>(declaredW) * static_cast<std::uint64_t>(declaredH) > limits::imagePixels)
+        throw Error("the image declares " + std::to_string(declaredW) + "x" + std::to_string(declaredH) + " pixels; at most " +
+                        std::to_string(limits::imagePixels >> 20) + " million are read",
+                    file.string());
     GError* err = nullptr;
     GdkPixbuf* pb = gdk_pixbuf_new_from_file(file.c_str(), &err);
     if (!pb) {

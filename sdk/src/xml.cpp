@@ -1,4 +1,5 @@
 #include <chartoon/input_file.hpp>
+#include <chartoon/output_file.hpp>
 #include <chartoon/xml.hpp>
 
 #include <boost/property_tree/ptree.hpp>
@@ -234,29 +235,15 @@ std::string writeXmlText(const XmlElement& root) {
 }
 
 void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
-    namespace fs = std::filesystem;
-    fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-    std::random_device rd;
-    fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+    OutputFile file(path);
     {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw Error("cannot write a temporary file in " + dir.string(), path.string());
+        std::ofstream out(file.path(), std::ios::binary | std::ios::trunc);
+        if (!out) throw Error(file.direct() ? "cannot write to it" : "cannot write a temporary file beside it", path.string());
         out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         out.flush();
-        if (!out) {
-            out.close();
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw Error("writing failed (disk full?)", path.string());
-        }
+        if (!out) throw Error("writing failed (disk full?)", path.string());
     }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw Error("cannot replace the file: " + ec.message(), path.string());
-    }
+    file.commit();
 }
 
 void writeXmlFile(const std::filesystem::path& path, const XmlElement& root) {
@@ -348,7 +335,12 @@ bool XmlReader::boolean(const XmlElement& e, std::string_view key, bool fallback
 std::string formatNumber(double v) {
     if (v == 0) return "0"; // also folds -0
     char buf[32];
-    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    // Shortest round trip, but never hundreds of digits: very large and very small
+    // magnitudes are written in scientific form (1.7976931348623157e+308).
+    const double a = std::abs(v);
+    const bool scientific = std::isfinite(v) && (a >= 1e16 || a < 1e-6);
+    auto [p, ec] = scientific ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific)
+                              : std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, p);
 }
 

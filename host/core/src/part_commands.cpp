@@ -2,10 +2,13 @@
 #include <chartoon/core/commit.hpp>
 #include <chartoon/core/parts.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
+#include <chartoon/xml.hpp>
 #include <chartoon/mirroring.hpp>
 #include <chartoon/registry.hpp>
 
 #include <cctype>
+#include <cmath>
 #include <functional>
 
 namespace chartoon::core {
@@ -32,6 +35,12 @@ void renameIds(Component& c, const std::string& prefix) {
 
 PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions& o, const Registry& registry) {
     if (!(o.scale > 0)) throw Error("the scale must be positive (flip with --flip instead)");
+    if (o.scale > 1000 || o.scale < 0.001) throw Error("the scale must be from 0.001 to 1000");
+    if (!std::isfinite(o.at.x) || !std::isfinite(o.at.y) || std::abs(o.at.x) > limits::canvasSide || std::abs(o.at.y) > limits::canvasSide)
+        throw Error("the place must be finite and within " + formatNumber(limits::canvasSide) + " units of the origin");
+    for (char ch : o.prefix)
+        if (ch == '/' || std::isspace(static_cast<unsigned char>(ch)) || ch == '"' || ch == '<' || ch == '>' || ch == '&')
+            throw Error("the prefix '" + o.prefix + "' may not hold '/', spaces, quotes or <>&: it becomes part of ids");
     if (o.flip != 0 && o.flip != 'h' && o.flip != 'v') throw Error("flip is h (left-right) or v (upside down)");
     const std::string& prefix = o.prefix;
     PreparedPart out;

@@ -1,4 +1,6 @@
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
+#include <chartoon/xml.hpp>
 #include <chartoon/player/frame_export.hpp>
 #include <chartoon/pose.hpp>
 #include <chartoon/svg_renderer.hpp>
@@ -10,6 +12,7 @@
 #include <deque>
 #include <map>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 namespace chartoon::player {
@@ -30,11 +33,24 @@ struct Rendered {
 
 ExportSummary exportFrames(const Face& face, const ValueSource& source, const ExportOptions& o, FrameSink& sink,
                            const std::function<void(std::size_t, std::size_t)>& progress) {
-    if (!(o.fps > 0)) throw Error("the frame rate must be positive");
+    if (!std::isfinite(o.fps) || !(o.fps > 0) || o.fps > limits::frameRate)
+        throw Error("the frame rate must be above 0 and at most " + formatNumber(limits::frameRate) + " fps");
+    if (!std::isfinite(o.from) || o.from < 0) throw Error("the start time must be a finite time of 0 s or later");
+    if (std::isnan(o.to)) throw Error("the end time is not a number");
     const double to = o.to < 0 ? source.duration() : o.to;
+    if (!std::isfinite(to)) throw Error("the end time must be finite");
     if (to < o.from) throw Error("the end time is before the start time");
+    if ((to - o.from) * o.fps >= static_cast<double>(limits::frameCount))
+        throw Error("that is " + formatNumber(std::floor((to - o.from) * o.fps) + 1) + " frames; at most " +
+                    std::to_string(limits::frameCount) + " are exported at once (lower --fps or shorten --from/--to)");
+    if (o.width < 1 || o.height < 1 || o.width > limits::outputSide || o.height > limits::outputSide)
+        throw Error("frames must be 1 to " + std::to_string(limits::outputSide) + " pixels a side, not " +
+                    std::to_string(o.width) + "x" + std::to_string(o.height));
     const std::size_t total = frameCount(o.from, to, o.fps);
-    unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    if (o.threads > 4 * cores)
+        throw Error("at most " + std::to_string(4 * cores) + " threads (4 per core) render frames, not " + std::to_string(o.threads));
+    unsigned threads = o.threads ? o.threads : cores;
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, total)));
     const bool svg = sink.needs() == FrameSink::Needs::Svg;
     const auto started = std::chrono::steady_clock::now();
@@ -85,7 +101,6 @@ ExportSummary exportFrames(const Face& face, const ValueSource& source, const Ex
         }
     };
     std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
     auto stop = [&] {
         {
             std::lock_guard lock(m);
@@ -95,6 +110,17 @@ ExportSummary exportFrames(const Face& face, const ValueSource& source, const Ex
         for (auto& t : pool) t.join();
     };
     try {
+        // When the system gives fewer threads than asked, the export goes on with those it
+        // got; with none it fails cleanly (the sink removes its temporary file).
+        for (unsigned t = 0; t < threads; ++t) {
+            try {
+                pool.emplace_back(work);
+            } catch (const std::system_error& e) {
+                if (pool.empty()) throw Error(std::string("cannot start a rendering thread: ") + e.what());
+                break;
+            }
+        }
+        threads = static_cast<unsigned>(pool.size());
         while (written < total) {
             Rendered r;
             {

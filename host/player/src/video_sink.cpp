@@ -1,6 +1,7 @@
 #include "audio_track.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/output_file.hpp>
 #include <chartoon/player/video_sink.hpp>
 
 extern "C" {
@@ -46,7 +47,7 @@ bool isVideoFile(const std::filesystem::path& file) {
 }
 
 struct VideoSink::Impl {
-    std::filesystem::path temp;
+    std::unique_ptr<OutputFile> out; // first, so destroyed last: after the file is closed
     Target target{};
     AVFormatContext* fmt = nullptr;
     AVCodecContext* enc = nullptr;
@@ -72,10 +73,6 @@ struct VideoSink::Impl {
         if (fmt) {
             if (fmt->pb) avio_closep(&fmt->pb);
             avformat_free_context(fmt);
-        }
-        if (!finished && !temp.empty()) {
-            std::error_code ec;
-            std::filesystem::remove(temp, ec);
         }
     }
 
@@ -136,10 +133,13 @@ void VideoSink::begin(const FrameFormat& f) {
     v.format = f;
     v.target = targetFor(file_);
     const std::string name = file_.string();
-    std::random_device rd;
-    v.temp = (file_.parent_path().empty() ? std::filesystem::path(".") : file_.parent_path()) /
-             ("." + file_.stem().string() + ".tmp" + std::to_string(rd()) + file_.extension().string());
-    if (int e = avformat_alloc_output_context2(&v.fmt, nullptr, v.target.container, v.temp.c_str()); e < 0 || !v.fmt)
+    if (std::string(v.target.container) == "gif" && f.fps > 100)
+        throw Error("a GIF shows each frame for a whole number of hundredths of a second, so at most 100 fps; use --fps 50 "
+                    "or a video (.mp4, .webm)",
+                    name);
+    v.out = std::make_unique<OutputFile>(file_, file_.extension().string());
+    // By container name, not by the temporary's extension, which devices (/dev/null) lack.
+    if (int e = avformat_alloc_output_context2(&v.fmt, nullptr, v.target.container, v.out->path().c_str()); e < 0 || !v.fmt)
         throwAv(e, "cannot make a " + std::string(v.target.container) + " file", name);
     const AVCodec* codec = avcodec_find_encoder_by_name(v.target.codec);
     if (!codec) throw Error(std::string("this FFmpeg has no ") + v.target.codec + " encoder", name);
@@ -177,7 +177,7 @@ void VideoSink::begin(const FrameFormat& f) {
         v.audio = std::make_unique<AudioTrack>(options_.audio, v.fmt, v.target.audioCodec);
         v.audio->openEncoder(v.fmt);
     }
-    if (e = avio_open(&v.fmt->pb, v.temp.c_str(), AVIO_FLAG_WRITE); e < 0) throwAv(e, "cannot write the video", name);
+    if (e = avio_open(&v.fmt->pb, v.out->path().c_str(), AVIO_FLAG_WRITE); e < 0) throwAv(e, "cannot write the video", name);
     if (e = avformat_write_header(v.fmt, nullptr); e < 0) throwAv(e, "cannot write the video", name);
     v.headerWritten = true;
     v.pkt = av_packet_alloc();
@@ -236,9 +236,7 @@ void VideoSink::finish() {
     if (v.audio) v.audio->finish(static_cast<double>(v.format.frames) / v.format.fps);
     if (int e = av_write_trailer(v.fmt); e < 0) throwAv(e, "cannot finish the video", file_.string());
     avio_closep(&v.fmt->pb);
-    std::error_code ec;
-    std::filesystem::rename(v.temp, file_, ec);
-    if (ec) throw Error("cannot put the video in place: " + ec.message(), file_.string());
+    v.out->commit();
     v.finished = true;
 }
 

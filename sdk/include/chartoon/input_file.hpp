@@ -26,6 +26,7 @@ inline constexpr std::uint64_t imagePixels = 64ull << 20;   // decoded pixels of
 inline constexpr std::uint64_t frameCount = 1000000;        // frames of one export or movie script
 inline constexpr double frameRate = 1000;                   // frames per second
 inline constexpr double duration = 24 * 3600;               // seconds of an animation
+inline constexpr std::size_t knotCount = 10000000;          // knots of one animation
 } // namespace limits
 
 // Throws chartoon::Error naming the file when it is missing, not a regular file, or larger

@@ -25,6 +25,13 @@ struct CHARTOON_API OperatorArgument {
     bool required = false;
     std::vector<std::string> choices;
     std::string description;
+    // Number and Integer: the values accepted (checked before the run, so a huge radius or
+    // frequency is refused instead of overflowing or running for hours).
+    double minimum = -std::numeric_limits<double>::infinity();
+    double maximum = std::numeric_limits<double>::infinity();
+    // File: what kind of file it names ("animation": a .ctanim or .ctmovie the host reads
+    // and hands over as OperatorCall::source).
+    std::string fileKind;
 };
 
 struct CHARTOON_API OperatorCall {
