@@ -156,7 +156,7 @@ OperatorType shiftOperator() {
     op.arguments = {{"by", "By (s)", K::Number, "", true, {}, "seconds, negative moves earlier", -limits::duration, limits::duration}};
     op.run = [](Animation& a, const OperatorCall& call) {
         const double by = call.number("by"), t0 = call.t0, t1 = sliceEnd(a, call);
-        if (t0 + by < 0) throw Error("shifting by " + std::to_string(by) + " s would move knots before 0");
+        if (t0 + by < 0) throw Error("shifting by " + formatNumber(by) + " s would move knots before 0");
         forSelected(a, call, [&](Channel& c) {
             std::vector<Knot> moved, kept;
             for (const auto& k : c.knots) (inSlice(k, t0, t1) ? moved : kept).push_back(k);

@@ -3,9 +3,31 @@
 #include <chartoon/raster_image.hpp>
 
 #include <cairo.h>
+#include <cstring>
+#include <fstream>
 #include <gdk-pixbuf/gdk-pixbuf.h>
 
 namespace chartoon {
+namespace {
+
+// The size a PNG's IHDR declares, read directly: gdk-pixbuf wants more of the file before
+// it says, and a bomb needs no more than its header to be refused.
+bool pngHeaderSize(const std::filesystem::path& file, int& w, int& h) {
+    std::ifstream in(file, std::ios::binary);
+    unsigned char b[24] = {};
+    if (!in.read(reinterpret_cast<char*>(b), sizeof b)) return false;
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (std::memcmp(b, signature, 8) != 0 || std::memcmp(b + 12, "IHDR", 4) != 0) return false;
+    auto be = [&](int at) {
+        return (std::uint32_t(b[at]) << 24) | (std::uint32_t(b[at + 1]) << 16) | (std::uint32_t(b[at + 2]) << 8) | b[at + 3];
+    };
+    const std::uint32_t uw = be(16), uh = be(20);
+    w = uw > 0x7fffffffu ? -1 : static_cast<int>(uw);
+    h = uh > 0x7fffffffu ? -1 : static_cast<int>(uh);
+    return true;
+}
+
+} // namespace
 
 RasterImage::RasterImage(int width, int height)
     : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0u) {}
@@ -16,7 +38,8 @@ std::shared_ptr<const RasterImage> RasterImage::load(const std::filesystem::path
     checkInputFile(file, limits::documentBytes, "image");
     // The header's size first: a small file may declare a huge image (a decompression bomb).
     int declaredW = 0, declaredH = 0;
-    if (!gdk_pixbuf_get_file_info(file.c_str(), &declaredW, &declaredH)) throw Error("cannot decode the image: not a PNG, JPEG or GIF CharToon can read", file.string());
+    if (!pngHeaderSize(file, declaredW, declaredH) && !gdk_pixbuf_get_file_info(file.c_str(), &declaredW, &declaredH))
+        throw Error("cannot decode the image: not a PNG, JPEG or GIF CharToon can read", file.string());
     if (declaredW <= 0 || declaredH <= 0 ||
         static_cast<std::uint64_t>(declaredW) * static_cast<std::uint64_t>(declaredH) > limits::imagePixels)
         throw Error("the image declares " + std::to_string(declaredW) + "x" + std::to_string(declaredH) + " pixels; at most " +

@@ -335,12 +335,12 @@ bool XmlReader::boolean(const XmlElement& e, std::string_view key, bool fallback
 std::string formatNumber(double v) {
     if (v == 0) return "0"; // also folds -0
     char buf[32];
-    // Shortest round trip, but never hundreds of digits: very large and very small
-    // magnitudes are written in scientific form (1.7976931348623157e+308).
+    // The shortest digits that read back the same, as people write numbers (1000000, 0.25),
+    // but never hundreds of digits: very large and very small magnitudes are written in
+    // scientific form (1.7976931348623157e+308, 1e-07).
     const double a = std::abs(v);
-    const bool scientific = std::isfinite(v) && (a >= 1e16 || a < 1e-6);
-    auto [p, ec] = scientific ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific)
-                              : std::to_chars(buf, buf + sizeof buf, v);
+    const bool fixed = std::isfinite(v) && a >= 1e-6 && a < 1e16;
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, fixed ? std::chars_format::fixed : std::chars_format::scientific);
     return std::string(buf, p);
 }
 

@@ -226,7 +226,7 @@ TEST_CASE("the bundled faces look right with both eyes") {
     }
 }
 
-TEST_CASE("a mirror declaration other than anatomical or screen is refused; screen is saved") {
+TEST_CASE("a mirror declaration other than anatomical or screen is refused, and screen is saved") {
     CHECK_THROWS_WITH(test::faceFromText(test::faceXml(R"(<parameter id="p" mirror="sideways"/>)", ""), "m.ctface"),
                       Catch::Contains("m.ctface:2: <parameter> mirror must be anatomical or screen, not 'sideways'"));
     Profile p;
