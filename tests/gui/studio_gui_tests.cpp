@@ -192,7 +192,7 @@ TEST_CASE("studio: every repertoire face opens and draws") {
     CHECK(saved(s.state.document().face()) == before);
 }
 
-TEST_CASE("studio: a click selects the composite, a second the part inside; the editor's drawing matches its golden") {
+TEST_CASE("studio: a click selects the composite, a second the part inside, the editor's drawing matches its golden") {
     Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/round.ctface");
     wxUIActionSimulator sim;
     // On the right iris, away from its points (once the eye is selected they can be grabbed).

@@ -36,7 +36,7 @@ TEST_CASE("interpolation between knots, on knots, before, after and at a step") 
     CHECK(Channel{"e", {}}.valueAt(2, 0.25) == 0.25); // an empty channel is the neutral
 }
 
-TEST_CASE("an animation gives every parameter a value; missing ones are neutral") {
+TEST_CASE("an animation gives every parameter a value, missing ones are neutral") {
     Profile p = profile();
     Animation a;
     a.channels.push_back(ramp());
@@ -48,7 +48,7 @@ TEST_CASE("an animation gives every parameter a value; missing ones are neutral"
     CHECK(a.duration() == 4);
 }
 
-TEST_CASE(".ctanim round trip is lossless; broken ones say where") {
+TEST_CASE(".ctanim round trip is lossless, broken ones say where") {
     Animation a;
     a.name = "test";
     a.channels.push_back(ramp());

@@ -57,7 +57,7 @@ TEST_CASE("polygon: closed, filled by default, bounds follow the control point")
     CHECK(pose(face, v).find("g")->bounds().maxY == 60);
 }
 
-TEST_CASE("ellipse: centre and two radius points; a radius point opens and closes it") {
+TEST_CASE("ellipse: centre and two radius points, a radius point opens and closes it") {
     Face face = test::faceFromText(test::faceXml(R"(<parameter id="open" min="0" neutral="1" max="1"/>)", R"(
   <component type="chartoon.ellipse" id="e">
     <points>

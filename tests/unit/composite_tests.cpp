@@ -53,7 +53,7 @@ TEST_CASE("a composite's placement maps its parts, to any depth") {
     CHECK(p.find("line")->layer.toString() == "fg2"); // parts draw in the composite's layer
 }
 
-TEST_CASE("parts keep their parameters; slaves reach across the tree") {
+TEST_CASE("parts keep their parameters, slaves reach across the tree") {
     Face f = test::faceFromText(test::faceXml(params, nested));
     ParameterValues v(f.profile);
     v.set("p", 1);
@@ -75,7 +75,7 @@ TEST_CASE("the composite's behaviours move and hide the whole") {
     CHECK_FALSE(hidden.find("line")->visible);
 }
 
-TEST_CASE("move, scale and flip of a composite go into its placement; its parts stay as they were") {
+TEST_CASE("move, scale and flip of a composite go into its placement, its parts stay as they were") {
     Face f = test::faceFromText(test::faceXml(params, nested));
     Component& outer = *f.find("outer");
     outer.transformRest(Affine::scalingAbout({100, 50}, -1, 1)); // flip about its corner
@@ -99,7 +99,7 @@ TEST_CASE("a composite round-trips with its tree and placement") {
     CHECK(b.find("line")->points[0].rest == Point{0, 0});
 }
 
-TEST_CASE("ids are unique across the whole tree; an animated composite may not be in the background") {
+TEST_CASE("ids are unique across the whole tree, an animated composite may not be in the background") {
     std::string dup = test::faceXml(params, std::string(nested) + R"(
   <component type="chartoon.polyline" id="line"><points><point kind="frozen" x="0" y="0"/><point kind="frozen" x="1" y="0"/></points></component>)");
     CHECK_THROWS_WITH(test::faceFromText(dup, "d.ctface"), Catch::Contains("duplicate component id 'line'"));

@@ -181,7 +181,7 @@ TEST_CASE("the steps of one drag merge into one undo step") {
     CHECK(doc.history().undoCount() == 2);
 }
 
-TEST_CASE("saving clears the modified mark; undo past the save sets it again") {
+TEST_CASE("saving clears the modified mark, undo past the save sets it again") {
     Document doc = openRepertoire("default.ctface");
     auto file = test::outputDir() / "doc-save.ctface";
     moveComponents(doc, {"nose"}, {3, 0});
@@ -212,7 +212,7 @@ TEST_CASE("a click selects the outermost composite, a second click reaches the p
     CHECK(s.empty());
 }
 
-TEST_CASE("a skeleton's body point is shaped in place and bound anew; the rest of the binding stays") {
+TEST_CASE("a skeleton's body point is shaped in place and bound anew, the rest of the binding stays") {
     Document doc = openRepertoire("round.ctface");
     const std::string before = saved(doc);
     auto bodyOf = [&] {
@@ -238,7 +238,7 @@ TEST_CASE("a skeleton's body point is shaped in place and bound anew; the rest o
     CHECK_THROWS_WITH(moveListPoint(doc, "left.eye", "body", 0, {0, 0}), Catch::Contains("has no body points to edit"));
 }
 
-TEST_CASE("a point added to or deleted from a skeleton re-binds its body; the body's segments stay") {
+TEST_CASE("a point added to or deleted from a skeleton re-binds its body, the body's segments stay") {
     Document doc = openRepertoire("round.ctface");
     const std::string smooth = *doc.face().find("left.brow")->property("smooth");
     ControlPoint extra;

@@ -96,7 +96,7 @@ TEST_CASE("profiles are written and read back") {
     CHECK(back.find("cheeks.blush")->step == 0.25);
 }
 
-TEST_CASE("a face is deep-copied; the copy is independent") {
+TEST_CASE("a face is deep-copied, the copy is independent") {
     Face face = loadFace(defaultFace(), test::plugins());
     Face copy = face;
     copy.find("head")->style.fill = Colour{1, 2, 3, 255};

@@ -145,7 +145,7 @@ TEST_CASE("time scale stretches the slice and moves later knots") {
     CHECK(knots(c, "a") == Knots{{0, 0}, {0.5, 1}, {1, 0}, {2, 1}});
 }
 
-TEST_CASE("value scale and flip are about the neutral; exaggerate is clamped per side") {
+TEST_CASE("value scale and flip are about the neutral, exaggerate is clamped per side") {
     Profile p = profile();
     Animation a = run("value-scale", two(), 0, 10, {{"factor", "3"}}, {}, &p);
     CHECK(knots(a, "a") == Knots{{0, 0}, {1, 3}, {2, 0}, {3, 3}});
@@ -163,7 +163,7 @@ TEST_CASE("flip in time reverses the slice") {
     CHECK(knots(a, "a") == Knots{{0, 1}, {1, 0}, {2, 1}, {3, 0}});
 }
 
-TEST_CASE("smooth averages neighbours; sharpen makes steps; simplify drops what a line covers") {
+TEST_CASE("smooth averages neighbours, sharpen makes steps, simplify drops what a line covers") {
     Animation jerky;
     jerky.channels.push_back({"a", {{0, 0}, {1, 3}, {2, 0}, {3, 3}, {4, 0}}});
     Animation s = run("smooth", jerky, 0, 10, {{"radius", "1"}});
@@ -195,7 +195,7 @@ TEST_CASE("tremble is seeded, reproducible and stays in range") {
     CHECK(inside == 5);
 }
 
-TEST_CASE("speed changes the whole animation; shift moves a slice") {
+TEST_CASE("speed changes the whole animation, shift moves a slice") {
     Animation fast = run("speed", two(), 0, 0, {{"factor", "2"}});
     CHECK(knots(fast, "a") == Knots{{0, 0}, {0.5, 1}, {1, 0}, {1.5, 1}});
     CHECK(knots(fast, "b") == Knots{{0, 2}, {2, 2}});
@@ -213,11 +213,11 @@ TEST_CASE("combine makes a channel from others") {
     CHECK_THROWS_WITH(run("combine", a, 0, 4, {{"target", "c"}, {"sources", "a,zz"}}), Catch::Contains("no channel 'zz'"));
 }
 
-TEST_CASE("arguments are checked before the operator runs; a failure changes nothing") {
+TEST_CASE("arguments are checked before the operator runs, a failure changes nothing") {
     Animation a = two();
     CHECK_THROWS_WITH(run("smooth", a, 0, 1, {{"radious", "2"}}), "operator 'smooth' has no argument 'radious' (it takes: radius, passes)");
     CHECK_THROWS_WITH(run("time-scale", a, 0, 1), Catch::Contains("needs the argument 'factor'"));
-    CHECK_THROWS_WITH(run("time-scale", a, 0, 1, {{"factor", "fast"}}), Catch::Contains("must be a number, not 'fast'"));
+    CHECK_THROWS_WITH(run("time-scale", a, 0, 1, {{"factor", "fast"}}), Catch::Contains("must be a finite number, not 'fast'"));
     CHECK_THROWS_WITH(run("paste", a, 0, 1, {{"from", "x"}, {"mode", "merge"}}, {}, nullptr, &a), Catch::Contains("one of overwrite, insert"));
     CHECK_THROWS_WITH(run("cut", a, 2, 1), Catch::Contains("the slice ends (1 s) before it starts (2 s)"));
 }

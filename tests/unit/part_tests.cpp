@@ -65,7 +65,7 @@ TEST_CASE("inserting places, scales, flips and prefixes a part") {
     CHECK(doc.history().undoDescription() == "Insert brow-updown as left.brow-updown");
 }
 
-TEST_CASE("two eyes from one feature get their own parameters; slave references follow the prefix") {
+TEST_CASE("two eyes from one feature get their own parameters, slave references follow the prefix") {
     Part eye = loadPart(feature("eye.ctpart"), test::plugins());
     core::Document doc = blank();
     core::InsertOptions o;
@@ -88,7 +88,7 @@ TEST_CASE("two eyes from one feature get their own parameters; slave references 
     CHECK(p.find("left.lid")->points[1].y == Approx(100 - 3));
 }
 
-TEST_CASE("a shared parameter must match; a taken id is refused; nothing changes on failure") {
+TEST_CASE("a shared parameter must match, a taken id is refused, nothing changes on failure") {
     Part mouth = loadPart(feature("mouth.ctpart"), test::plugins());
     Part lip = loadPart(feature("upper-lip-edge.ctpart"), test::plugins());
     core::Document doc = blank();

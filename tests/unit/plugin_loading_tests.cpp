@@ -38,7 +38,7 @@ TEST_CASE("the first-party plugins load and register the four contour types") {
     }
 }
 
-TEST_CASE("each bad plugin is refused with its reason; the good one loads") {
+TEST_CASE("each bad plugin is refused with its reason, the good one loads") {
     Registry r;
     loadPlugins(r, defaultPluginDirectories());
     loadPlugins(r, {CHARTOON_BAD_PLUGIN_DIR});

@@ -52,7 +52,7 @@ TEST_CASE("point kinds at neutral stay at rest") {
     CHECK(pts[3] == Point{160, 10});
 }
 
-TEST_CASE("a master moves within its range; slaves follow by its displacement") {
+TEST_CASE("a master moves within its range, slaves follow by its displacement") {
     Face face = test::faceFromText(test::faceXml(params, components));
     SECTION("at max") {
         Pose p = poseWith(face, 1, 2);

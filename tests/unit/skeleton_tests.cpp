@@ -102,7 +102,7 @@ TEST_CASE("edge skeleton: a point equidistant from two edges binds to the first"
     CHECK(b[1].r == Approx(0.55));
 }
 
-TEST_CASE("point skeleton: a body point keeps its offset from its skeleton point; a fixed one is a joint") {
+TEST_CASE("point skeleton: a body point keeps its offset from its skeleton point, a fixed one is a joint") {
     Face f = test::faceFromText(test::faceXml(R"(<parameter id="p"/>)", R"(
   <component type="chartoon.point-skeleton" id="s">
     <points>

@@ -58,7 +58,7 @@ TEST_CASE("dragging a slave drags its master") {
     CHECK(r.pose.find("mouth")->points[6].y == Approx(402));
 }
 
-TEST_CASE("granularity snaps the value; one parameter driving x and y takes the nearest point of its path") {
+TEST_CASE("granularity snaps the value, one parameter driving x and y takes the nearest point of its path") {
     Face f = test::faceFromText(test::faceXml(R"(<parameter id="p" step="0.25"/><parameter id="q"/>)", R"(
   <component type="chartoon.polyline" id="l">
     <points>

@@ -1,0 +1,14 @@
+# chartoon-fuzz, a mutation fuzzer for every file reader, and one short CTest run per reader (label "fuzz"; docs/fuzzing.md).
+add_executable(chartoon-fuzz fuzz_readers.cpp)
+target_link_libraries(chartoon-fuzz PRIVATE chartoon-sdk chartoon-test-support chartoon_warnings)
+# Faces and parts need the component types of the first-party plugins.
+add_dependencies(chartoon-fuzz chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
+  chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators)
+
+foreach(reader face part profile animation movie xml)
+  add_test(NAME fuzz-${reader}
+    COMMAND chartoon-fuzz ${reader}
+      --corpus ${PROJECT_SOURCE_DIR}/repertoire ${PROJECT_SOURCE_DIR}/tests/data
+      --seconds 8 --seed 1)
+  set_tests_properties(fuzz-${reader} PROPERTIES LABELS fuzz TIMEOUT 120)
+endforeach()
