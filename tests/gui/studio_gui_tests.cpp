@@ -47,7 +47,8 @@ void settle(int ms = 60) {
 struct Studio {
     StudioState state{*registry};
     MainFrame* frame;
-    explicit Studio(const fs::path& file) {
+    explicit Studio(const fs::path& file, std::function<int(const std::string&, const std::string&, long)> ask = {}) {
+        state.ask = std::move(ask);
         frame = new MainFrame(state, file);
         frame->SetSize(1280, 800);
         frame->Show();
@@ -350,6 +351,89 @@ TEST_CASE("studio: face settings, an image from the palette, autosave") {
     REQUIRE(s.frame->saveAs(test::outputDir() / "gui-settings.ctface"));
     CHECK_FALSE(fs::exists(autosaved));
     CHECK_FALSE(fs::exists(s.frame->autosaveFile()));
+}
+
+TEST_CASE("studio: after a crash the recovered edits stay unsaved until saved or discarded") {
+    // The file, and a newer autosave holding an edit the killed session never saved.
+    const fs::path file = test::outputDir() / "gui-crashed.ctface";
+    fs::copy_file(blankFace(), file, fs::copy_options::overwrite_existing);
+    std::vector<std::string> asked;
+    auto answers = std::make_shared<std::vector<int>>();
+    auto ask = [&asked, answers](const std::string& message, const std::string&, long) {
+        asked.push_back(message);
+        if (answers->empty()) return wxCANCEL;
+        int a = answers->front();
+        answers->erase(answers->begin());
+        return a;
+    };
+    fs::path autosave;
+    {
+        Studio probe(file);
+        autosave = probe.frame->autosaveFile();
+    }
+    Face edited = loadFace(file, *registry);
+    edited.width = 640;
+    fs::create_directories(autosave.parent_path());
+    saveFace(edited, autosave);
+    fs::last_write_time(autosave, fs::last_write_time(file) + std::chrono::seconds(5));
+
+    *answers = {wxYES};
+    {
+        Studio s(file, ask);
+        REQUIRE(asked.size() == 1);
+        CHECK_THAT(asked[0], Catch::Contains("Recover it?"));
+        CHECK(s.state.document().face().width == 640);
+        // Modified, though nothing was done since: closing must ask.
+        CHECK(s.state.document().modified());
+        CHECK(fs::exists(autosave));
+        // Cancel keeps everything.
+        *answers = {wxCANCEL};
+        CHECK_FALSE(s.frame->confirmDiscard());
+        CHECK(fs::exists(autosave));
+        CHECK(s.state.document().modified());
+        // No discards the recovered edits and their autosave on purpose.
+        *answers = {wxNO};
+        CHECK(s.frame->confirmDiscard());
+        CHECK_FALSE(fs::exists(autosave));
+    }
+    // Recovered again and saved: the file has the edit, the autosave is gone.
+    saveFace(edited, autosave);
+    fs::last_write_time(autosave, fs::last_write_time(file) + std::chrono::seconds(5));
+    *answers = {wxYES};
+    {
+        Studio s(file, ask);
+        REQUIRE(s.state.document().modified());
+        REQUIRE(s.frame->save());
+        CHECK_FALSE(s.state.document().modified());
+        CHECK_FALSE(fs::exists(autosave));
+    }
+    CHECK(loadFace(file, *registry).width == 640);
+}
+
+TEST_CASE("studio: P and L typed on the canvas start drawing a polygon and a polyline") {
+    Studio s(blankFace());
+    wxUIActionSimulator sim;
+    FaceCanvas* canvas = s.frame->canvas();
+    click(sim, s.screen({20, 480})); // the canvas takes the focus
+    REQUIRE(canvas->tool() == FaceCanvas::Tool::Select);
+    sim.Char('p');
+    settle();
+    CHECK(canvas->tool() == FaceCanvas::Tool::Polygon);
+    // Three clicks and Enter make a polygon.
+    click(sim, s.screen({100, 100}));
+    click(sim, s.screen({200, 100}));
+    click(sim, s.screen({150, 200}));
+    sim.Char(WXK_RETURN);
+    settle();
+    CHECK(s.state.document().face().components().size() == 1);
+    CHECK(s.state.document().face().components()[0]->typeId() == "chartoon.polygon");
+    CHECK(canvas->tool() == FaceCanvas::Tool::Select);
+    sim.Char('l');
+    settle();
+    CHECK(canvas->tool() == FaceCanvas::Tool::Polyline);
+    sim.Char(WXK_ESCAPE);
+    settle();
+    CHECK(canvas->tool() == FaceCanvas::Tool::Select);
 }
 
 int main(int argc, char** argv) {

@@ -156,10 +156,8 @@ TEST_CASE("broken movie scripts are refused with their line") {
 TEST_CASE("a real tracker export reads as a movie script") {
     // Live Link Face's CSV: a timecode column, 60 fps, ARKit blend shapes as columns.
     auto file = std::filesystem::path(CHARTOON_REALDATA_DIR) / "livelinkface-jmtechart/MySlate_3_Jason_Millers_iPhone.csv";
-    if (!std::filesystem::exists(file)) {
-        WARN("no real data at " << file);
-        return;
-    }
+    INFO("the real data must be there (CI has ../shared/realdata): " << file);
+    REQUIRE(std::filesystem::exists(file));
     std::string text = "# fps 60\n" + test::readFile(file);
     // Its first column is a timecode (text): the movie reader refuses it with the line …
     CHECK_THROWS_WITH(readMovieScript(text, file.string()), Catch::Contains(file.string() + ":3: column 'Timecode'"));

@@ -220,10 +220,8 @@ TEST_CASE("OGG and FLAC sound mux as well as WAV") {
 
 TEST_CASE("a real WAV from a lip-sync tool muxes too") {
     auto wav = fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo/example1.wav";
-    if (!fs::exists(wav)) {
-        WARN("no real data at " << wav);
-        return;
-    }
+    INFO("the real data must be there (CI has ../shared/realdata): " << wav);
+    REQUIRE(fs::exists(wav));
     AnimationSource src = animation();
     ExportOptions o;
     o.width = 64;

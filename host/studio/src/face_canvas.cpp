@@ -389,6 +389,12 @@ void FaceCanvas::key(wxKeyEvent& e) {
         setTool(Tool::Select);
         return;
     }
+    // GTK does not deliver menu accelerators without a modifier, so the canvas takes the
+    // drawing keys itself (only while it has the focus: typing P in a text field types P).
+    if (e.GetModifiers() == wxMOD_NONE && !state_.testMode) {
+        if (e.GetKeyCode() == 'P') return setTool(Tool::Polygon);
+        if (e.GetKeyCode() == 'L') return setTool(Tool::Polyline);
+    }
     e.Skip();
 }
 

@@ -153,10 +153,14 @@ bool MainFrame::open(const std::filesystem::path& file) {
     std::error_code ec;
     const auto auto_ = autosaveFile();
     if (!file.empty() && std::filesystem::exists(auto_, ec) && std::filesystem::last_write_time(auto_, ec) > std::filesystem::last_write_time(file, ec)) {
-        if (wxMessageBox("An autosaved copy of this face is newer than the file: the last session may have ended without saving.\n\nRecover it?",
-                         "Recover", wxYES_NO | wxICON_QUESTION, this) == wxYES) {
+        const int answer = askUser("An autosaved copy of this face is newer than the file: the last session may have ended "
+                                   "without saving.\n\nRecover it? (No keeps the autosave until you save or close.)",
+                                   "Recover", wxYES_NO | wxICON_QUESTION);
+        if (answer == wxYES) {
             try {
                 core::Document recovered(loadFace(auto_, state_.registry()), file);
+                // Unsaved until saved: closing asks, and the autosave stays until then.
+                recovered.markUnsaved();
                 state_.setDocument(std::move(recovered));
                 showError("Recovered the autosaved copy; save to keep it.");
             } catch (const Error& e) {
@@ -193,11 +197,19 @@ bool MainFrame::saveAs(const std::filesystem::path& file) {
     return true;
 }
 
+int MainFrame::askUser(const std::string& message, const std::string& title, long style) {
+    if (state_.ask) return state_.ask(message, title, style);
+    return wxMessageBox(wxString::FromUTF8(message), wxString::FromUTF8(title), style, this);
+}
+
 bool MainFrame::confirmDiscard() {
     if (!state_.hasDocument() || !state_.document().modified()) return true;
-    const int answer = wxMessageBox("The face has unsaved changes. Save them?", "Unsaved changes", wxYES_NO | wxCANCEL | wxICON_WARNING, this);
+    const int answer = askUser("The face has unsaved changes. Save them?", "Unsaved changes", wxYES_NO | wxCANCEL | wxICON_WARNING);
     if (answer == wxCANCEL) return false;
     if (answer == wxYES) return save();
+    // Discarded on purpose: the autosave of those changes goes too.
+    std::error_code ec;
+    std::filesystem::remove(autosaveFile(), ec);
     return true;
 }
 
@@ -305,7 +317,7 @@ void MainFrame::buildMenus() {
     });
     on(IdRevert, [this] {
         const auto f = state_.document().file();
-        if (!f.empty() && wxMessageBox("Throw away every change since the last save?", "Revert", wxYES_NO, this) == wxYES) open(f);
+        if (!f.empty() && askUser("Throw away every change since the last save?", "Revert", wxYES_NO) == wxYES) open(f);
     });
     on(IdSavePart, [this, &s] {
         if (s.selection().empty()) return showError("Select what the part is made of first.");

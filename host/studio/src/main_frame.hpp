@@ -36,12 +36,15 @@ public:
     std::filesystem::path autosaveFile() const;
     void autosaveNow();
     std::string lastError() const { return lastError_; }
+    // Asks through StudioState::ask when set (tests), otherwise with a message box.
+    int askUser(const std::string& message, const std::string& title, long style);
+    // Asks about unsaved changes; false when the user cancels.
+    bool confirmDiscard();
 
 private:
     void buildMenus();
     void updateTitle();
     void updateMenus();
-    bool confirmDiscard();
     void onClose(wxCloseEvent& e);
 
     StudioState& state_;

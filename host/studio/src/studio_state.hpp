@@ -60,6 +60,9 @@ public:
     void changed(int changes);
     void changed(Change c) { changed(static_cast<int>(c)); }
     std::function<void(const std::string&)> onError;
+    // Asks the user a question (wxMessageBox's style flags: wxYES_NO, wxCANCEL, …) and
+    // returns wxYES, wxNO or wxCANCEL; tests answer it themselves.
+    std::function<int(const std::string& message, const std::string& title, long style)> ask;
 
 private:
     Registry& registry_;

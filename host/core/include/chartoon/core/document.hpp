@@ -25,6 +25,9 @@ public:
     const std::filesystem::path& file() const { return file_; }
 
     bool modified() const { return history_.currentSerial() != savedSerial_; }
+    // A document recovered from an autosave differs from its file until it is saved: it
+    // stays modified whatever is undone (no serial ever equals this one).
+    void markUnsaved() { savedSerial_ = ~std::uint64_t{0}; }
     // Atomic saves; the document is unchanged when writing fails.
     void save();
     void saveAs(const std::filesystem::path& file);
