@@ -110,6 +110,7 @@ std::vector<PropertySpec> styleProperties() {
         {"stroke", "Line colour", K::Colour, 0, 0, {}, ""},
         {"stroke-width", "Line width", K::Number, 0, 100, {}, "0 draws no outline"},
         {"opacity", "Opacity", K::Number, 0, 1, {}, ""},
+        {"hidden", "Hidden for good", K::Boolean, 0, 0, {}, "Kept in the file but never drawn (shown faintly in the editor)"},
     };
 }
 
@@ -119,13 +120,14 @@ std::optional<std::string> Component::property(std::string_view key) const {
     if (key == "stroke") return style.stroke.toString();
     if (key == "stroke-width") return formatNumber(style.strokeWidth);
     if (key == "opacity") return formatNumber(style.opacity);
+    if (key == "hidden") return std::string(hidden ? "true" : "false");
     return std::nullopt;
 }
 
 bool Component::setProperty(std::string_view key, std::string_view value) {
-    if (key == "filled") {
+    if (key == "filled" || key == "hidden") {
         if (value != "true" && value != "false") return false;
-        style.filled = value == "true";
+        (key == "filled" ? style.filled : hidden) = value == "true";
         return true;
     }
     if (key == "fill" || key == "stroke") {

@@ -129,6 +129,12 @@ TEST_CASE("a component hidden for good is kept, saved and never drawn") {
         <component type="chartoon.polyline" id="inside"><points><point kind="frozen" x="0" y="0"/><point kind="frozen" x="5" y="5"/></points></component>
       </components></component>)"));
     REQUIRE(f.find("ghost")->hidden);
+    // Editors set it through the generic properties.
+    CHECK(f.find("ghost")->property("hidden") == "true");
+    Face g = f;
+    REQUIRE(g.find("ghost")->setProperty("hidden", "false"));
+    CHECK_FALSE(g.find("ghost")->hidden);
+    CHECK_FALSE(g.find("ghost")->setProperty("hidden", "maybe"));
     Pose p = poseAt(f, {});
     CHECK_FALSE(p.find("ghost")->visible);
     CHECK_FALSE(p.find("inside")->visible); // hidden with its composite

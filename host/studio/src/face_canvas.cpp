@@ -87,6 +87,18 @@ void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {
         Pose shown = state_.pose();
         // Hidden layers stay out of the editor's view only.
         std::erase_if(shown.components, [&](const PosedComponent& pc) { return state_.hiddenLayers[static_cast<std::size_t>(pc.layer.order())]; });
+        // Components hidden for good are shown faintly, so they can still be found and
+        // edited; the Test Mode shows the face as it will play.
+        if (!state_.testMode)
+            for (auto& pc : shown.components) {
+                if (pc.visible) continue;
+                bool forGood = false;
+                for (int n = pc.node; n >= 0 && !forGood; n = face.nodes()[static_cast<std::size_t>(n)].parent)
+                    forGood = face.nodes()[static_cast<std::size_t>(n)].component->hidden;
+                if (!forGood) continue;
+                pc.visible = true;
+                for (auto& d : pc.drawables) d.style.opacity *= 0.25;
+            }
         drawPose(r, shown);
         r.restore();
         cairo_restore(cr);
