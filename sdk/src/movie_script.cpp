@@ -81,8 +81,8 @@ MovieScript readMovieScript(const std::string& textIn, const std::string& file, 
         if (trim(line).empty()) continue;
         if (line[0] == '#') {
             if (auto f = fpsOf(line); f && !fps) {
-                if (!(*f > 0) || *f > limits::frameRate)
-                    throw Error("the frame rate must be above 0 and at most " + formatNumber(limits::frameRate) + " fps", file, lineNo);
+                if (!(*f >= limits::minFrameRate) || *f > limits::frameRate)
+                    throw Error("the frame rate must be from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate) + " fps", file, lineNo);
                 fps = *f;
             } else {
                 m.comments.push_back(line);
@@ -149,9 +149,9 @@ MovieScript readMovieScript(const std::string& textIn, const std::string& file, 
         m.fps = *fps;
     } else if (times.size() >= 2 && times[1] > times[0]) {
         m.fps = 1.0 / (times[1] - times[0]);
-        if (!(m.fps <= limits::frameRate))
-            throw Error("the time column gives " + formatNumber(m.fps) + " fps; at most " + formatNumber(limits::frameRate) +
-                            " are allowed",
+        if (!(m.fps <= limits::frameRate) || !(m.fps >= limits::minFrameRate))
+            throw Error("the time column gives " + formatNumber(m.fps) + " fps; from " + formatNumber(limits::minFrameRate) + " to " +
+                            formatNumber(limits::frameRate) + " are allowed",
                         file, 1);
     } else {
         throw Error("no frame rate: add a line \"# fps 25\" (or a time column)", file, 1);

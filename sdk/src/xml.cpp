@@ -5,6 +5,7 @@
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -28,8 +29,10 @@ std::string annotateLines(const std::string& in, const std::string& fileName) {
     out.reserve(in.size() + in.size() / 8);
     int line = 1, depth = 0;
     const std::size_t n = in.size();
-    auto copyUntil = [&](std::size_t& i, std::string_view end) {
-        std::size_t j = in.find(end, i);
+    // The end marker is looked for after the opening one, so that "<!-->" or "<?>" does not
+    // end itself where the parser would read on.
+    auto copyUntil = [&](std::size_t& i, std::string_view end, std::size_t opening) {
+        std::size_t j = in.find(end, i + opening);
         std::size_t stop = j == std::string::npos ? n : j + end.size();
         for (; i < stop; ++i) {
             if (in[i] == '\n') ++line;
@@ -45,11 +48,18 @@ std::string annotateLines(const std::string& in, const std::string& fileName) {
             continue;
         }
         std::string_view rest(in.data() + i, n - i);
-        if (rest.starts_with("<!--")) { copyUntil(i, "-->"); continue; }
-        if (rest.starts_with("<![CDATA[")) { copyUntil(i, "]]>"); continue; }
-        if (rest.starts_with("<?")) { copyUntil(i, "?>"); continue; }
-        if (rest.starts_with("</")) { --depth; copyUntil(i, ">"); continue; }
-        if (rest.starts_with("<!")) { copyUntil(i, ">"); continue; }
+        if (rest.starts_with("<!--")) { copyUntil(i, "-->", 4); continue; }
+        if (rest.starts_with("<![CDATA[")) { copyUntil(i, "]]>", 9); continue; }
+        if (rest.starts_with("<?")) { copyUntil(i, "?>", 2); continue; }
+        if (rest.starts_with("</")) {
+            // More end tags than start tags is malformed; the parser says so. Never let them
+            // lower the count below what is open, or deeper nesting would go unseen.
+            depth = std::max(0, depth - 1);
+            copyUntil(i, ">", 2);
+            continue;
+        }
+        if (rest.starts_with("<!"))
+            throw Error("<!DOCTYPE> and other declarations are not allowed in CharToon files", fileName, line);
         if (++depth > limits::xmlDepth)
             throw Error("elements are nested more than " + std::to_string(limits::xmlDepth) + " deep; this is not a CharToon file",
                         fileName, line);
@@ -81,7 +91,12 @@ std::string annotateLines(const std::string& in, const std::string& fileName) {
     return out;
 }
 
-XmlElement fromTree(const std::string& name, const pt::ptree& tree, int parentLine) {
+// A NUL character (&#0;) cannot be written back, so it is not read either.
+void rejectNul(const std::string& s, const std::string& fileName, int line) {
+    if (s.find('\0') != std::string::npos) throw Error("a NUL character (&#0;) is not allowed", fileName, line);
+}
+
+XmlElement fromTree(const std::string& name, const pt::ptree& tree, int parentLine, const std::string& fileName) {
     XmlElement e(name);
     e.line = parentLine;
     e.text = tree.data();
@@ -91,15 +106,17 @@ XmlElement fromTree(const std::string& name, const pt::ptree& tree, int parentLi
                 if (attr == lineAttribute) {
                     e.line = std::atoi(value.data().c_str());
                 } else {
+                    rejectNul(value.data(), fileName, e.line);
                     e.attributes.emplace_back(attr, value.data());
                 }
             }
         } else if (key == "<xmlcomment>") {
             continue;
         } else {
-            e.children.push_back(fromTree(key, child, e.line));
+            e.children.push_back(fromTree(key, child, e.line, fileName));
         }
     }
+    rejectNul(e.text, fileName, e.line);
     // Whitespace between child elements is not text.
     if (!e.children.empty()) {
         bool blank = true;
@@ -113,9 +130,10 @@ pt::ptree toTree(const XmlElement& e) {
     pt::ptree tree(e.text);
     if (!e.attributes.empty()) {
         pt::ptree& attrs = tree.put_child("<xmlattr>", pt::ptree());
-        for (const auto& [k, v] : e.attributes) attrs.add(k, v);
+        // push_back, not add(): add() reads the name as a path and splits it at dots.
+        for (const auto& [k, v] : e.attributes) attrs.push_back({k, pt::ptree(v)});
     }
-    for (const auto& c : e.children) tree.add_child(c.name, toTree(c));
+    for (const auto& c : e.children) tree.push_back({c.name, toTree(c)});
     return tree;
 }
 
@@ -215,7 +233,7 @@ XmlDocument readXmlText(const std::string& text, const std::string& fileName) {
     doc.file = fileName;
     for (const auto& [key, child] : tree) {
         if (key == "<xmlcomment>") continue;
-        if (++roots == 1) doc.root = fromTree(key, child, 1);
+        if (++roots == 1) doc.root = fromTree(key, child, 1, fileName);
     }
     if (roots == 0) throw Error("no XML element in the file", fileName, 1);
     if (roots > 1) throw Error("more than one top-level XML element", fileName, 1);
@@ -228,7 +246,7 @@ XmlDocument readXmlFile(const std::filesystem::path& path) {
 
 std::string writeXmlText(const XmlElement& root) {
     pt::ptree tree;
-    tree.add_child(root.name, toTree(root));
+    tree.push_back({root.name, toTree(root)});
     std::ostringstream out;
     pt::write_xml(out, tree, pt::xml_writer_make_settings<std::string>(' ', 2));
     return out.str();

@@ -1058,6 +1058,8 @@ int main(int argc, char** argv) {
             bool ok = run(*text, fs::absolute(f).parent_path(), f.string(), false);
             std::cout << f.string() << ": " << (findings.total > before ? "FINDING" : ok ? "read" : "refused") << "\n";
         }
+        fs::remove(gProfileFile, ec);
+        fs::remove(gProfileBackFile, ec);
         std::cout << "replay " << opt.readerName << ": " << executions << " inputs, " << findings.total << " findings\n";
         return findings.total ? 1 : 0;
     }

@@ -148,7 +148,7 @@ TEST_CASE("broken movie scripts are refused with their line") {
     CHECK_THAT(bad("# fps 25\nframe\ttime\ta\n0\t0\tlots\n"), Catch::Contains("bad.ctmovie:3: column 'a': 'lots' is not a number"));
     CHECK_THAT(bad("# fps 25\nframe\ttime\ta\n0\t0\t1\n5\t0.04\t1\n"), Catch::Contains("bad.ctmovie:4: frame 5 where frame 1 comes next"));
     CHECK_THAT(bad("# fps 25\nframe\ta\ta\n"), Catch::Contains("bad.ctmovie:2: column 'a' appears twice"));
-    CHECK_THAT(bad("# fps -3\nframe\ta\n"), Catch::Contains("bad.ctmovie:1: the frame rate must be above 0 and at most 1000 fps"));
+    CHECK_THAT(bad("# fps -3\nframe\ta\n"), Catch::Contains("bad.ctmovie:1: the frame rate must be from 0.001 to 1000 fps"));
     CHECK_THAT(bad("frame\ta\n0\t1\n"), Catch::Contains("no frame rate"));
     CHECK_THAT(bad("# only comments\n"), Catch::Contains("no header row"));
 }

@@ -292,3 +292,21 @@ TEST_CASE("validate takes animations and movie scripts, and the animation tools 
     CHECK(wrong.status == 2);
     CHECK_THAT(wrong.err, Catch::Contains("--face takes a .ctface or a .ctprofile"));
 }
+
+TEST_CASE("limits: nesting hidden behind comments, processing instructions or declarations is still counted") {
+    const std::string deep = nested("", "<a>", "</a>", 5000);
+    // "<!-->" and "<?>" must not end themselves; end tags inside them must not lower the count.
+    std::string closers;
+    for (int i = 0; i < 5000; ++i) closers += "</a>";
+    CHECK_THROWS_WITH(readXmlText("<r><!--" + closers + "-->" + deep + "</r>", "c.xml"), Catch::Contains("nested more than 256 deep"));
+    CHECK_THROWS_WITH(readXmlText("<r><?>" + closers + "?>" + deep + "</r>", "p.xml"), Catch::Contains("nested more than 256 deep"));
+    CHECK_THROWS_WITH(readXmlText("<!DOCTYPE x [ <!ENTITY e 'v'> ]><r/>", "d.xml"), Catch::Contains("d.xml:1: <!DOCTYPE> and other declarations are not allowed"));
+    // A NUL character cannot be written back, so it is refused when read.
+    CHECK_THROWS_WITH(readXmlText("<r a=\"x&#0;y\"/>", "n.xml"), Catch::Contains("n.xml:1: a NUL character"));
+    // Element and attribute names with dots are written as they are.
+    XmlDocument dotted = readXmlText("<r><a.b c.d=\"1\"/></r>", "dots.xml");
+    XmlDocument back = readXmlText(writeXmlText(dotted.root), "back.xml");
+    REQUIRE(back.root.children.size() == 1);
+    CHECK(back.root.children[0].name == "a.b");
+    CHECK(*back.root.children[0].attribute("c.d") == "1");
+}

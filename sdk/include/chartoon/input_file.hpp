@@ -24,7 +24,8 @@ inline constexpr double canvasSide = 100000;                // drawing units
 inline constexpr int outputSide = 16384;                    // pixels of a rendered image
 inline constexpr std::uint64_t imagePixels = 64ull << 20;   // decoded pixels of one image
 inline constexpr std::uint64_t frameCount = 1000000;        // frames of one export or movie script
-inline constexpr double frameRate = 1000;                   // frames per second
+inline constexpr double frameRate = 1000;                   // frames per second, at most
+inline constexpr double minFrameRate = 0.001;               // and at least
 inline constexpr double duration = 24 * 3600;               // seconds of an animation
 inline constexpr std::size_t knotCount = 10000000;          // knots of one animation
 } // namespace limits
