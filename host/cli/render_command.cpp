@@ -52,8 +52,8 @@ std::pair<int, int> outputSize(const Face& face, const std::string& size) {
 }
 
 void checkTimes(const RenderOptions& o) {
-    if (!std::isfinite(o.fps) || !(o.fps > 0) || o.fps > limits::frameRate)
-        throw UserError("--fps must be above 0 and at most " + formatNumber(limits::frameRate));
+    if (!std::isfinite(o.fps) || !(o.fps >= limits::minFrameRate) || o.fps > limits::frameRate)
+        throw UserError("--fps must be from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate));
     if (!std::isfinite(o.from) || o.from < 0) throw UserError("--from must be a time of 0 s or later");
     if (o.to && (!std::isfinite(*o.to) || *o.to < 0)) throw UserError("--to must be a time of 0 s or later");
     if (o.to && *o.to > limits::duration) throw UserError("--to may be at most " + formatNumber(limits::duration) + " s");

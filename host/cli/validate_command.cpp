@@ -27,7 +27,7 @@ Action addValidateCommand(CLI::App& app) {
             Diagnostics warnings;
             bool ok = true;
             try {
-                checkInputFile(p, limits::movieBytes, "CharToon");
+                checkInputFile(p, limits::movieBytes, "CharToon file");
                 std::string ext = p.extension().string();
                 if (ext == ".ctface") loadFace(p, registry(), &warnings);
                 else if (ext == ".ctprofile") loadProfile(p, &warnings);

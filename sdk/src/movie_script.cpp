@@ -185,8 +185,8 @@ std::string writeMovieScript(const MovieScript& m) {
 void saveMovieScript(const MovieScript& m, const std::filesystem::path& file) { writeFileAtomically(file, writeMovieScript(m)); }
 
 MovieScript sampleAnimation(const Animation& a, const Profile* profile, double fps, double from, double to) {
-    if (!(fps > 0) || fps > limits::frameRate)
-        throw Error("the frame rate must be above 0 and at most " + formatNumber(limits::frameRate) + " fps");
+    if (!(fps >= limits::minFrameRate) || fps > limits::frameRate)
+        throw Error("the frame rate must be from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate) + " fps");
     if (!std::isfinite(from) || !std::isfinite(to)) throw Error("the start and end times must be finite numbers");
     if (from < 0) throw Error("the start time must not be negative");
     if (to < 0) to = a.duration();

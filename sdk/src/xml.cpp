@@ -290,6 +290,7 @@ void XmlReader::rejectOtherChildren(const XmlElement& e, std::initializer_list<s
     for (const auto& c : e.children) {
         bool ok = false;
         for (auto a : allowed) ok = ok || c.name == a;
+        if (!ok) c.markRead(); // reported here as an error, so not again as a warning
         if (!ok) fail(c, "unknown element <" + c.name + "> in " + (where.empty() ? "<" + e.name + ">" : std::string(where)));
     }
 }

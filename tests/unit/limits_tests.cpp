@@ -126,21 +126,15 @@ TEST_CASE("limits: exports refuse absurd rates, times, sizes and thread counts b
         std::string args, message;
     };
     for (const Case& c : std::vector<Case>{
-             {"--fps 1e9", "--fps must be above 0 and at most 1000"},
-             {"--fps 1e-300 --to 10", ""},
+             {"--fps 1e9", "--fps must be from 0.001 to 1000"},
+             {"--fps 1e-300 --to 10", "--fps must be from 0.001 to 1000"},
              {"--to 1e300", "--to may be at most 86400 s"},
              {"--to -3", "--to must be a time of 0 s or later"},
              {"--from nan", "--from must be a time of 0 s or later"},
              {"--threads 100000", "threads (4 per core) render frames, not 100000"},
          }) {
         INFO(c.args);
-        const bool legal = c.args.find("1e-300") != std::string::npos;
-        auto r = test::runChartoon(base + c.args + " -o " + q((legal ? scratch("one") : out) / "f_%04d.png"));
-        if (legal) {
-            // One frame of 10 s at that rate is a legal, if odd, request: it renders one frame.
-            CHECK(r.status == 0);
-            continue;
-        }
+        auto r = test::runChartoon(base + c.args + " -o " + q(out / "f_%04d.png"));
         CHECK(r.status != 0);
         CHECK_THAT(r.err, Catch::Contains(c.message));
     }

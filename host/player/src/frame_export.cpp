@@ -33,8 +33,8 @@ struct Rendered {
 
 ExportSummary exportFrames(const Face& face, const ValueSource& source, const ExportOptions& o, FrameSink& sink,
                            const std::function<void(std::size_t, std::size_t)>& progress) {
-    if (!std::isfinite(o.fps) || !(o.fps > 0) || o.fps > limits::frameRate)
-        throw Error("the frame rate must be above 0 and at most " + formatNumber(limits::frameRate) + " fps");
+    if (!std::isfinite(o.fps) || !(o.fps >= limits::minFrameRate) || o.fps > limits::frameRate)
+        throw Error("the frame rate must be from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate) + " fps");
     if (!std::isfinite(o.from) || o.from < 0) throw Error("the start time must be a finite time of 0 s or later");
     if (std::isnan(o.to)) throw Error("the end time is not a number");
     const double to = o.to < 0 ? source.duration() : o.to;
