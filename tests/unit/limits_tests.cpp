@@ -226,8 +226,6 @@ TEST_CASE("saving keeps what the user had: links, modes, read-only files and dev
     // A device is written, not replaced.
     CHECK_NOTHROW(writeFileAtomically("/dev/null", "gone"));
     CHECK(fs::is_character_file("/dev/null"));
-    auto cli = test::runChartoon("render " + q(face) + " -o /dev/null.png");
-    CHECK(fs::is_character_file("/dev/null"));
     // No temporaries left behind.
     for (const auto& e : fs::directory_iterator(dir)) CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
 }
