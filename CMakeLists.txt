@@ -24,9 +24,12 @@ set(CHARTOON_PLUGIN_SUBDIR chartoon/plugins)
 set(CHARTOON_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/${CHARTOON_PLUGIN_SUBDIR})
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# Warnings for project code only; -Werror is left to developers who ask for it.
+# Warnings for project code only; -Werror is left to developers who ask for it. Schemas
+# (operator arguments, properties) are aggregates whose trailing fields are left to their
+# defaults on purpose, so missing initialisers are not warned about.
 add_library(chartoon_warnings INTERFACE)
-target_compile_options(chartoon_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+target_compile_options(chartoon_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -Wno-missing-field-initializers)
 option(CHARTOON_WERROR "Treat warnings as errors" OFF)
 if(CHARTOON_WERROR)
   target_compile_options(chartoon_warnings INTERFACE -Werror)

@@ -51,6 +51,10 @@ chartoon_add_test_suite(core-tests
   unit/test_mode_tests.cpp)
 target_link_libraries(core-tests PRIVATE chartoon-core)
 
+chartoon_add_test_suite(contract-tests unit/contract_tests.cpp)
+target_link_libraries(contract-tests PRIVATE chartoon-core)
+add_dependencies(contract-tests chartoon-test-plugins)
+
 chartoon_add_test_suite(animation-tests
   unit/animation_tests.cpp
   unit/operator_tests.cpp)
@@ -71,7 +75,7 @@ target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli-tests chartoon chartoon-test-plugins)
 
 # Every suite needs the first-party plugins built.
-foreach(suite model-tests structure-tests core-tests animation-tests player-tests render-tests plugin-tests cli-tests)
+foreach(suite model-tests structure-tests core-tests contract-tests animation-tests player-tests render-tests plugin-tests cli-tests)
   add_dependencies(${suite} chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
     chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators)
 endforeach()

@@ -80,6 +80,7 @@ ComponentType compositeType() {
     t.description = "Components grouped to move, scale and flip as one; the parts stay editable";
     t.properties = {{"part", "From part", PropertySpec::Kind::Text, 0, 0, {}, "The library part it was inserted from"}};
     t.create = []() -> Component* { return new CompositeComponent(); };
+    t.groupsComponents = true;
     return t;
 }
 

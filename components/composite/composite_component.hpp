@@ -24,6 +24,9 @@ public:
     void renameReferences(const Renamer& r) override;
     std::optional<std::string> property(std::string_view key) const override;
     bool setProperty(std::string_view key, std::string_view value) override;
+    std::string placeDefault(Point, double) override {
+        return "a composite is made by grouping components: select them and choose Edit ▸ Group";
+    }
 
     const Affine& placement() const { return placement_; }
     void setPlacement(const Affine& m) { placement_ = m; }

@@ -4,6 +4,8 @@
 #include <chartoon/pose.hpp>
 #include <chartoon/xml.hpp>
 
+#include <algorithm>
+
 namespace chartoon::components {
 
 ContourComponent::ContourComponent(bool closed) : closed_(closed) {
@@ -11,10 +13,58 @@ ContourComponent::ContourComponent(bool closed) : closed_(closed) {
     style.strokeWidth = 2;
 }
 
-int ContourComponent::segmentCount() const {
-    int n = static_cast<int>(points.size());
-    if (n < 2) return 0;
-    return closed_ ? n : n - 1;
+int ContourComponent::segmentCount() const { return segmentCountOf(points.size(), closed_); }
+
+void ContourComponent::insertPoint(std::string_view list, std::size_t index, const ControlPoint& p) {
+    Component::insertPoint(list, index, p);
+    index = std::min(index, points.size() - 1);
+    smooth = flagsAfterInsert(smooth, index, points.size(), closed_);
+    invisible = flagsAfterInsert(invisible, index, points.size(), closed_);
+}
+
+void ContourComponent::removePoint(std::string_view list, std::size_t index) {
+    Component::removePoint(list, index);
+    smooth = flagsAfterRemove(smooth, index, points.size(), closed_);
+    invisible = flagsAfterRemove(invisible, index, points.size(), closed_);
+}
+
+bool ContourComponent::segmentFlag(std::string_view list, int segment, SegmentFlag flag) const {
+    if (!list.empty()) return false;
+    return (flag == SegmentFlag::Smooth ? smooth : invisible).contains(segment);
+}
+
+void ContourComponent::setSegmentFlag(std::string_view list, int segment, SegmentFlag flag, bool on) {
+    if (!list.empty()) {
+        Component::setSegmentFlag(list, segment, flag, on); // refuses
+        return;
+    }
+    if (segment < 0 || segment >= segmentCount())
+        throw Error("component '" + id + "' has no segment " + std::to_string(segment) + " (it has " + std::to_string(segmentCount()) + ")");
+    IndexRanges& r = flag == SegmentFlag::Smooth ? smooth : invisible;
+    if (on) r.add(segment, segment);
+    else r.remove(segment);
+}
+
+std::string ContourComponent::placeDefault(Point c, double size) {
+    // A rectangle of 3:2, or a gentle arc: something to drag into shape.
+    const double w = size / 2, h = size / 3;
+    auto add = [&](double x, double y) {
+        ControlPoint p;
+        p.kind = PointKind::Frozen;
+        p.rest = {c.x + x, c.y + y};
+        points.push_back(p);
+    };
+    points.clear();
+    smooth = invisible = {};
+    if (closed_) {
+        add(-w, -h), add(w, -h), add(w, h), add(-w, h);
+        style.filled = true;
+        style.fill = Colour{0xf2, 0xc9, 0xa5, 255};
+    } else {
+        add(-w, h / 2), add(0, -h / 2), add(w, h / 2);
+        style.filled = false;
+    }
+    return {};
 }
 
 void ContourComponent::load(const XmlElement& e, const LoadContext& ctx, int) {

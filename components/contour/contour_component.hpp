@@ -18,6 +18,14 @@ public:
     std::optional<std::string> property(std::string_view key) const override;
     bool setProperty(std::string_view key, std::string_view value) override;
 
+    void insertPoint(std::string_view list, std::size_t index, const ControlPoint& p) override;
+    void removePoint(std::string_view list, std::size_t index) override;
+    bool hasSegments(std::string_view list) const override { return list.empty(); }
+    int segmentCount(std::string_view list) const override { return list.empty() ? segmentCount() : 0; }
+    bool segmentFlag(std::string_view list, int segment, SegmentFlag flag) const override;
+    void setSegmentFlag(std::string_view list, int segment, SegmentFlag flag, bool on) override;
+    std::string placeDefault(Point centre, double size) override;
+
     bool closed() const { return closed_; }
     IndexRanges smooth;    // segment indices drawn as a spline
     IndexRanges invisible; // segment indices not stroked

@@ -55,6 +55,19 @@ void EllipseComponent::pose(const PoseContext&, std::span<const Point> pts, Pose
     d.style = style;
 }
 
+std::string EllipseComponent::placeDefault(Point c, double size) {
+    points.clear();
+    for (Point q : {Point{0, 0}, Point{size / 2, 0}, Point{0, -size / 3}}) {
+        ControlPoint p;
+        p.kind = PointKind::Frozen;
+        p.rest = c + q;
+        points.push_back(p);
+    }
+    style.filled = true;
+    style.fill = Colour{0xf2, 0xc9, 0xa5, 255};
+    return {};
+}
+
 ComponentType ellipseType() {
     ComponentType t;
     t.id = "chartoon.ellipse";

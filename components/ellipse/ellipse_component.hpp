@@ -16,6 +16,7 @@ public:
     void save(XmlElement& e, const SaveContext& ctx) const override;
     void check(const XmlReader& reader, Diagnostics& out) const override;
     void pose(const PoseContext& ctx, std::span<const Point> pts, PosedComponent& out) const override;
+    std::string placeDefault(Point centre, double size) override;
 };
 
 // The outline of the ellipse with centre c, first radius vector u and second radius length

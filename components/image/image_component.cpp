@@ -4,6 +4,8 @@
 #include <chartoon/pose.hpp>
 #include <chartoon/xml.hpp>
 
+#include <algorithm>
+
 namespace chartoon::components {
 
 ImageComponent::ImageComponent() {
@@ -80,6 +82,20 @@ bool ImageComponent::setProperty(std::string_view key, std::string_view value) {
     return Component::setProperty(key, value);
 }
 
+std::string ImageComponent::placeDefault(Point c, double size) {
+    if (!image_) return "an image needs its picture file first";
+    const double w = image_->width(), h = image_->height();
+    const double k = size / std::max({w, h, 1.0});
+    points.clear();
+    for (Point q : {Point{c.x - w * k / 2, c.y - h * k / 2}, Point{c.x + w * k / 2, c.y + h * k / 2}}) {
+        ControlPoint p;
+        p.kind = PointKind::Frozen;
+        p.rest = q;
+        points.push_back(p);
+    }
+    return {};
+}
+
 ComponentType imageType() {
     ComponentType t;
     t.id = "chartoon.image";
@@ -90,6 +106,8 @@ ComponentType imageType() {
     t.description = "A PNG, JPEG or GIF picture in the rectangle of its points";
     t.properties = {{"src", "Image file", PropertySpec::Kind::File, 0, 0, {}, "PNG, JPEG or GIF"}};
     t.create = []() -> Component* { return new ImageComponent(); };
+    t.fileProperty = "src";
+    t.fileFilter = "Images (*.png;*.jpg;*.jpeg;*.gif)|*.png;*.jpg;*.jpeg;*.gif";
     return t;
 }
 

@@ -21,6 +21,8 @@ public:
     void pose(const PoseContext& ctx, std::span<const Point> pts, PosedComponent& out) const override;
     std::optional<std::string> property(std::string_view key) const override;
     bool setProperty(std::string_view key, std::string_view value) override;
+    // The picture's own proportions, `size` across its longer side; needs the file first.
+    std::string placeDefault(Point centre, double size) override;
 
     const std::filesystem::path& file() const { return file_; }
     // Throws chartoon::Error when the file is missing or not an image.

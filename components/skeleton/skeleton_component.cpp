@@ -55,6 +55,8 @@ void SkeletonComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
             skeletonDrawing.to = r.requireNumber(*d, "to");
             if (skeletonDrawing.from > skeletonDrawing.to) r.fail(*d, "<skeleton-drawing> from must not be above to");
         }
+        skeletonDrawing.smooth = readIndexRanges(*d, r, "smooth");
+        skeletonDrawing.invisible = readIndexRanges(*d, r, "invisible");
         r.rejectOtherChildren(*d, {"style"});
         if (const XmlElement* st = d->child("style")) skeletonDrawing.style = readStyle(*st, r);
     }
@@ -91,9 +93,12 @@ void SkeletonComponent::save(XmlElement& e, const SaveContext&) const {
     if (!smooth.empty()) e.set("smooth", smooth.toString());
     if (!invisible.empty()) e.set("invisible", invisible.toString());
     e.add(pointsToXml(body, "body"));
-    if (skeletonDrawing.when != SkeletonDrawing::When::Never) {
+    const SkeletonDrawing& sd = skeletonDrawing;
+    if (sd.when != SkeletonDrawing::When::Never || !sd.smooth.empty() || !sd.invisible.empty()) {
         XmlElement& d = e.addChild("skeleton-drawing");
-        d.set("show", std::string(skeletonDrawing.when == SkeletonDrawing::When::Always ? "always" : "while"));
+        d.set("show", std::string(sd.when == SkeletonDrawing::When::Always ? "always" : sd.when == SkeletonDrawing::When::While ? "while" : "never"));
+        if (!sd.smooth.empty()) d.set("smooth", sd.smooth.toString());
+        if (!sd.invisible.empty()) d.set("invisible", sd.invisible.toString());
         if (skeletonDrawing.when == SkeletonDrawing::When::While)
             d.set("param", skeletonDrawing.parameter).set("from", skeletonDrawing.from).set("to", skeletonDrawing.to);
         d.add(styleToXml(skeletonDrawing.style));
@@ -147,6 +152,11 @@ void SkeletonComponent::check(const XmlReader& r, Diagnostics& out) const {
     const int segs = edgeCount(body.size(), bodyClosed);
     if (smooth.maxIndex() >= segs) problem("smooth segment " + std::to_string(smooth.maxIndex()) + " does not exist in the body");
     if (invisible.maxIndex() >= segs) problem("invisible segment " + std::to_string(invisible.maxIndex()) + " does not exist in the body");
+    const int bones = edgeCount(points.size(), skeletonClosed);
+    if (skeletonDrawing.smooth.maxIndex() >= bones)
+        problem("smooth skeleton segment " + std::to_string(skeletonDrawing.smooth.maxIndex()) + " does not exist");
+    if (skeletonDrawing.invisible.maxIndex() >= bones)
+        problem("invisible skeleton segment " + std::to_string(skeletonDrawing.invisible.maxIndex()) + " does not exist");
 }
 
 bool SkeletonComponent::skeletonShown(const PoseContext& ctx) const {
@@ -171,7 +181,7 @@ void SkeletonComponent::pose(const PoseContext& ctx, std::span<const Point> skel
     d.style = style;
     out.pointSets.push_back({"body", std::move(posedBody), binding});
     if (skeleton.size() >= 2 && skeletonShown(ctx)) {
-        ContourPaths bones = buildContour(skeleton, skeletonClosed, {}, {});
+        ContourPaths bones = buildContour(skeleton, skeletonClosed, skeletonDrawing.smooth, skeletonDrawing.invisible);
         Drawable& sd = out.drawables.emplace_back();
         sd.fill = std::move(bones.fill);
         sd.stroke = std::move(bones.stroke);
@@ -214,7 +224,99 @@ void SkeletonComponent::transformRest(const Affine& m) {
 }
 
 std::vector<ControlPoint>* SkeletonComponent::editablePoints(std::string_view list) {
-    return list == "body" ? &body : nullptr;
+    return list == "body" ? &body : Component::editablePoints(list);
+}
+
+void SkeletonComponent::insertPoint(std::string_view list, std::size_t index, const ControlPoint& p) {
+    Component::insertPoint(list, index, p);
+    if (list.empty()) {
+        index = std::min(index, points.size() - 1);
+        skeletonDrawing.smooth = flagsAfterInsert(skeletonDrawing.smooth, index, points.size(), skeletonClosed);
+        skeletonDrawing.invisible = flagsAfterInsert(skeletonDrawing.invisible, index, points.size(), skeletonClosed);
+        rebind();
+        return;
+    }
+    index = std::min(index, body.size() - 1);
+    smooth = flagsAfterInsert(smooth, index, body.size(), bodyClosed);
+    invisible = flagsAfterInsert(invisible, index, body.size(), bodyClosed);
+    if (binding.size() + 1 != body.size()) {
+        rebind();
+        return;
+    }
+    binding.insert(binding.begin() + static_cast<std::ptrdiff_t>(index),
+                   bindBody(kind_, skeletonRest(), skeletonClosed, std::span(body).subspan(index, 1)).front());
+}
+
+void SkeletonComponent::removePoint(std::string_view list, std::size_t index) {
+    Component::removePoint(list, index);
+    if (list.empty()) {
+        skeletonDrawing.smooth = flagsAfterRemove(skeletonDrawing.smooth, index, points.size(), skeletonClosed);
+        skeletonDrawing.invisible = flagsAfterRemove(skeletonDrawing.invisible, index, points.size(), skeletonClosed);
+        rebind();
+        return;
+    }
+    smooth = flagsAfterRemove(smooth, index, body.size(), bodyClosed);
+    invisible = flagsAfterRemove(invisible, index, body.size(), bodyClosed);
+    if (index < binding.size() && binding.size() == body.size() + 1)
+        binding.erase(binding.begin() + static_cast<std::ptrdiff_t>(index));
+    else
+        rebind();
+}
+
+IndexRanges* SkeletonComponent::flags(std::string_view list, SegmentFlag flag) {
+    const bool s = flag == SegmentFlag::Smooth;
+    if (list.empty()) return s ? &skeletonDrawing.smooth : &skeletonDrawing.invisible;
+    if (list == "body") return s ? &smooth : &invisible;
+    return nullptr;
+}
+
+int SkeletonComponent::segmentCount(std::string_view list) const {
+    if (list.empty()) return edgeCount(points.size(), skeletonClosed);
+    if (list == "body") return edgeCount(body.size(), bodyClosed);
+    return 0;
+}
+
+bool SkeletonComponent::segmentFlag(std::string_view list, int segment, SegmentFlag flag) const {
+    auto* f = const_cast<SkeletonComponent*>(this)->flags(list, flag);
+    return f && f->contains(segment);
+}
+
+void SkeletonComponent::setSegmentFlag(std::string_view list, int segment, SegmentFlag flag, bool on) {
+    IndexRanges* f = flags(list, flag);
+    if (!f) {
+        Component::setSegmentFlag(list, segment, flag, on); // refuses
+        return;
+    }
+    const int n = segmentCount(list);
+    if (segment < 0 || segment >= n)
+        throw Error("component '" + id + "' has no " + std::string(list.empty() ? "skeleton" : "body") + " segment " +
+                    std::to_string(segment) + " (it has " + std::to_string(n) + ")");
+    if (on) f->add(segment, segment);
+    else f->remove(segment);
+}
+
+std::string SkeletonComponent::placeDefault(Point c, double size) {
+    // A brow: three skeleton points along a flat arch, a crescent body around them.
+    const double k = size / 60;
+    auto point = [&](double x, double y) {
+        ControlPoint p;
+        p.kind = PointKind::Fixed;
+        p.rest = {c.x + x * k, c.y + y * k};
+        return p;
+    };
+    points = {point(-30, 0), point(0, -6), point(30, 0)};
+    body = {point(-32, -2), point(0, -11), point(32, -2), point(32, 3), point(0, -2), point(-32, 3)};
+    skeletonClosed = false;
+    bodyClosed = true;
+    smooth = IndexRanges{};
+    smooth.add(0, 5);
+    invisible = {};
+    style.filled = true;
+    style.fill = Colour{0x4a, 0x2a, 0x18, 255};
+    style.stroke = Colour{0x2e, 0x1a, 0x0e, 255};
+    style.strokeWidth = 1.5;
+    rebind();
+    return {};
 }
 
 void SkeletonComponent::editedPoint(std::string_view list, std::size_t index) {

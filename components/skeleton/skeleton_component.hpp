@@ -21,7 +21,18 @@ public:
     void check(const XmlReader& reader, Diagnostics& out) const override;
     void pose(const PoseContext& ctx, std::span<const Point> skeleton, PosedComponent& out) const override;
     void transformRest(const Affine& m) override;
+    std::vector<std::string> editableLists() const override { return {"body"}; }
     std::vector<ControlPoint>* editablePoints(std::string_view list) override;
+    // A skeleton point added or removed binds the whole body anew (bindings name skeleton
+    // points by number); a body point added is bound from its place.
+    void insertPoint(std::string_view list, std::size_t index, const ControlPoint& p) override;
+    void removePoint(std::string_view list, std::size_t index) override;
+    // The body's segments shape the body; the skeleton's shape its drawing (when shown).
+    bool hasSegments(std::string_view list) const override { return list.empty() || list == "body"; }
+    int segmentCount(std::string_view list) const override;
+    bool segmentFlag(std::string_view list, int segment, SegmentFlag flag) const override;
+    void setSegmentFlag(std::string_view list, int segment, SegmentFlag flag, bool on) override;
+    std::string placeDefault(Point centre, double size) override;
     // A moved body point is bound anew from its new place (the rest of the binding stays).
     void editedPoint(std::string_view list, std::size_t index) override;
     std::vector<ComponentAction> actions() const override;
@@ -48,6 +59,7 @@ public:
         std::string parameter;
         double from = 0, to = 0;
         Style style;
+        IndexRanges smooth, invisible; // skeleton segments
         SkeletonDrawing() {
             style.filled = false;
             style.stroke = Colour{0x55, 0x55, 0x55};
@@ -60,6 +72,7 @@ public:
 
 private:
     bool skeletonShown(const PoseContext& ctx) const;
+    IndexRanges* flags(std::string_view list, SegmentFlag flag);
     SkeletonKind kind_;
 };
 

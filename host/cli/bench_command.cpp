@@ -95,7 +95,6 @@ Face syntheticFace() {
     for (int i = 0; i < 100; ++i) {
         ComponentPtr c = registry().create("chartoon.polygon");
         c->id = "c" + std::to_string(i);
-        c->setProperty("smooth", "0-7");
         const double cx = 20 + (i % 10) * 38, cy = 20 + (i / 10) * 46;
         for (int k = 0; k < 8; ++k) {
             ControlPoint p;
@@ -109,6 +108,7 @@ Face syntheticFace() {
             }
             c->points.push_back(p);
         }
+        for (int s = 0; s < 8; ++s) c->setSegmentFlag("", s, SegmentFlag::Smooth, true);
         c->behaviours.translateY = {"p" + std::to_string((i + 7) % 100), -3, 3};
         f.add(std::move(c));
     }

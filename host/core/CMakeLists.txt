@@ -4,6 +4,7 @@ add_library(chartoon-core STATIC
   src/history.cpp
   src/document.cpp
   src/commit.cpp
+  src/change_set.cpp
   src/component_commands.cpp
   src/point_commands.cpp
   src/parameter_commands.cpp

@@ -8,6 +8,7 @@ add_library(chartoon-studio-ui STATIC
   src/properties_panel.cpp
   src/layers_panel.cpp
   src/palette_panel.cpp
+  src/master_dialog.cpp
   src/main_frame.cpp)
 target_include_directories(chartoon-studio-ui PUBLIC src)
 # wx's settings travel with the target, so the GUI tests build against the same.

@@ -1,5 +1,7 @@
 #include <chartoon/component.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/property.hpp>
 #include <chartoon/registry.hpp>
 #include <chartoon/xml.hpp>
@@ -25,8 +27,52 @@ bool Component::animated() const {
     return false;
 }
 
-std::vector<ControlPoint>* Component::editablePoints(std::string_view) { return nullptr; }
+std::vector<std::string> Component::editableLists() const { return {}; }
+std::vector<ControlPoint>* Component::editablePoints(std::string_view list) { return list.empty() ? &points : nullptr; }
 void Component::editedPoint(std::string_view, std::size_t) {}
+
+namespace {
+
+std::string listName(std::string_view list) { return list.empty() ? std::string("points") : std::string(list) + " points"; }
+
+} // namespace
+
+void Component::insertPoint(std::string_view list, std::size_t index, const ControlPoint& p) {
+    std::vector<ControlPoint>* pts = editablePoints(list);
+    if (!pts) throw Error("component '" + id + "' has no " + listName(list));
+    if (pts->size() >= limits::pointCount)
+        throw Error("component '" + id + "' already has " + std::to_string(pts->size()) + " " + listName(list) + ", the most a component may have");
+    index = std::min(index, pts->size());
+    pts->insert(pts->begin() + static_cast<std::ptrdiff_t>(index), p);
+}
+
+void Component::removePoint(std::string_view list, std::size_t index) {
+    std::vector<ControlPoint>* pts = editablePoints(list);
+    if (!pts) throw Error("component '" + id + "' has no " + listName(list));
+    if (index >= pts->size())
+        throw Error("component '" + id + "' has no point " + std::to_string(index) + " in its " + listName(list) + " (it has " +
+                    std::to_string(pts->size()) + ")");
+    pts->erase(pts->begin() + static_cast<std::ptrdiff_t>(index));
+}
+
+bool Component::hasSegments(std::string_view) const { return false; }
+int Component::segmentCount(std::string_view) const { return 0; }
+bool Component::segmentFlag(std::string_view, int, SegmentFlag) const { return false; }
+
+void Component::setSegmentFlag(std::string_view list, int, SegmentFlag, bool) {
+    throw Error("component '" + id + "' (" + type().displayName + ") has no segments in its " + listName(list));
+}
+
+std::string Component::placeDefault(Point centre, double) {
+    if (points.empty()) return "the " + type().displayName + " type offers no shape to start from";
+    double x0 = points.front().rest.x, x1 = x0, y0 = points.front().rest.y, y1 = y0;
+    for (const auto& p : points) {
+        x0 = std::min(x0, p.rest.x), x1 = std::max(x1, p.rest.x);
+        y0 = std::min(y0, p.rest.y), y1 = std::max(y1, p.rest.y);
+    }
+    transformRest(Affine::translation(centre.x - (x0 + x1) / 2, centre.y - (y0 + y1) / 2));
+    return {};
+}
 
 std::vector<ComponentAction> Component::actions() const { return {}; }
 bool Component::runAction(std::string_view) { return false; }
@@ -53,7 +99,9 @@ void Component::transformRest(const Affine& m) {
     // Offsets scale with the map; scale factors are ratios and stay.
     b.translateX.atMin *= m.a; b.translateX.atMax *= m.a;
     b.translateY.atMin *= m.d; b.translateY.atMax *= m.d;
-    b.scaleAnchor = m.apply(b.scaleAnchor);
+    // The anchor is the scale behaviour's: without one it means nothing and stays where it is
+    // (moved with every edit it would wander off to numbers nobody chose).
+    if (b.scaleX.active() || b.scaleY.active()) b.scaleAnchor = m.apply(b.scaleAnchor);
 }
 
 void Component::renameReferences(const Renamer& r) {
@@ -159,10 +207,16 @@ ComponentPtr adopt(Component* raw, std::shared_ptr<const ComponentType> type) {
 } // namespace
 
 ComponentPtr clone(const Component& c) {
-    Component* raw = c.cloneRaw();
+    Component* raw = guarded(c, "copying", [&] { return c.cloneRaw(); });
     if (!raw) throw Error("component type '" + c.typeId() + "' failed to copy a component");
     raw->type_ = c.type_;
     return adopt(raw, c.type_);
+}
+
+ComponentPtr Registry::createGroup() const {
+    for (const auto& [id, t] : componentTypes_)
+        if (t->groupsComponents) return create(id);
+    throw Error("no loaded plugin provides a component type that groups components (is the composite plugin missing?)");
 }
 
 ComponentPtr Registry::create(std::string_view typeId) const {
@@ -179,6 +233,26 @@ ComponentPtr Registry::create(std::string_view typeId) const {
     if (!raw) throw Error("component type '" + std::string(typeId) + "' created nothing");
     raw->type_ = it->second;
     return adopt(raw, it->second);
+}
+
+} // namespace chartoon
+
+namespace chartoon {
+
+void rethrowFromComponentType(const Component& c, std::string_view what) {
+    const ComponentType& type = c.type();
+    const std::string who = "component type '" + type.id + "'" + (type.pluginId.empty() ? std::string() : " (plugin '" + type.pluginId + "')");
+    try {
+        throw;
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw Error(who + " failed while " + std::string(what) + " '" + c.id + "': " + e.what());
+    } catch (...) {
+        throw Error(who + " failed while " + std::string(what) + " '" + c.id + "' (with an exception that is not a std::exception)");
+    }
 }
 
 } // namespace chartoon

@@ -61,17 +61,10 @@ namespace {
 ControlPoint readPoint(const XmlElement& pe, const XmlReader& r, Diagnostics& out) {
     ControlPoint p;
     p.line = pe.line;
-    auto attempt = [&](auto&& f) {
-        try {
-            f();
-        } catch (const Error& e) {
-            out.add(e);
-        }
-    };
-    attempt([&] { p.id = r.string(pe, "id"); });
-    attempt([&] { p.master = r.string(pe, "master"); });
+    out.collect([&] { p.id = r.string(pe, "id"); });
+    out.collect([&] { p.master = r.string(pe, "master"); });
     bool knownKind = false;
-    attempt([&] {
+    out.collect([&] {
         const std::string& kind = r.requireString(pe, "kind");
         auto k = parsePointKind(kind);
         // Reported, then guessed from the rest of the point, so that nothing else is blamed on it.
@@ -80,9 +73,9 @@ ControlPoint readPoint(const XmlElement& pe, const XmlReader& r, Diagnostics& ou
         p.kind = *k;
         knownKind = true;
     });
-    attempt([&] { p.rest = {r.requireNumber(pe, "x"), r.requireNumber(pe, "y")}; });
-    attempt([&] { p.label = r.string(pe, "label"); });
-    attempt([&] {
+    out.collect([&] { p.rest = {r.requireNumber(pe, "x"), r.requireNumber(pe, "y")}; });
+    out.collect([&] { p.label = r.string(pe, "label"); });
+    out.collect([&] {
         p.step = r.number(pe, "step", 0);
         if (p.step < 0) {
             p.step = 0;
@@ -90,7 +83,7 @@ ControlPoint readPoint(const XmlElement& pe, const XmlReader& r, Diagnostics& ou
         }
     });
     if (knownKind) {
-        attempt([&] {
+        out.collect([&] {
             if (p.kind == PointKind::Slave && p.master.empty())
                 r.fail(pe, "slave point '" + p.id + "' has no master (add master=\"point\" or \"component/point\")");
             if (p.kind != PointKind::Slave && !p.master.empty())
@@ -98,7 +91,7 @@ ControlPoint readPoint(const XmlElement& pe, const XmlReader& r, Diagnostics& ou
         });
     }
     for (const auto& de : pe.children) {
-        attempt([&] {
+        out.collect([&] {
             if (de.name != "x" && de.name != "y") rejectUnknownChild(pe, de, r);
             if (p.kind != PointKind::Master)
                 r.fail(de, "a " + std::string(toString(p.kind)) + " point cannot be driven by a parameter; only a master can");

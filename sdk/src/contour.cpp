@@ -33,6 +33,51 @@ std::optional<IndexRanges> IndexRanges::parse(std::string_view text) {
     return out;
 }
 
+int segmentCountOf(std::size_t points, bool closed) {
+    const int n = static_cast<int>(points);
+    if (n < 2) return 0;
+    return closed ? n : n - 1;
+}
+
+IndexRanges flagsAfterInsert(const IndexRanges& flags, std::size_t index, std::size_t pointsAfter, bool closed) {
+    IndexRanges out;
+    const int n = static_cast<int>(pointsAfter) - 1; // points before
+    const int at = std::min(static_cast<int>(index), n);
+    const int before = segmentCountOf(static_cast<std::size_t>(std::max(n, 0)), closed);
+    for (int s = 0; s < before; ++s) {
+        if (!flags.contains(s)) continue;
+        const int start = s < at ? s : s + 1; // where the segment's first point went
+        const int end = (s + 1) % n;          // its last point, before the insert
+        out.add(start, start);
+        if (end == at % n && (closed || s + 1 < n)) out.add(at, at); // split: the new point's own segment too
+    }
+    return out;
+}
+
+IndexRanges flagsAfterRemove(const IndexRanges& flags, std::size_t index, std::size_t pointsAfter, bool closed) {
+    IndexRanges out;
+    const int n = static_cast<int>(pointsAfter) + 1; // points before
+    const int at = static_cast<int>(index);
+    if (at >= n) return flags;
+    const int before = segmentCountOf(static_cast<std::size_t>(n), closed);
+    const int after = segmentCountOf(pointsAfter, closed);
+    // The segment ending at the removed point (-1: none) and the one starting there.
+    const int into = at > 0 ? at - 1 : (closed ? n - 1 : -1);
+    const int from = at < before ? at : -1;
+    for (int s = 0; s < before; ++s) {
+        if (!flags.contains(s)) continue;
+        int target;
+        if (s == into || s == from) {
+            if (into < 0 || from < 0) continue; // an open list's end segment goes with its point
+            target = at > 0 ? at - 1 : n - 2;   // the merged segment starts at the previous point
+        } else {
+            target = s < at ? s : s - 1;
+        }
+        if (target >= 0 && target < after) out.add(target, target);
+    }
+    return out;
+}
+
 IndexRanges readIndexRanges(const XmlElement& e, const XmlReader& r, const char* key) {
     const std::string* v = e.attribute(key);
     if (!v) return {};

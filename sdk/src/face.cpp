@@ -1,3 +1,4 @@
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face.hpp>
 #include <chartoon/registry.hpp>
@@ -93,12 +94,25 @@ struct Checker {
 
     // What a type refers to beyond the drives the SDK knows (a skeleton drawn while a
     // parameter is in a range) must exist too.
-    void checkOtherReferences(const Component& c) {
+    // Asked of top-level components only (a holder's list includes its parts'), so a deep
+    // tree is walked once; an unknown name is then traced down to the part that uses it.
+    static std::vector<std::string> parametersOf(const Component& c) {
         std::vector<std::string> used;
-        c.collectParameters(used);
-        for (const auto& p : used) {
+        guarded(c, "listing the parameters of", [&] { c.collectParameters(used); });
+        return used;
+    }
+    static const Component& userOf(const Component& c, const std::string& p) {
+        for (const auto& child : c.children()) {
+            auto used = parametersOf(*child);
+            if (std::find(used.begin(), used.end(), p) != used.end()) return userOf(*child, p);
+        }
+        return c;
+    }
+    void checkOtherReferences(const Component& c) {
+        for (const auto& p : parametersOf(c)) {
             if (face.profile.find(p) || unreadable.count(p) || reportedUnknown.count(p)) continue;
-            problem(c.line, "component '" + c.id + "' refers to the unknown parameter '" + p + "'");
+            const Component& user = userOf(c, p);
+            problem(user.line, "component '" + user.id + "' refers to the unknown parameter '" + p + "'");
             reportedUnknown.insert(p);
         }
     }
@@ -241,7 +255,7 @@ void Face::check(Diagnostics& out) { check(out, {}); }
 void Face::check(Diagnostics& out, const std::set<std::string>& alreadyReported) {
     bound_ = false;
     nodes_.clear();
-    Checker ck{*this, out, XmlReader(sourceFile), nodes_, alreadyReported};
+    Checker ck{*this, out, XmlReader(sourceFile), nodes_, alreadyReported, {}};
     for (const auto& p : profile.parameters()) warnAboutStep(p, sourceFile, out);
     if (!(width > 0) || !(height > 0)) ck.problem(0, "the canvas needs a positive width and height");
     for (std::size_t i = 0; i < components_.size(); ++i) ck.flatten(*components_[i], -1, static_cast<int>(i), 0);
@@ -265,7 +279,7 @@ void Face::check(Diagnostics& out, const std::set<std::string>& alreadyReported)
         ck.checkPoints(c);
         ck.checkSlaves(c, static_cast<int>(ni));
         ck.checkBehaviours(c);
-        ck.checkOtherReferences(c);
+        if (nodes_[ni].parent < 0) ck.checkOtherReferences(c);
         if (nodes_[ni].parent < 0 && c.layer.background() && c.animated())
             ck.problem(c.line, "component '" + c.id + "' is animated but sits in background layer " + c.layer.toString() +
                                    "; background layers hold static components only (use a foreground layer fg0–fg9)");

@@ -1,3 +1,4 @@
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/component_io.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
@@ -78,7 +79,7 @@ XmlElement componentToXml(const Component& c, const std::filesystem::path& base)
     if (!c.points.empty()) e.add(pointsToXml(c.points));
     if (c.behaviours != Behaviours{}) e.add(behavioursToXml(c.behaviours));
     SaveContext ctx{base, [base](const Component& child) { return componentToXml(child, base); }};
-    c.save(e, ctx);
+    guarded(c, "saving", [&] { c.save(e, ctx); });
     return e;
 }
 
@@ -150,22 +151,15 @@ Face readFace(const XmlDocument& doc, const Registry& registry, const std::files
     Face face;
     face.sourceFile = doc.file;
     Diagnostics diag;
-    auto attempt = [&](auto&& f) {
-        try {
-            f();
-        } catch (const Error& e) {
-            diag.add(e);
-        }
-    };
-    attempt([&] { face.name = r.string(root, "name"); });
-    attempt([&] {
+    diag.collect([&] { face.name = r.string(root, "name"); });
+    diag.collect([&] {
         face.width = r.number(root, "width", face.width);
         face.height = r.number(root, "height", face.height);
         if (!(face.width > 0) || !(face.height > 0)) r.fail(root, "width and height must be positive");
         if (face.width > limits::canvasSide || face.height > limits::canvasSide)
             r.fail(root, "the canvas may be at most " + formatNumber(limits::canvasSide) + " units on a side");
     });
-    attempt([&] {
+    diag.collect([&] {
         if (const std::string* bg = root.attribute("background")) {
             auto c = Colour::parse(*bg);
             if (!c) r.fail(root, "background is not a colour: '" + *bg + "'");

@@ -5,7 +5,11 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
+#include <dlfcn.h>
+
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <cstdlib>
 #include <cstddef>
 #include <set>
@@ -43,7 +47,10 @@ std::vector<fs::path> defaultPluginDirectories() {
         std::string_view rest(env);
         while (!rest.empty()) {
             auto colon = rest.find(':');
-            keep(fs::path(std::string(rest.substr(0, colon))));
+            const fs::path named(std::string(rest.substr(0, colon)));
+            // A folder the user names is kept even when it is not there: loadPlugins() says so.
+            if (!named.empty() && !fs::is_directory(named, ec)) dirs.push_back(named);
+            else keep(named);
             rest = colon == std::string_view::npos ? std::string_view{} : rest.substr(colon + 1);
         }
     }
@@ -56,12 +63,24 @@ bool loadPlugin(Registry& registry, const fs::path& file) {
         registry.recordRejected({name, reason});
         return false;
     };
+    // Boost.DLL reports a file that is not a library as "Bad file descriptor": look first.
+    {
+        std::ifstream in(file, std::ios::binary);
+        char magic[4] = {};
+        if (!in.read(magic, 4)) return reject("cannot be loaded: it is empty or cannot be read");
+        if (std::memcmp(magic, "\x7f" "ELF", 4) != 0) return reject("not a shared library (it does not start with an ELF header)");
+    }
     std::shared_ptr<boost::dll::shared_library> lib;
     try {
         lib = std::make_shared<boost::dll::shared_library>(
             boost::dll::fs::path(name), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
     } catch (const std::exception& e) {
-        return reject(std::string("cannot be loaded: ") + e.what());
+        // The dynamic loader says why (a missing dependency, an undefined symbol, another
+        // architecture) better than the error code Boost.DLL passes on.
+        std::string why = e.what();
+        if (void* h = ::dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL)) ::dlclose(h);
+        else if (const char* d = ::dlerror()) why = d;
+        return reject("cannot be loaded: " + why);
     }
     const char* entryName = CHARTOON_PLUGIN_ENTRY;
     if (!lib->has(entryName)) return reject("not a CharToon plugin: it exports no '" + std::string(entryName) + "'");
@@ -117,6 +136,11 @@ bool loadPlugin(Registry& registry, const fs::path& file) {
 void loadPlugins(Registry& registry, const std::vector<fs::path>& directories) {
     for (const auto& dir : directories) {
         std::error_code ec;
+        if (!fs::is_directory(dir, ec)) {
+            registry.recordRejected({dir.string(), fs::exists(dir, ec) ? "is not a folder (named in CHARTOON_PLUGIN_PATH or given as a plugin folder)"
+                                                                       : "no such folder (named in CHARTOON_PLUGIN_PATH or given as a plugin folder)"});
+            continue;
+        }
         std::vector<fs::path> files;
         for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
             if (it->path().extension() == ".so" && it->is_regular_file(ec)) files.push_back(it->path());

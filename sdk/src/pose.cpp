@@ -1,3 +1,4 @@
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/component.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face.hpp>
@@ -148,7 +149,7 @@ Pose pose(const Face& face, const ParameterValues& values, bool background, bool
 
         const std::span<const Point> pts = posedOf(ni);
         pc.drawables.reserve(1);
-        c.pose(ctx, pts, pc);
+        guarded(c, "posing", [&] { c.pose(ctx, pts, pc); });
         pc.points.resize(pts.size());
         for (std::size_t i = 0; i < pts.size(); ++i) pc.points[i] = pc.transform.apply(pts[i]);
         if (!pc.transform.isIdentity()) {

@@ -8,7 +8,23 @@ Registry::~Registry() = default;
 Registry::Registry(Registry&&) noexcept = default;
 Registry& Registry::operator=(Registry&&) noexcept = default;
 
+namespace {
+
+// A registered struct tells the size it was compiled with. Fields are only appended, so a
+// larger one comes from a newer SDK (its extra fields are not read); a smaller one from a
+// layout this host does not know. When a field is appended, record the old size here and
+// accept it, giving the new field its default (docs/plugins.md, "Compatibility").
+void checkSize(std::uint32_t size, std::size_t known, const char* what, const std::string& id) {
+    if (size < known)
+        throw Error(std::string(what) + " '" + id + "' was registered with a " + std::to_string(size) + "-byte " + what +
+                    " struct; this host reads " + std::to_string(known) + " bytes (rebuild the plugin against this SDK)");
+}
+
+} // namespace
+
 void Registry::addComponentType(ComponentType type) {
+    checkSize(type.structSize, sizeof(ComponentType), "component type", type.id);
+    type.structSize = sizeof(ComponentType);
     if (type.id.empty()) throw Error("a component type needs an id");
     if (!type.create) throw Error("component type '" + type.id + "' has no factory");
     if (type.version < 1) throw Error("component type '" + type.id + "' needs a version of 1 or more");
@@ -30,6 +46,8 @@ std::vector<const ComponentType*> Registry::componentTypes() const {
 }
 
 void Registry::addOperator(OperatorType op) {
+    checkSize(op.structSize, sizeof(OperatorType), "operator", op.id);
+    op.structSize = sizeof(OperatorType);
     if (op.id.empty()) throw Error("an operator needs an id");
     if (!op.run) throw Error("operator '" + op.id + "' has no run function");
     if (operators_.count(op.id)) throw Error("operator '" + op.id + "' is already registered");

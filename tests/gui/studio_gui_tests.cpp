@@ -336,7 +336,7 @@ TEST_CASE("studio: face settings, an image from the palette, autosave") {
     CHECK(doc.face().width == 600);
     CHECK(doc.history().undoDescription() == "Change the face's settings");
     // An image, its file asked for.
-    s.frame->palette()->askImage = [] { return std::optional<std::string>((fs::path(CHARTOON_SOURCE_DIR) / "repertoire/images/flower.png").string()); };
+    s.frame->palette()->askFile = [](const chartoon::ComponentType&) { return std::optional<std::string>((fs::path(CHARTOON_SOURCE_DIR) / "repertoire/images/flower.png").string()); };
     REQUIRE(s.frame->palette()->insert("type:chartoon.image", {300, 200}, s.frame));
     REQUIRE(doc.face().find("image"));
     CHECK(doc.face().find("image")->points.size() == 2);

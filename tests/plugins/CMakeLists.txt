@@ -16,5 +16,8 @@ chartoon_test_plugin(test-partial partial.cpp)
 chartoon_test_plugin(test-duplicate-type duplicate_type.cpp)
 chartoon_test_plugin(test-no-manifest no_manifest.cpp)
 chartoon_test_plugin(test-star star.cpp)
+chartoon_test_plugin(test-faulty faulty.cpp)
+chartoon_test_plugin(test-small-struct small_struct.cpp)
+chartoon_test_plugin(test-unresolved unresolved.cpp)
 # A file that only looks like a plugin.
 file(WRITE ${CHARTOON_TEST_PLUGIN_DIR}/test-garbage.so "this is not a shared library\n")

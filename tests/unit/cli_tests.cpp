@@ -3,6 +3,8 @@
 
 #include <chartoon/cairo_renderer.hpp>
 
+#include <chartoon/plugin.hpp>
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -136,7 +138,7 @@ TEST_CASE("cli: rejected plugins are listed with their reasons") {
     while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
     CHECK(::pclose(pipe) == 0);
     CHECK_THAT(out, Catch::Contains("Rejected plugins:"));
-    CHECK_THAT(out, Catch::Contains("test-bad-abi.so: built for CharToon ABI 2.0"));
+    CHECK_THAT(out, Catch::Contains("test-bad-abi.so: built for CharToon ABI " + std::to_string(CHARTOON_ABI_MAJOR + 1) + ".0"));
     CHECK_THAT(out, Catch::Contains("test.star 2.0"));
 }
 

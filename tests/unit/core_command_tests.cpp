@@ -88,7 +88,7 @@ TEST_CASE("component commands undo and redo exactly") {
     checkUndoRedo("round.ctface", "re-bind a skeleton", [](Document& d) {
         movePoint(d, "left.brow", 1, {5, -8}); // rest pose edited: the binding stays as it was …
         d.history().breakMerge();
-        rebindSkeleton(d, "left.brow"); // … until re-bound
+        runAction(d, "left.brow", "rebind"); // … until re-bound (the type's own operation)
     });
     checkUndoRedo("default.ctface", "group", [&](Document& d) { CHECK(group(d, {"eye.left.white", "pupil.left"}, "eye", reg) == "eye"); });
     checkUndoRedo("round.ctface", "ungroup", [](Document& d) { CHECK(ungroup(d, "right.eye").size() == 4); });
@@ -121,9 +121,9 @@ TEST_CASE("point commands undo and redo exactly") {
         setPointId(d, "mouth", 6, "jaw");
         CHECK(d.face().find("mouth")->points[5].master == "jaw"); // its slaves follow
     });
-    checkUndoRedo("default.ctface", "spline on", [](Document& d) { setSegmentSmooth(d, "shirt", 1, true); });
-    checkUndoRedo("default.ctface", "spline off", [](Document& d) { setSegmentSmooth(d, "hair", 3, false); });
-    checkUndoRedo("default.ctface", "invisible on", [](Document& d) { setSegmentInvisible(d, "neck", 2, true); });
+    checkUndoRedo("default.ctface", "spline on", [](Document& d) { setSegmentFlag(d, "shirt", "", 1, SegmentFlag::Smooth, true); });
+    checkUndoRedo("default.ctface", "spline off", [](Document& d) { setSegmentFlag(d, "hair", "", 3, SegmentFlag::Smooth, false); });
+    checkUndoRedo("default.ctface", "invisible on", [](Document& d) { setSegmentFlag(d, "neck", "", 2, SegmentFlag::Invisible, true); });
 }
 
 TEST_CASE("parameter commands undo and redo exactly") {
@@ -248,7 +248,7 @@ TEST_CASE("a point added to or deleted from a skeleton re-binds its body, the bo
     const Component& brow = *doc.face().find("left.brow");
     CHECK(brow.points.size() == 4);
     CHECK(*brow.property("smooth") == smooth);
-    CHECK(doc.history().undoDescription() == "Add a fixed point to left.brow (its body bound anew)");
+    CHECK(doc.history().undoDescription() == "Add a fixed point to left.brow");
     ParameterValues v(doc.face().profile);
     const Pose posed = pose(doc.face(), v);
     for (const auto& b : posed.find("left.brow")->pointSets.at(0).bindings) CHECK(b.target < 4); // every binding names a point that exists

@@ -3,6 +3,7 @@
 
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/plugin.hpp>
 #include <chartoon/plugin_loader.hpp>
 #include <chartoon/pose.hpp>
 
@@ -42,15 +43,22 @@ TEST_CASE("each bad plugin is refused with its reason, the good one loads") {
     Registry r;
     loadPlugins(r, defaultPluginDirectories());
     loadPlugins(r, {CHARTOON_BAD_PLUGIN_DIR});
-    CHECK_THAT(rejection(r, badPlugin("test-bad-abi")), Catch::Contains("built for CharToon ABI 2.0, this host has ABI 1.0"));
-    CHECK_THAT(rejection(r, badPlugin("test-newer-minor")), Catch::Contains("newer CharToon ABI 1.1"));
+    const std::string host = std::to_string(CHARTOON_ABI_MAJOR) + "." + std::to_string(CHARTOON_ABI_MINOR);
+    CHECK_THAT(rejection(r, badPlugin("test-bad-abi")),
+               Catch::Contains("built for CharToon ABI " + std::to_string(CHARTOON_ABI_MAJOR + 1) + ".0, this host has ABI " + host));
+    CHECK_THAT(rejection(r, badPlugin("test-newer-minor")),
+               Catch::Contains("newer CharToon ABI " + std::to_string(CHARTOON_ABI_MAJOR) + "." + std::to_string(CHARTOON_ABI_MINOR + 1)));
     CHECK_THAT(rejection(r, badPlugin("test-big-manifest")), Catch::Contains("larger than this host knows"));
     CHECK_THAT(rejection(r, badPlugin("test-throwing")), Catch::Contains("failed while registering: boom while registering"));
     CHECK_THAT(rejection(r, badPlugin("test-partial")), Catch::Contains("failed while registering"));
     CHECK_THAT(rejection(r, badPlugin("test-duplicate-type")),
                Catch::Contains("component type 'chartoon.polygon' is already registered by plugin 'chartoon.polygon'"));
     CHECK_THAT(rejection(r, badPlugin("test-no-manifest")), Catch::Contains("not a CharToon plugin"));
-    CHECK_THAT(rejection(r, badPlugin("test-garbage")), Catch::Contains("cannot be loaded"));
+    CHECK(rejection(r, badPlugin("test-garbage")) == "not a shared library (it does not start with an ELF header)");
+    CHECK_THAT(rejection(r, badPlugin("test-unresolved")), Catch::Contains("undefined symbol: chartoon_test_symbol_nobody_defines"));
+    CHECK_THAT(rejection(r, badPlugin("test-small-struct")),
+               Catch::Contains("component type 'test.small-struct' was registered with a 8-byte component type struct; this host reads " +
+                               std::to_string(sizeof(ComponentType)) + " bytes"));
     // Nothing of the failed ones stayed behind; the real polygon is untouched.
     CHECK_FALSE(r.componentType("test.half-registered"));
     CHECK(r.componentType("chartoon.polygon")->pluginId == "chartoon.polygon");
@@ -114,6 +122,13 @@ TEST_CASE("CHARTOON_PLUGIN_PATH adds folders to the search path") {
     ::setenv("CHARTOON_PLUGIN_PATH", (std::string(CHARTOON_BAD_PLUGIN_DIR) + ":/no/such/dir").c_str(), 1);
     auto dirs = defaultPluginDirectories();
     ::unsetenv("CHARTOON_PLUGIN_PATH");
-    REQUIRE(dirs.size() == 2);
+    REQUIRE(dirs.size() == 3);
     CHECK(dirs[1] == fs::weakly_canonical(CHARTOON_BAD_PLUGIN_DIR));
+    // A folder that is not there is kept, so that loading says so instead of dropping it.
+    CHECK(dirs[2] == "/no/such/dir");
+    Registry r;
+    loadPlugins(r, {dirs[2]});
+    REQUIRE(r.rejectedPlugins().size() == 1);
+    CHECK(r.rejectedPlugins()[0].file == "/no/such/dir");
+    CHECK_THAT(r.rejectedPlugins()[0].reason, Catch::Contains("no such folder (named in CHARTOON_PLUGIN_PATH"));
 }

@@ -3,9 +3,12 @@
 
 namespace chartoon::core {
 
-Commit::Commit(Document& doc) : doc_(doc), before_(captureState(doc.face())) {}
+Commit::Commit(Document& doc) : doc_(doc), outer_(doc.openCommit_), before_(captureState(doc.face())) {
+    doc.openCommit_ = this;
+}
 
 Commit::~Commit() {
+    doc_.openCommit_ = outer_;
     if (done_) return;
     // The state being restored was bound before, so this does not fail; were it to, a
     // destructor must not throw, and the components are back in place either way.
@@ -57,8 +60,12 @@ void Commit::push(std::string description, std::string mergeKey) {
         done_ = true;
         throw;
     }
-    doc_.history().push({std::move(description), std::move(mergeKey), std::move(before_), captureState(f), 0});
     done_ = true;
+    if (outer_) return; // part of the outer step
+    FaceState after = captureState(f);
+    ChangeSet changes = diffStates(before_, after);
+    doc_.history().push({std::move(description), std::move(mergeKey), std::move(before_), std::move(after), 0, changes});
+    doc_.notify(changes);
 }
 
 } // namespace chartoon::core

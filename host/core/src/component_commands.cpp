@@ -5,10 +5,12 @@
 #include <chartoon/mirroring.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/part.hpp>
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/pose.hpp>
 #include <chartoon/registry.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <functional>
 #include <map>
 
@@ -179,9 +181,48 @@ void raiseComponent(Document& doc, const std::string& id, int steps) {
 
 void setProperty(Document& doc, const std::string& id, const std::string& key, const std::string& value) {
     Commit commit(doc);
-    if (!commit.modify(id).setProperty(key, value))
+    Component& c = commit.modify(id);
+    if (!guarded(c, "setting a property of", [&] { return c.setProperty(key, value); }))
         throw Error("component '" + id + "': '" + value + "' is not a valid " + key);
     commit.push("Set " + key + " of " + id);
+}
+
+void renameComponent(Document& doc, const std::string& from, const std::string& to) {
+    if (to.empty()) throw Error("a component needs an id");
+    if (to.find('/') != std::string::npos) throw Error("a component id cannot contain '/' (it separates component and point)");
+    for (char ch : to)
+        if (std::isspace(static_cast<unsigned char>(ch)) || ch == '"' || ch == '<' || ch == '>' || ch == '&')
+            throw Error("a component id cannot contain spaces, quotes or <>&");
+    if (from == to) return;
+    Commit commit(doc);
+    if (!commit.face().find(from)) throw Error("the face has no component '" + from + "'");
+    if (commit.face().find(to)) throw Error("the face already has a component '" + to + "'");
+    Component& c = commit.modify(from);
+    c.id = to;
+    const Renamer r{nullptr, [&](const std::string& id) { return id == from ? to : id; }};
+    const std::string prefix = from + "/";
+    std::vector<std::string> users;
+    for (const auto& n : commit.face().nodes())
+        for (const auto& p : n.component->points)
+            if (p.kind == PointKind::Slave && p.master.starts_with(prefix)) {
+                users.push_back(n.component->id);
+                break;
+            }
+    for (const auto& u : users) {
+        Component& user = commit.modify(u);
+        guarded(user, "renaming the references of", [&] { user.renameReferences(r); });
+    }
+    commit.push("Rename " + from + " to " + to);
+    auto& origins = doc.groupOrigins();
+    if (auto it = origins.find(from); it != origins.end()) {
+        origins[to] = std::move(it->second);
+        origins.erase(from);
+    }
+    for (auto& [composite, parts] : origins)
+        for (auto& o : parts) {
+            if (o.id == from) o.id = to;
+            if (o.previous == from) o.previous = to;
+        }
 }
 
 void setBehaviours(Document& doc, const std::string& id, const Behaviours& b) {
@@ -194,29 +235,35 @@ void runAction(Document& doc, const std::string& id, const std::string& action) 
     Commit commit(doc);
     Component& c = commit.modify(id);
     std::string label = action;
-    for (const auto& a : c.actions())
+    for (const auto& a : guarded(c, "listing the operations of", [&] { return c.actions(); }))
         if (a.key == action) label = a.label;
-    if (!c.runAction(action)) throw Error("component '" + id + "' has no operation '" + action + "'");
+    if (!guarded(c, "running '" + action + "' on", [&] { return c.runAction(action); }))
+        throw Error("component '" + id + "' has no operation '" + action + "'");
     commit.push(label + " (" + id + ")");
 }
-
-void rebindSkeleton(Document& doc, const std::string& id) { runAction(doc, id, "rebind"); }
 
 std::string group(Document& doc, const Ids& ids, const std::string& wanted, const Registry& registry) {
     if (ids.size() < 1) throw Error("select the components to group");
     Commit commit(doc);
     Face& f = commit.face();
-    ComponentPtr composite = registry.create("chartoon.composite");
+    ComponentPtr composite = registry.createGroup();
     composite->id = uniqueComponentId(f, wanted.empty() ? "group" : wanted);
     std::size_t at = f.components().size();
     auto* kids = composite->mutableChildren();
-    if (!kids) throw Error("the composite type holds no components");
+    if (!kids) throw Error("the " + composite->type().displayName + " type holds no components");
+    // Where each part was, so that ungrouping puts it back (see ungroup).
+    std::vector<Document::GroupOrigin> origins;
+    std::string previous; // the top-level component drawn just before, among those staying
     for (const auto& c : f.components()) {
-        if (std::find(ids.begin(), ids.end(), c->id) == ids.end()) continue;
+        if (std::find(ids.begin(), ids.end(), c->id) == ids.end()) {
+            previous = c->id;
+            continue;
+        }
         if (kids->empty()) {
             composite->layer = c->layer;
             at = static_cast<std::size_t>(f.indexOf(c->id));
         }
+        origins.push_back({c->id, c->layer, previous});
         kids->push_back(c);
     }
     if (kids->size() != ids.size()) throw Error("only top-level components can be grouped");
@@ -224,6 +271,7 @@ std::string group(Document& doc, const Ids& ids, const std::string& wanted, cons
     std::string id = composite->id;
     commit.add(std::move(composite), std::min(at, f.components().size()));
     commit.push(describe("Group", ids) + " as " + id);
+    doc.groupOrigins()[id] = std::move(origins);
     return id;
 }
 
@@ -238,14 +286,34 @@ Ids ungroup(Document& doc, const std::string& compositeId) {
         throw Error("'" + compositeId + "' moves, scales or hides by parameter; its parts cannot take that over");
     Affine placement = composite->childTransform();
     commit.remove(compositeId);
+    // A composite grouped in this session remembers where its parts were: each goes back to
+    // its layer, after the component it followed (when that is still there). Otherwise the
+    // parts take the composite's layer and place, so that the face looks the same.
+    const std::vector<Document::GroupOrigin>* origins = nullptr;
+    if (auto it = doc.groupOrigins().find(compositeId); it != doc.groupOrigins().end() && it->second.size() == composite->children().size()) {
+        origins = &it->second;
+        for (std::size_t i = 0; i < origins->size(); ++i)
+            if ((*origins)[i].id != composite->children()[i]->id) origins = nullptr;
+        if (!origins) doc.groupOrigins().erase(it);
+    }
     Ids out;
     std::size_t index = static_cast<std::size_t>(at);
-    for (const auto& part : composite->children()) {
-        ComponentPtr copy = clone(*part);
-        copy->layer = composite->layer;
+    for (std::size_t i = 0; i < composite->children().size(); ++i) {
+        ComponentPtr copy = clone(*composite->children()[i]);
         if (!placement.isIdentity()) copy->transformRest(placement);
+        std::size_t where = index++;
+        if (origins) {
+            const auto& o = (*origins)[i];
+            copy->layer = o.layer;
+            const int after = o.previous.empty() ? -1 : f.indexOf(o.previous);
+            if (o.previous.empty()) where = 0;
+            else if (after >= 0) where = static_cast<std::size_t>(after) + 1;
+            index = where + 1;
+        } else {
+            copy->layer = composite->layer;
+        }
         out.push_back(copy->id);
-        commit.add(std::move(copy), index++);
+        commit.add(std::move(copy), std::min(where, f.components().size()));
     }
     commit.push("Ungroup " + compositeId);
     return out;

@@ -12,6 +12,24 @@ Document Document::open(const std::filesystem::path& file, const Registry& regis
     return Document(loadFace(file, registry), file);
 }
 
+bool Document::undo() {
+    ChangeSet changes;
+    if (!history_.undo(face_, &changes)) return false;
+    notify(changes);
+    return true;
+}
+
+bool Document::redo() {
+    ChangeSet changes;
+    if (!history_.redo(face_, &changes)) return false;
+    notify(changes);
+    return true;
+}
+
+void Document::notify(const ChangeSet& changes) {
+    for (auto& l : listeners_) l(changes);
+}
+
 void Document::save() {
     if (file_.empty()) throw Error("the face has no file yet; save it under a name first");
     saveFace(face_, file_);

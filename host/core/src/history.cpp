@@ -6,6 +6,7 @@ void History::push(UndoStep step) {
     redo_.clear();
     if (mergeOpen_ && !step.mergeKey.empty() && !undo_.empty() && undo_.back().mergeKey == step.mergeKey) {
         undo_.back().after = std::move(step.after);
+        undo_.back().changes.merge(step.changes);
         undo_.back().serial = nextSerial_++;
         return;
     }
@@ -14,18 +15,20 @@ void History::push(UndoStep step) {
     undo_.push_back(std::move(step));
 }
 
-bool History::undo(Face& face) {
+bool History::undo(Face& face, ChangeSet* changes) {
     if (undo_.empty()) return false;
     restoreState(face, undo_.back().before);
+    if (changes) *changes = undo_.back().changes.reversed();
     redo_.push_back(std::move(undo_.back()));
     undo_.pop_back();
     mergeOpen_ = false;
     return true;
 }
 
-bool History::redo(Face& face) {
+bool History::redo(Face& face, ChangeSet* changes) {
     if (redo_.empty()) return false;
     restoreState(face, redo_.back().after);
+    if (changes) *changes = redo_.back().changes;
     undo_.push_back(std::move(redo_.back()));
     redo_.pop_back();
     mergeOpen_ = false;

@@ -2,6 +2,7 @@
 #include <chartoon/core/commit.hpp>
 #include <chartoon/core/parts.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/input_file.hpp>
 #include <chartoon/xml.hpp>
 #include <chartoon/mirroring.hpp>
@@ -54,9 +55,9 @@ PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions
         }
         out.parameters.push_back(std::move(q));
     }
-    ComponentPtr composite = registry.create("chartoon.composite");
+    ComponentPtr composite = registry.createGroup();
     auto* kids = composite->mutableChildren();
-    if (!kids) throw Error("the composite type holds no components");
+    if (!kids) throw Error("the " + composite->type().displayName + " type holds no components");
     Renamer r{[&](const std::string& id) { return prefix + id; }, [&](const std::string& id) { return prefix + id; }};
     for (const auto& c : part.components) {
         ComponentPtr copy = clone(*c);
@@ -68,7 +69,8 @@ PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions
     composite->id = o.id.empty() ? uniqueComponentId(face, prefix + idFromName(part.name)) : o.id;
     if (face.find(composite->id)) throw Error("the face already has a component '" + composite->id + "'");
     composite->layer = o.layer;
-    composite->setProperty("part", part.name);
+    // The library part it came from, where the grouping type keeps such a note.
+    guarded(*composite, "noting the part of", [&] { return composite->setProperty("part", part.name); });
     const double fx = o.flip == 'h' ? -1 : 1, fy = o.flip == 'v' ? -1 : 1;
     const Affine placement = Affine::translation(o.at.x, o.at.y) * Affine::scaling(o.scale * fx, o.scale * fy) *
                              Affine::translation(-part.origin.x, -part.origin.y);

@@ -1,7 +1,8 @@
-#include <chartoon/contour.hpp>
 #include <chartoon/core/commands.hpp>
 #include <chartoon/core/commit.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/plugin_call.hpp>
+#include <chartoon/registry.hpp>
 #include <chartoon/xml.hpp>
 
 namespace chartoon::core {
@@ -18,53 +19,17 @@ std::string pointName(const Component& c, std::size_t index) {
     return c.id + " point " + (p.id.empty() ? std::to_string(index) : p.id);
 }
 
-// Keeps segment lists (smooth, invisible) attached to the same segments when a point is
-// inserted at (or removed from) `index`; segment i joins points i and i+1.
-void shiftSegments(Component& c, std::size_t index, bool inserted) {
-    for (const char* key : {"smooth", "invisible"}) {
-        auto text = c.property(key);
-        if (!text) continue;
-        auto ranges = IndexRanges::parse(*text);
-        if (!ranges) continue;
-        IndexRanges out;
-        const int at = static_cast<int>(index);
-        for (int s = 0; s <= ranges->maxIndex(); ++s) {
-            if (!ranges->contains(s)) continue;
-            if (inserted) {
-                if (s < at - 1) out.add(s, s);
-                else if (s == at - 1) out.add(s, s + 1); // the split segment keeps its look on both halves
-                else out.add(s + 1, s + 1);
-            } else {
-                if (s < at - 1) out.add(s, s);
-                else if (s == at - 1 || s == at) { if (at - 1 >= 0) out.add(at - 1, at - 1); }
-                else out.add(s - 1, s - 1);
-            }
-        }
-        // Segments past the end (a polyline's last point removed) are dropped.
-        const int n = static_cast<int>(c.points.size());
-        IndexRanges kept;
-        for (int s = 0; s <= out.maxIndex(); ++s)
-            if (out.contains(s) && s < n) kept.add(s, s);
-        c.setProperty(key, kept.toString());
-    }
-}
-
 } // namespace
 
-// A component whose points drive another list (a skeleton and its body): its segment lists
-// belong to that list, and its binding names its points by number, so a point added or
-// removed means binding anew.
-bool drivesAnotherList(Component& c) { return c.editablePoints("body") != nullptr; }
-
 void addPoint(Document& doc, const std::string& id, std::size_t index, const ControlPoint& p) {
+    addListPoint(doc, id, "", index, p);
+}
+
+void addListPoint(Document& doc, const std::string& id, const std::string& list, std::size_t index, const ControlPoint& p) {
     Commit commit(doc);
     Component& c = commit.modify(id);
-    if (index > c.points.size()) index = c.points.size();
-    c.points.insert(c.points.begin() + static_cast<std::ptrdiff_t>(index), p);
-    const bool skeleton = drivesAnotherList(c);
-    if (skeleton) c.runAction("rebind");
-    else shiftSegments(c, index, true);
-    commit.push("Add a " + std::string(toString(p.kind)) + " point to " + id + (skeleton ? " (its body bound anew)" : ""));
+    guarded(c, "adding a point to", [&] { c.insertPoint(list, index, p); });
+    commit.push("Add a " + std::string(toString(p.kind)) + " point to " + id + (list.empty() ? "" : " (" + list + ")"));
 }
 
 void movePoint(Document& doc, const std::string& id, std::size_t index, Point rest, const std::string& mergeKey) {
@@ -86,20 +51,18 @@ void moveListPoint(Document& doc, const std::string& id, const std::string& list
     if (!pts) throw Error("component '" + id + "' has no " + list + " points to edit");
     if (index >= pts->size()) throw Error("component '" + id + "' has no " + list + " point " + std::to_string(index));
     (*pts)[index].rest = rest;
-    c.editedPoint(list, index);
+    guarded(c, "moving a point of", [&] { c.editedPoint(list, index); });
     commit.push("Move " + id + " " + list + " point " + std::to_string(index), mergeKey);
 }
 
-void deletePoint(Document& doc, const std::string& id, std::size_t index) {
+void deletePoint(Document& doc, const std::string& id, std::size_t index) { deleteListPoint(doc, id, "", index); }
+
+void deleteListPoint(Document& doc, const std::string& id, const std::string& list, std::size_t index) {
     Commit commit(doc);
     Component& c = commit.modify(id);
-    pointOf(c, index);
-    std::string name = pointName(c, index);
-    c.points.erase(c.points.begin() + static_cast<std::ptrdiff_t>(index));
-    const bool skeleton = drivesAnotherList(c);
-    if (skeleton) c.runAction("rebind");
-    else shiftSegments(c, index, false);
-    commit.push("Delete " + name + (skeleton ? " (the body bound anew)" : ""));
+    const std::string name = list.empty() && index < c.points.size() ? pointName(c, index) : id + " " + list + " point " + std::to_string(index);
+    guarded(c, "removing a point from", [&] { c.removePoint(list, index); });
+    commit.push("Delete " + name);
 }
 
 void setPointKind(Document& doc, const std::string& id, std::size_t index, PointKind kind, const std::string& master) {
@@ -124,6 +87,15 @@ void setPointDrive(Document& doc, const std::string& id, std::size_t index, char
     commit.push(d.active() ? "Set the " + std::string(1, axis) + " range of " + pointName(c, index)
                            : "Remove the " + std::string(1, axis) + " range of " + pointName(c, index),
                 mergeKey);
+}
+
+void makeMaster(Document& doc, const std::string& id, std::size_t index, const MasterSetup& setup) {
+    Commit step(doc);
+    if (setup.create) addParameter(doc, *setup.create);
+    setPointKind(doc, id, index, PointKind::Master);
+    setPointDrive(doc, id, index, setup.axis, Drive{setup.parameter, setup.atMin, setup.atMax});
+    const Component& c = *step.face().find(id);
+    step.push("Make " + pointName(c, index) + " a master of " + setup.parameter);
 }
 
 void setPointGranularity(Document& doc, const std::string& id, std::size_t index, double step) {
@@ -164,29 +136,15 @@ void setPointId(Document& doc, const std::string& id, std::size_t index, const s
     commit.push("Rename " + id + " point " + (old.empty() ? std::to_string(index) : old) + " to " + pointId);
 }
 
-namespace {
-
-void setSegmentFlag(Document& doc, const std::string& id, int segment, bool on, const char* key, const char* what) {
+void setSegmentFlag(Document& doc, const std::string& id, const std::string& list, int segment, SegmentFlag flag, bool on) {
     Commit commit(doc);
     Component& c = commit.modify(id);
-    auto text = c.property(key);
-    if (!text) throw Error("component '" + id + "' has no segments to make " + what);
-    auto ranges = IndexRanges::parse(*text);
-    if (!ranges) ranges = IndexRanges{};
-    if (on) ranges->add(segment, segment);
-    else ranges->remove(segment);
-    c.setProperty(key, ranges->toString());
-    commit.push(std::string(on ? "Make" : "Unmake") + " segment " + std::to_string(segment) + " of " + id + " " + what);
-}
-
-} // namespace
-
-void setSegmentSmooth(Document& doc, const std::string& id, int segment, bool on) {
-    setSegmentFlag(doc, id, segment, on, "smooth", "smooth");
-}
-
-void setSegmentInvisible(Document& doc, const std::string& id, int segment, bool on) {
-    setSegmentFlag(doc, id, segment, on, "invisible", "invisible");
+    if (!c.hasSegments(list))
+        throw Error("component '" + id + "' (" + c.type().displayName + ") has no segments" + (list.empty() ? "" : " in its " + list));
+    guarded(c, "changing a segment of", [&] { c.setSegmentFlag(list, segment, flag, on); });
+    const char* what = flag == SegmentFlag::Smooth ? "smooth" : "invisible";
+    commit.push(std::string(on ? "Make" : "Unmake") + " " + (list.empty() ? "" : list + " ") + "segment " + std::to_string(segment) +
+                " of " + id + " " + what);
 }
 
 } // namespace chartoon::core

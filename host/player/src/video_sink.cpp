@@ -99,13 +99,13 @@ struct VideoSink::Impl {
 
     // Paletted frames that the filters have ready go to the encoder.
     void pullPaletted(const std::string& file) {
-        AVFrame* out = av_frame_alloc();
-        while (av_buffersink_get_frame(graphOut, out) >= 0) {
-            if (int e = avcodec_send_frame(enc, out); e < 0) throwAv(e, "cannot encode a GIF frame", file);
-            av_frame_unref(out);
+        AVFrame* paletted = av_frame_alloc();
+        while (av_buffersink_get_frame(graphOut, paletted) >= 0) {
+            if (int e = avcodec_send_frame(enc, paletted); e < 0) throwAv(e, "cannot encode a GIF frame", file);
+            av_frame_unref(paletted);
             drain(false, file);
         }
-        av_frame_free(&out);
+        av_frame_free(&paletted);
     }
 
     void drain(bool flush, const std::string& file) {

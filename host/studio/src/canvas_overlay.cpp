@@ -32,6 +32,10 @@ std::vector<RangeHandle> rangeHandles(StudioState& state, const std::string& id)
             out.push_back({{id, i}, 'y', false, place({p.rest.x, p.y.atMin})});
             out.push_back({{id, i}, 'y', true, place({p.rest.x, p.y.atMax})});
         }
+        if (!p.driven()) {
+            out.push_back({{id, i}, 'y', false, place({p.rest.x, p.rest.y - pendingReach}), true});
+            out.push_back({{id, i}, 'y', true, place({p.rest.x, p.rest.y + pendingReach}), true});
+        }
     }
     return out;
 }
@@ -169,12 +173,13 @@ void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const Over
             for (const auto& h : rangeHandles(state, c.id)) {
                 Point d = dev(h.where);
                 Point from = dev(pc.transform.apply(c.points[h.point.index].rest));
-                colour(cr, 0.0, 0.65, 0.1, 0.6);
+                // Crosses of a master still without a parameter are faint.
+                colour(cr, 0.0, 0.65, 0.1, h.pending ? 0.25 : 0.6);
                 cairo_move_to(cr, from.x, from.y);
                 cairo_line_to(cr, d.x, d.y);
                 cairo_stroke(cr);
                 // The range ends are small green crosses, turned 45°.
-                colour(cr, 0.0, 0.55, 0.1);
+                colour(cr, 0.0, 0.55, 0.1, h.pending ? 0.45 : 1.0);
                 cairo_move_to(cr, d.x - 4, d.y - 4);
                 cairo_line_to(cr, d.x + 4, d.y + 4);
                 cairo_move_to(cr, d.x + 4, d.y - 4);

@@ -23,7 +23,13 @@ struct RangeHandle {
     char axis = 'x';
     bool atMax = false;
     Point where;
+    // A master not driven yet: its crosses stand a little either side of it; dragging one
+    // asks for the parameter.
+    bool pending = false;
 };
+
+// How far either side of the rest the crosses of an undriven master stand (drawing units).
+inline constexpr double pendingReach = 10;
 
 std::vector<RangeHandle> rangeHandles(StudioState& state, const std::string& componentId);
 

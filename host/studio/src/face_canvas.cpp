@@ -1,4 +1,5 @@
 #include "face_canvas.hpp"
+#include "master_dialog.hpp"
 
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/core/commands.hpp>
@@ -24,7 +25,11 @@ FaceCanvas::FaceCanvas(wxWindow* parent, StudioState& state) : wxPanel(parent, w
         Bind(t, &FaceCanvas::mouse, this);
     Bind(wxEVT_KEY_DOWN, &FaceCanvas::key, this);
     Bind(wxEVT_SIZE, [this](wxSizeEvent& e) { Refresh(); e.Skip(); });
-    state_.listen([this](int) { Refresh(); });
+    state_.listen([this](int changes) {
+        Refresh();
+        // New values (a slider, Reset) show at once, not when the event queue empties.
+        if (changes & static_cast<int>(Change::Values)) Update();
+    });
 }
 
 void FaceCanvas::setTool(Tool t) {
@@ -104,6 +109,22 @@ void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {
         cairo_restore(cr);
     }
     drawOverlay(cr, state_, v, overlay_);
+    // A faint cross being dragged out of an undriven master.
+    if (pendingAt_ && dragRange_) {
+        if (const PosedComponent* pc = state_.pose().find(dragRange_->point.component);
+            pc && dragRange_->point.index < pc->points.size()) {
+            const Point from = v.apply(pc->points[dragRange_->point.index]), to = v.apply(*pendingAt_);
+            cairo_set_source_rgba(cr, 0.0, 0.55, 0.1, 0.8);
+            cairo_set_line_width(cr, 1);
+            cairo_move_to(cr, from.x, from.y);
+            cairo_line_to(cr, to.x, to.y);
+            cairo_move_to(cr, to.x - 4, to.y - 4);
+            cairo_line_to(cr, to.x + 4, to.y + 4);
+            cairo_move_to(cr, to.x + 4, to.y - 4);
+            cairo_line_to(cr, to.x - 4, to.y + 4);
+            cairo_stroke(cr);
+        }
+    }
     // The polygon tool's points so far, and the segment to the pointer.
     if (!contour_.empty()) {
         cairo_set_source_rgb(cr, 0.9, 0.2, 0.5);
@@ -298,6 +319,11 @@ void FaceCanvas::drag(wxPoint at) {
     }
     case Drag::Range: {
         const RangeHandle& h = *dragRange_;
+        if (h.pending) { // no parameter yet: the cross follows, and release asks for one
+            pendingAt_ = p;
+            Refresh();
+            return;
+        }
         const Component* c = state_.document().face().find(h.point.component);
         if (!c) return;
         const ControlPoint& cp = c->points[h.point.index];
@@ -320,7 +346,48 @@ void FaceCanvas::drag(wxPoint at) {
     }
 }
 
+void FaceCanvas::makeMaster(const PointRef& ref, char axis, std::optional<std::pair<bool, double>> dragged) {
+    auto& doc = state_.document();
+    const Component* c = doc.face().find(ref.component);
+    if (!c || ref.index >= c->points.size()) return;
+    const ControlPoint p = c->points[ref.index];
+    std::optional<core::MasterSetup> setup =
+        state_.askMaster ? state_.askMaster(ref.component, ref.index, axis) : askMasterSetup(this, doc.face(), ref.component, p, axis);
+    if (!setup) return;
+    if (dragged && setup->axis == axis) {
+        // The dragged end lands where it was let go; the other mirrors it (where it moves).
+        const double rest = axis == 'x' ? p.rest.x : p.rest.y;
+        const double reach = std::abs(dragged->second - rest);
+        const bool atMax = dragged->first == (dragged->second > rest);
+        const double lo = rest - reach, hi = rest + reach;
+        if (setup->atMin != rest) setup->atMin = atMax ? lo : hi;
+        if (setup->atMax != rest) setup->atMax = atMax ? hi : lo;
+    }
+    state_.run([&] { core::makeMaster(doc, ref.component, ref.index, *setup); });
+}
+
 void FaceCanvas::release() {
+    if (dragRange_ && dragRange_->pending && pendingAt_ && state_.hasDocument()) {
+        const RangeHandle h = *dragRange_;
+        const PosedComponent* pc = state_.pose().find(h.point.component);
+        const Point local = pc ? pc->transform.inverse().apply(*pendingAt_) : *pendingAt_;
+        const Component* c = state_.document().face().find(h.point.component);
+        pendingAt_.reset();
+        drag_ = Drag::None;
+        dragRange_.reset();
+        if (c && h.point.index < c->points.size()) {
+            const Point rest = c->points[h.point.index].rest;
+            const Point d = local - rest;
+            const char axis = std::abs(d.x) > std::abs(d.y) ? 'x' : 'y';
+            // Dragged past the rest: that cross became the other end.
+            const double at = axis == 'x' ? local.x : local.y;
+            const bool grabbedMax = axis == h.axis ? h.atMax : at > (axis == 'x' ? rest.x : rest.y);
+            if (std::abs(axis == 'x' ? d.x : d.y) > 1e-9) makeMaster(h.point, axis, std::pair{grabbedMax, at});
+        }
+        Refresh();
+        return;
+    }
+    pendingAt_.reset();
     if (!reachIn_.empty() && state_.hasDocument()) {
         state_.selection().click(state_.document().face(), reachIn_, false);
         state_.changed(Change::Selection);
@@ -421,8 +488,8 @@ void FaceCanvas::contextMenu(wxPoint at) {
     };
     if (auto pt = state_.selectedPoint()) {
         const PointRef p = *pt;
-        for (auto [kind, label] : {std::pair{PointKind::Master, "Make master (control point)"}, std::pair{PointKind::Frozen, "Make frozen"},
-                                   std::pair{PointKind::Fixed, "Make fixed"}})
+        item("Make master (control point)…", [this, p] { makeMaster(p, 'y'); });
+        for (auto [kind, label] : {std::pair{PointKind::Frozen, "Make frozen"}, std::pair{PointKind::Fixed, "Make fixed"}})
             item(label, [&, p, kind = kind] { state_.run([&] { core::setPointKind(doc, p.component, p.index, kind); }); });
         item("Delete point", [&, p] { state_.run([&] { core::deletePoint(doc, p.component, p.index); }); });
         item("Add a point after this one", [&, p] {
@@ -436,8 +503,19 @@ void FaceCanvas::contextMenu(wxPoint at) {
             np.rest = lerp(np.rest, next, 0.5);
             state_.run([&] { core::addPoint(doc, p.component, p.index + 1, np); });
         });
-        item("Smooth the segment after it", [&, p] { state_.run([&] { core::setSegmentSmooth(doc, p.component, static_cast<int>(p.index), true); }); });
-        item("Hide the segment after it", [&, p] { state_.run([&] { core::setSegmentInvisible(doc, p.component, static_cast<int>(p.index), true); }); });
+        // Only types whose points are joined by segments offer them (a skeleton's own are
+        // the skeleton drawing's; its body's are shaped in its properties).
+        if (const Component* c = doc.face().find(p.component);
+            c && c->hasSegments("") && static_cast<int>(p.index) < c->segmentCount("")) {
+            const int seg = static_cast<int>(p.index);
+            const bool smooth = c->segmentFlag("", seg, SegmentFlag::Smooth), hidden = c->segmentFlag("", seg, SegmentFlag::Invisible);
+            item(smooth ? "Straighten the segment after it" : "Smooth the segment after it", [&, p, seg, smooth] {
+                state_.run([&] { core::setSegmentFlag(doc, p.component, "", seg, SegmentFlag::Smooth, !smooth); });
+            });
+            item(hidden ? "Show the segment after it" : "Hide the segment after it", [&, p, seg, hidden] {
+                state_.run([&] { core::setSegmentFlag(doc, p.component, "", seg, SegmentFlag::Invisible, !hidden); });
+            });
+        }
         menu.AppendSeparator();
     }
     if (!sel.empty()) {

@@ -49,6 +49,9 @@ private:
     void key(wxKeyEvent& e);
     void contextMenu(wxPoint at);
     Point snapped(Point p) const;
+    // Asks for the parameter of a new master (the hook, else a dialog) and makes it, with the
+    // range end `dragged` (local coordinates) when it comes from dragging a faint cross.
+    void makeMaster(const PointRef& p, char axis, std::optional<std::pair<bool, double>> dragged = std::nullopt);
 
     StudioState& state_;
     Tool tool_ = Tool::Select;
@@ -63,6 +66,7 @@ private:
     wxPoint panStart_;
     std::optional<PointRef> dragPoint_;
     std::optional<RangeHandle> dragRange_;
+    std::optional<Point> pendingAt_; // where a faint cross is being dragged to
     int gesture_ = 0;
     std::string reachIn_; // pressed on what is selected: released without moving, go one level in
     std::vector<Point> contour_; // the polygon tool's points so far

@@ -63,19 +63,27 @@ LayersPanel::LayersPanel(wxWindow* parent, StudioState& state) : wxPanel(parent,
         }
     });
     state_.listen([this](int changes) {
-        if (changes & (static_cast<int>(Change::Document) | static_cast<int>(Change::Selection))) rebuild();
+        // The list shows ids, nesting, layers and drawing order: a drag (points only) leaves it.
+        const core::ChangeSet* cs = state_.documentChanges();
+        const bool document = (changes & static_cast<int>(Change::Document)) && (!cs || cs->structure());
+        if (document) rebuild();
+        else if (changes & static_cast<int>(Change::Selection)) reselect();
     });
+}
+
+void LayersPanel::reselect() {
+    building_ = true;
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+        const long row = static_cast<long>(i);
+        const bool on = state_.selection().contains(rows_[i]);
+        if (on != ((list_->GetItemState(row, wxLIST_STATE_SELECTED) & wxLIST_STATE_SELECTED) != 0))
+            list_->SetItemState(row, on ? wxLIST_STATE_SELECTED : 0, wxLIST_STATE_SELECTED);
+    }
+    building_ = false;
 }
 
 void LayersPanel::rebuild() {
     if (!state_.hasDocument()) return;
-    // A drag changes the document on every mouse motion but not what this list shows.
-    std::string shown;
-    for (const auto& n : state_.document().face().nodes())
-        shown += n.component->id + "\t" + n.component->layer.toString() + "\t" + std::to_string(n.depth) + "\n";
-    for (const auto& id : state_.selection().ids()) shown += "*" + id;
-    if (shown == shown_) return;
-    shown_ = shown;
     building_ = true;
     list_->DeleteAllItems();
     rows_.clear();

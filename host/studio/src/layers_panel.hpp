@@ -24,7 +24,7 @@ private:
     wxCheckBox* hidden_;
     wxCheckBox* locked_;
     std::vector<std::string> rows_;
-    std::string shown_; // what the list shows, to skip rebuilding it during drags
+    void reselect(); // the rows' selection from the studio's
     bool building_ = false;
 };
 

@@ -84,7 +84,7 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     aui_.AddPane(centre, wxAuiPaneInfo().Name("canvas").CenterPane());
     aui_.AddPane(palette_, wxAuiPaneInfo().Name("palette").Caption("Components").Left().BestSize(230, 400));
     aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(230, 300));
-    aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters (Test Mode)").Right().BestSize(340, 400));
+    aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters: at neutral (a slider starts Test Mode)").Right().BestSize(340, 400));
     aui_.AddPane(properties_, wxAuiPaneInfo().Name("properties").Caption("Properties").Right().BestSize(340, 300));
     aui_.Update();
     canvas_->SetDropTarget(new CanvasDrop(canvas_, palette_));
@@ -99,9 +99,23 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
         updateMenus();
         std::string sel;
         for (const auto& id : state_.selection().ids()) sel += (sel.empty() ? "" : ", ") + id;
-        if (auto pt = state_.selectedPoint()) sel += "  · point " + std::to_string(pt->index);
+        if (auto pt = state_.selectedPoint()) {
+            // In Test Mode a control point is grabbed without selecting its component: name it.
+            std::string name = "point " + std::to_string(pt->index);
+            if (const Component* c = state_.hasDocument() ? state_.document().face().find(pt->component) : nullptr;
+                c && pt->index < c->points.size() && !c->points[pt->index].id.empty())
+                name += " (" + c->points[pt->index].id + ")";
+            sel = (state_.selection().contains(pt->component) ? sel : pt->component) + "  · " + name;
+        }
         SetStatusText(wxString::FromUTF8(sel.empty() ? "nothing selected" : sel), 1);
         SetStatusText(state_.testMode ? "Test Mode" : (canvas_->tool() == FaceCanvas::Tool::Select ? "Edit" : "Drawing"), 2);
+        // The Parameters panel says whether its sliders pose the face.
+        wxAuiPaneInfo& pane = aui_.GetPane("parameters");
+        const wxString caption = state_.testMode ? "Parameters: Test Mode (the sliders pose the face)" : "Parameters: at neutral (a slider starts Test Mode)";
+        if (pane.IsOk() && pane.caption != caption) {
+            pane.Caption(caption);
+            aui_.Update();
+        }
     });
     buildMenus();
     history_.Load(*wxConfig::Get());
@@ -369,14 +383,8 @@ void MainFrame::buildMenus() {
     on(IdToolSelect, [this] { canvas_->setTool(FaceCanvas::Tool::Select); });
     on(IdToolPolygon, [this] { canvas_->setTool(FaceCanvas::Tool::Polygon); });
     on(IdToolPolyline, [this] { canvas_->setTool(FaceCanvas::Tool::Polyline); });
-    on(IdTestMode, [this, &s] {
-        s.testMode = GetMenuBar()->IsChecked(IdTestMode);
-        s.changed(Change::Values);
-    });
-    on(IdResetNeutral, [&s] {
-        s.testValues.clear();
-        s.changed(Change::Values);
-    });
+    on(IdTestMode, [this, &s] { s.setTestMode(GetMenuBar()->IsChecked(IdTestMode)); });
+    on(IdResetNeutral, [&s] { s.resetValues(); });
     on(IdPlugins, [this, &s] {
         std::string text;
         for (const auto& p : s.registry().loadedPlugins()) {

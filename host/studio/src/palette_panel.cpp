@@ -8,9 +8,12 @@
 #include <chartoon/face_io.hpp>
 #include <chartoon/xml.hpp>
 #include <chartoon/part.hpp>
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/registry.hpp>
 
 #include <wx/dnd.h>
+
+#include <cstdlib>
 #include <wx/filedlg.h>
 #include <wx/imaglist.h>
 #include <wx/listctrl.h>
@@ -41,50 +44,51 @@ wxBitmap thumbnail(const Face& f) {
 
 } // namespace
 
-ComponentPtr makeDefaultComponent(const Registry& r, const std::string& typeId, Point p) {
-    ComponentPtr c = r.create(typeId);
-    c->id = typeId.substr(typeId.find('.') + 1);
-    auto add = [&](Point q, PointKind k = PointKind::Frozen) {
-        ControlPoint cp;
-        cp.kind = k;
-        cp.rest = p + q;
-        c->points.push_back(cp);
-    };
-    if (typeId == "chartoon.ellipse") {
-        add({0, 0});
-        add({30, 0});
-        add({0, -20});
-    } else if (typeId == "chartoon.polyline") {
-        add({-30, 10});
-        add({0, -10});
-        add({30, 10});
-    } else if (typeId == "chartoon.image" || typeId == "chartoon.composite") {
-        return nullptr; // an image needs a file; a composite is made by grouping
-    } else if (typeId == "chartoon.point-skeleton" || typeId == "chartoon.edge-skeleton") {
-        // The body belongs to the plugin: the component is made from its file form, which
-        // the plugin reads (and binds) itself.
-        auto n = [&](double v) { return formatNumber(v); };
-        const std::string xml = "<component type=\"" + typeId + "\" id=\"" + c->id + "\" body=\"polygon\" smooth=\"0-5\">"
-            "<style filled=\"true\" fill=\"#4a2a18\" stroke=\"#2e1a0e\" stroke-width=\"1.5\"/><points>"
-            "<point kind=\"fixed\" x=\"" + n(p.x - 30) + "\" y=\"" + n(p.y) + "\"/>"
-            "<point kind=\"fixed\" x=\"" + n(p.x) + "\" y=\"" + n(p.y - 6) + "\"/>"
-            "<point kind=\"fixed\" x=\"" + n(p.x + 30) + "\" y=\"" + n(p.y) + "\"/></points><body>"
-            "<point kind=\"fixed\" x=\"" + n(p.x - 32) + "\" y=\"" + n(p.y - 2) + "\"/>"
-            "<point kind=\"fixed\" x=\"" + n(p.x) + "\" y=\"" + n(p.y - 11) + "\"/>"
-            "<point kind=\"fixed\" x=\"" + n(p.x + 32) + "\" y=\"" + n(p.y - 2) + "\"/>"
-            "<point kind=\"fixed\" x=\"" + n(p.x + 32) + "\" y=\"" + n(p.y + 3) + "\"/>"
-            "<point kind=\"fixed\" x=\"" + n(p.x) + "\" y=\"" + n(p.y - 2) + "\"/>"
-            "<point kind=\"fixed\" x=\"" + n(p.x - 32) + "\" y=\"" + n(p.y + 3) + "\"/></body></component>";
-        XmlDocument doc = readXmlText(xml, "new " + typeId);
-        return readComponentXml(doc.root, XmlReader(doc.file), r, ".");
-    } else {
-        add({-30, -20});
-        add({30, -20});
-        add({30, 20});
-        add({-30, 20});
+NewComponent makeDefaultComponent(const Registry& r, const ComponentType& type, Point p, const std::optional<std::string>& file) {
+    NewComponent out;
+    try {
+        ComponentPtr c = r.create(type.id);
+        c->id = type.id.substr(type.id.rfind('.') + 1);
+        if (!type.fileProperty.empty()) {
+            if (!file) {
+                out.refused = "a " + type.displayName + " needs a file first";
+                return out;
+            }
+            if (!guarded(*c, "setting the file of", [&] { return c->setProperty(type.fileProperty, *file); })) {
+                out.refused = "cannot use " + *file + " for a " + type.displayName;
+                return out;
+            }
+        }
+        out.refused = guarded(*c, "placing", [&] { return c->placeDefault(p, 60); });
+        if (!out.refused.empty()) return out;
+        // The type's own check has the last word: a default it refuses is not offered.
+        Face f;
+        f.width = f.height = 1000;
+        f.add(c);
+        f.bind();
+        out.component = std::move(c);
+    } catch (const Error& e) {
+        out.refused = e.what();
     }
-    return c;
+    return out;
 }
+
+namespace {
+
+// A refused type's tile: grey, crossed.
+wxBitmap refusedTile() {
+    wxImage img(thumb, thumb, true);
+    unsigned char* rgb = img.GetData();
+    for (int y = 0; y < thumb; ++y)
+        for (int x = 0; x < thumb; ++x, rgb += 3) {
+            const bool cross = std::abs(x - y) < 2 || std::abs(x + y - thumb) < 2;
+            const unsigned char v = cross ? 150 : 225;
+            rgb[0] = rgb[1] = rgb[2] = v;
+        }
+    return wxBitmap(img);
+}
+
+} // namespace
 
 PalettePanel::PalettePanel(wxWindow* parent, StudioState& state) : wxPanel(parent, wxID_ANY), state_(state) {
     SetName("palette");
@@ -111,36 +115,33 @@ PalettePanel::PalettePanel(wxWindow* parent, StudioState& state) : wxPanel(paren
 void PalettePanel::rebuild() {
     list_->ClearAll();
     items_.clear();
+    refused_.clear();
     auto* images = new wxImageList(thumb, thumb);
     for (const auto* t : state_.registry().componentTypes()) {
-        ComponentPtr sample = makeDefaultComponent(state_.registry(), t->id, {40, 30});
-        if (t->id == "chartoon.image") {
-            // No sample to draw without a file: the flower of the repertoire stands in.
-            sample = state_.registry().create(t->id);
-            if (!sample->setProperty("src", (core::PartLibrary::bundledRepertoire() / "images/flower.png").string())) continue;
-            for (Point q : {Point{20, 10}, Point{60, 50}}) {
-                ControlPoint cp;
-                cp.kind = PointKind::Frozen;
-                cp.rest = q;
-                sample->points.push_back(cp);
+        // A type that needs a file is drawn with the repertoire's flower; it asks for the
+        // real file when placed.
+        std::optional<std::string> sample;
+        if (!t->fileProperty.empty()) sample = (core::PartLibrary::bundledRepertoire() / "images/flower.png").string();
+        NewComponent made = makeDefaultComponent(state_.registry(), *t, {40, 30}, sample);
+        int img;
+        if (made.component) {
+            Face f;
+            f.width = 80;
+            f.height = 60;
+            made.component->id = "sample";
+            f.add(made.component);
+            try {
+                f.bind();
+                img = images->Add(thumbnail(f));
+            } catch (const Error&) {
+                img = images->Add(refusedTile());
             }
+        } else {
+            img = images->Add(refusedTile());
         }
-        if (!sample || sample->points.size() < 2) continue;
-        Face f;
-        f.width = 80;
-        f.height = 60;
-        sample->id = "sample";
-        sample->style.filled = sample->typeId() != "chartoon.polyline";
-        sample->style.fill = Colour{0xf2, 0xc9, 0xa5, 255};
-        f.add(sample);
-        try {
-            f.bind();
-        } catch (const Error&) {
-            continue;
-        }
-        const int img = images->Add(thumbnail(f));
-        list_->InsertItem(list_->GetItemCount(), wxString::FromUTF8(t->displayName), img);
+        list_->InsertItem(list_->GetItemCount(), wxString::FromUTF8(t->displayName + (made.component ? "" : " (unavailable)")), img);
         items_.push_back("type:" + t->id);
+        refused_.push_back(made.component ? std::string() : made.refused);
     }
     for (const auto& e : state_.library().entries()) {
         try {
@@ -148,6 +149,7 @@ void PalettePanel::rebuild() {
             const int img = images->Add(thumbnail(f));
             list_->InsertItem(list_->GetItemCount(), wxString::FromUTF8(e.name + (e.user ? " (mine)" : "")), img);
             items_.push_back("part:" + e.file.string());
+            refused_.emplace_back();
         } catch (const Error&) {
         }
     }
@@ -156,42 +158,27 @@ void PalettePanel::rebuild() {
 
 bool PalettePanel::insert(const std::string& what, Point p, wxWindow* parent) {
     auto& doc = state_.document();
-    if (what == "type:chartoon.image") {
-        std::optional<std::string> file;
-        if (askImage) {
-            file = askImage();
-        } else {
-            wxFileDialog d(parent, "Image for the new component", "", "", "Images (*.png;*.jpg;*.jpeg;*.gif)|*.png;*.jpg;*.jpeg;*.gif",
-                           wxFD_OPEN | wxFD_FILE_MUST_EXIST);
-            if (d.ShowModal() == wxID_OK) file = d.GetPath().utf8_string();
-        }
-        if (!file) return false;
-        ComponentPtr c = state_.registry().create("chartoon.image");
-        c->id = "image";
-        if (!c->setProperty("src", *file)) {
-            if (state_.onError) state_.onError("cannot read the image " + *file);
-            return false;
-        }
-        for (Point q : {Point{p.x - 32, p.y - 32}, Point{p.x + 32, p.y + 32}}) {
-            ControlPoint cp;
-            cp.kind = PointKind::Frozen;
-            cp.rest = q;
-            c->points.push_back(cp);
-        }
-        std::string id;
-        if (!state_.run([&] { id = core::addComponent(doc, c); })) return false;
-        state_.selection().set({id});
-        state_.changed(Change::Selection);
-        return true;
-    }
     if (what.rfind("type:", 0) == 0) {
-        ComponentPtr c = makeDefaultComponent(state_.registry(), what.substr(5), p);
-        if (!c) {
-            if (state_.onError) state_.onError("Make a composite by grouping components; an image needs a file (set it in the properties).");
+        const ComponentType* t = state_.registry().componentType(what.substr(5));
+        if (!t) return false;
+        std::optional<std::string> file;
+        if (!t->fileProperty.empty()) {
+            if (askFile) {
+                file = askFile(*t);
+            } else {
+                wxFileDialog d(parent, "File for the new " + wxString::FromUTF8(t->displayName), "", "", wxString::FromUTF8(t->fileFilter),
+                               wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+                if (d.ShowModal() == wxID_OK) file = d.GetPath().utf8_string();
+            }
+            if (!file) return false;
+        }
+        NewComponent made = makeDefaultComponent(state_.registry(), *t, p, file);
+        if (!made.component) {
+            if (state_.onError) state_.onError(t->displayName + " cannot be placed from the palette: " + made.refused);
             return false;
         }
         std::string id;
-        if (!state_.run([&] { id = core::addComponent(doc, c); })) return false;
+        if (!state_.run([&] { id = core::addComponent(doc, made.component); })) return false;
         state_.selection().set({id});
         state_.changed(Change::Selection);
         return true;

@@ -22,16 +22,28 @@ public:
     bool insert(const std::string& what, Point p, wxWindow* parentForDialogs);
     // Asks for a part's prefix (nullopt: cancelled). A dialog unless replaced (tests do).
     std::function<std::optional<std::string>(const std::string& partName)> askPrefix;
-    // Asks for an image file for a new image component (nullopt: cancelled).
-    std::function<std::optional<std::string>()> askImage;
+    // Asks for the file a new component of a type needs first (ComponentType::fileProperty,
+    // an image's picture), with the type's filter (nullopt: cancelled).
+    std::function<std::optional<std::string>(const ComponentType& type)> askFile;
+    // Why a palette entry cannot be placed ("" when it can), by list row.
+    std::string refusal(std::size_t row) const { return row < refused_.size() ? refused_[row] : std::string(); }
+    std::size_t rows() const { return items_.size(); }
 
 private:
     StudioState& state_;
     wxListCtrl* list_;
-    std::vector<std::string> items_;
+    std::vector<std::string> items_, refused_;
 };
 
-// A new component of a registered type, with a small default shape centred at p.
-ComponentPtr makeDefaultComponent(const Registry& r, const std::string& typeId, Point p);
+// A new component of a registered type as the palette makes it: from the type's factory,
+// given `file` when the type needs one, shaped by the type's placeDefault() about p, and
+// checked in a face of its own. `refused` says why there is none (the type's own reason or
+// the problem its check finds), and then `component` is empty.
+struct NewComponent {
+    ComponentPtr component;
+    std::string refused;
+};
+NewComponent makeDefaultComponent(const Registry& r, const ComponentType& type, Point p,
+                                  const std::optional<std::string>& file = std::nullopt);
 
 } // namespace chartoon::studio

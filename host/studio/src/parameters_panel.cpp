@@ -48,10 +48,8 @@ void ParametersPanel::rebuild() {
     rows_.clear();
     auto* sizer = new wxBoxSizer(wxVERTICAL);
     auto* reset = new wxButton(this, wxID_ANY, "Reset to neutral");
-    reset->Bind(wxEVT_BUTTON, [this](wxCommandEvent&) {
-        state_.testValues.clear();
-        state_.changed(Change::Values);
-    });
+    reset->SetName("reset-neutral");
+    reset->Bind(wxEVT_BUTTON, [this](wxCommandEvent&) { state_.resetValues(); });
     auto* add = new wxButton(this, wxID_ANY, wxString::FromUTF8("New parameter…"));
     add->SetName("new-parameter");
     add->Bind(wxEVT_BUTTON, [this](wxCommandEvent&) {
@@ -90,8 +88,10 @@ void ParametersPanel::rebuild() {
             const Parameter* par = state_.document().face().profile.find(id);
             if (!par) return;
             state_.testValues[id] = par->quantize(par->min + (par->max - par->min) * s->GetValue() / steps);
-            if (!state_.testMode) state_.testMode = true; // moving a slider is trying the motion
-            state_.changed(Change::Values);
+            // Moving a slider is trying the motion: it enters Test Mode, visibly (the menu, the
+            // panel's title and the status bar say so).
+            if (!state_.testMode) state_.setTestMode(true);
+            else state_.changed(Change::Values);
         });
         auto menu = [this, id](wxMouseEvent&) { editParameter(id); };
         label->Bind(wxEVT_RIGHT_DOWN, menu);

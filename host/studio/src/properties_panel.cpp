@@ -1,6 +1,7 @@
 #include "properties_panel.hpp"
 
 #include <chartoon/core/commands.hpp>
+#include <chartoon/core/commit.hpp>
 #include <chartoon/face.hpp>
 #include <chartoon/property.hpp>
 #include <chartoon/xml.hpp>
@@ -8,6 +9,8 @@
 #include <wx/propgrid/advprops.h>
 #include <wx/propgrid/propgrid.h>
 #include <wx/sizer.h>
+
+#include <algorithm>
 
 namespace chartoon::studio {
 
@@ -32,34 +35,28 @@ PropertiesPanel::PropertiesPanel(wxWindow* parent, StudioState& state) : wxPanel
     SetSizer(sizer);
     grid_->Bind(wxEVT_PG_CHANGED, &PropertiesPanel::changed, this);
     state_.listen([this](int changes) {
-        if (changes & (static_cast<int>(Change::Document) | static_cast<int>(Change::Selection))) rebuild();
+        if (changes & static_cast<int>(Change::Selection)) return rebuild();
+        if (!(changes & static_cast<int>(Change::Document))) return;
+        const core::ChangeSet* cs = state_.documentChanges();
+        if (!cs || shows(*cs)) rebuild();
     });
+}
+
+bool PropertiesPanel::shows(const core::ChangeSet& cs) const {
+    if (cs.profile) return true; // parameter choices
+    if (state_.selectedPoint()) return cs.touches(state_.selectedPoint()->component);
+    if (state_.selection().ids().size() == 1) {
+        if (!cs.touches(state_.selection().ids().front())) return false;
+        // Moving or reshaping (points only) changes nothing the grid shows for a component.
+        return std::any_of(cs.aspects.begin(), cs.aspects.end(), [](const std::string& a) { return a != "points"; }) ||
+               !cs.added.empty() || !cs.removed.empty();
+    }
+    return state_.selection().empty() && cs.face;
 }
 
 void PropertiesPanel::rebuild() {
     if (building_ || !state_.hasDocument()) return;
     const Face& face = state_.document().face();
-    // What would be shown, in short: rebuilding the grid on every step of a drag is slow.
-    std::string shown;
-    for (const auto& p : face.profile.parameters()) shown += p.id + ",";
-    if (auto pt = state_.selectedPoint()) {
-        if (const Component* c = face.find(pt->component); c && pt->index < c->points.size()) {
-            const ControlPoint& p = c->points[pt->index];
-            shown += "point " + c->id + "/" + std::to_string(pt->index) + " " + std::string(toString(p.kind)) + " " + p.id + " " + p.label + " " +
-                     formatNumber(p.step) + " " + p.master + " " + p.x.parameter + formatNumber(p.x.atMin) + formatNumber(p.x.atMax) + " " +
-                     p.y.parameter + formatNumber(p.y.atMin) + formatNumber(p.y.atMax) + formatNumber(p.rest.x) + formatNumber(p.rest.y);
-        }
-    } else if (state_.selection().ids().size() == 1) {
-        if (const Component* c = face.find(state_.selection().ids().front())) {
-            shown += "component " + c->id + " " + c->layer.toString();
-            for (const auto& s : styleProperties()) shown += " " + c->property(s.key).value_or("");
-            for (const auto& s : c->type().properties) shown += " " + c->property(s.key).value_or("");
-        }
-    }
-    if (state_.selection().empty() && !state_.selectedPoint())
-        shown += "face " + face.name + formatNumber(face.width) + "x" + formatNumber(face.height) + (face.background ? face.background->toString() : "none");
-    if (shown == shown_) return;
-    shown_ = shown;
     building_ = true;
     grid_->Clear();
     if (state_.selection().empty() && !state_.selectedPoint()) {
@@ -101,6 +98,8 @@ void PropertiesPanel::rebuild() {
         const Component* c = face.find(state_.selection().ids().front());
         if (c) {
             grid_->Append(new wxPropertyCategory(wxString::FromUTF8(c->type().displayName + " " + c->id)));
+            grid_->Append(new wxStringProperty("Id", "c.id", wxString::FromUTF8(c->id)))
+                ->SetHelpString("Renaming updates every slave that names this component's points");
             auto* layer = grid_->Append(new wxEnumProperty("Layer", "layer", layerNames(), wxArrayInt(), c->layer.order()));
             if (face.indexOf(c->id) < 0) layer->Enable(false); // a part draws in its composite's layer
             std::vector<PropertySpec> specs = styleProperties();
@@ -202,14 +201,29 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
                 d.atMax = prop->GetValue().GetDouble();
                 if (!d.contains(rest)) d.atMin = rest;
             }
-            if (d.active() && p.kind != PointKind::Master)
-                state_.run([&] { core::setPointKind(doc, pt.component, pt.index, PointKind::Master); });
-            state_.run([&] { core::setPointDrive(doc, pt.component, pt.index, axis, d); });
+            // One edit, one undo step: the point becomes a master and gets its range together.
+            state_.run([&] {
+                core::Commit step(doc);
+                if (d.active() && p.kind != PointKind::Master) core::setPointKind(doc, pt.component, pt.index, PointKind::Master);
+                core::setPointDrive(doc, pt.component, pt.index, axis, d);
+                const std::string what = pt.component + " point " + std::to_string(pt.index) + " along " + std::string(1, axis);
+                step.push(d.active() ? "Drive " + what + " by " + d.parameter : "Stop driving " + what);
+            });
         }
         return;
     }
     if (state_.selection().ids().size() != 1) return;
     const std::string id = state_.selection().ids().front();
+    if (key == "c.id") {
+        const std::string to = prop->GetValueAsString().utf8_string();
+        if (state_.run([&] { core::renameComponent(doc, id, to); })) {
+            state_.selection().set({to});
+            state_.changed(Change::Selection);
+        } else {
+            CallAfter([this] { rebuild(); }); // back to the id it has
+        }
+        return;
+    }
     if (key == "layer") {
         const int order = static_cast<int>(prop->GetValue().GetLong());
         Layer l{order < 10 ? Layer::Kind::Background : Layer::Kind::Foreground, order % 10};

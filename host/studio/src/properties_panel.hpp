@@ -19,10 +19,10 @@ public:
 
 private:
     void changed(wxPropertyGridEvent& e);
+    bool shows(const core::ChangeSet& changes) const; // whether the grid shows what changed
     StudioState& state_;
     wxPropertyGrid* grid_;
     bool building_ = false;
-    std::string shown_; // what the grid shows, to skip rebuilding it when nothing it shows changed
 };
 
 } // namespace chartoon::studio

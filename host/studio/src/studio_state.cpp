@@ -10,10 +10,14 @@ StudioState::StudioState(Registry& registry) : registry_(registry), library_(cor
 
 void StudioState::setDocument(core::Document doc) {
     document_ = std::make_unique<core::Document>(std::move(doc));
+    document_->listen([this](const core::ChangeSet& c) { pending_.merge(c); });
     testValues.clear();
     selection_.clear();
     point_.reset();
+    pending_ = {};
+    everything_ = true;
     changed(Change::All);
+    everything_ = false;
 }
 
 const Pose& StudioState::pose() {
@@ -35,6 +39,17 @@ bool StudioState::run(const std::function<void()>& command) {
     }
 }
 
+void StudioState::setTestMode(bool on) {
+    testMode = on;
+    if (!on) testValues.clear();
+    changed(Change::Values | Change::View);
+}
+
+void StudioState::resetValues() {
+    testValues.clear();
+    changed(Change::Values);
+}
+
 ParameterValues StudioState::values() const {
     ParameterValues v(document_->face().profile);
     for (const auto& [id, value] : testValues)
@@ -53,7 +68,10 @@ void StudioState::changed(int changes) {
         if (point_ && (!f.find(point_->component) || point_->index >= f.find(point_->component)->points.size())) point_.reset();
     }
     pose_.reset();
+    signalled_ = std::move(pending_);
+    pending_ = {};
     for (auto& l : listeners_) l(changes);
+    signalled_ = {};
 }
 
 } // namespace chartoon::studio

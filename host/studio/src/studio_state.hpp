@@ -2,6 +2,8 @@
 // values, the registry and the library, and one signal saying that something changed.
 #pragma once
 
+#include <chartoon/core/change_set.hpp>
+#include <chartoon/core/commands.hpp>
 #include <chartoon/core/document.hpp>
 #include <chartoon/core/part_library.hpp>
 #include <chartoon/core/selection.hpp>
@@ -45,6 +47,11 @@ public:
     ParameterValues values() const;
     void setValues(const ParameterValues& v);
     bool testMode = false;
+    // Entering or leaving Test Mode; leaving puts every parameter back at its neutral, so
+    // the sliders and the canvas agree.
+    void setTestMode(bool on);
+    // Every parameter back at its neutral (the sliders too).
+    void resetValues();
     // Layers hidden or locked in the editor only (not saved): by Layer::order().
     std::array<bool, 20> hiddenLayers{}, lockedLayers{};
 
@@ -55,6 +62,11 @@ public:
     // nothing. Returns whether it succeeded.
     bool run(const std::function<void()>& command);
 
+    // What the document changes being signalled (Change::Document) did, gathered from the
+    // document's change sets since the last signal; nullptr when anything may have changed
+    // (another document was opened). Views update from it instead of rebuilding.
+    const core::ChangeSet* documentChanges() const { return everything_ ? nullptr : &signalled_; }
+
     using Listener = std::function<void(int changes)>;
     void listen(Listener l) { listeners_.push_back(std::move(l)); }
     void changed(int changes);
@@ -63,6 +75,9 @@ public:
     // Asks the user a question (wxMessageBox's style flags: wxYES_NO, wxCANCEL, …) and
     // returns wxYES, wxNO or wxCANCEL; tests answer it themselves.
     std::function<int(const std::string& message, const std::string& title, long style)> ask;
+    // Asks which parameter a new master moves by (nullopt: cancelled); a dialog unless
+    // replaced (tests answer it).
+    std::function<std::optional<core::MasterSetup>(const std::string& component, std::size_t point, char axis)> askMaster;
 
 private:
     Registry& registry_;
@@ -72,6 +87,8 @@ private:
     std::optional<PointRef> point_;
     std::optional<Pose> pose_;
     std::vector<Listener> listeners_;
+    core::ChangeSet pending_, signalled_; // gathered from the document; being signalled
+    bool everything_ = true;
 };
 
 } // namespace chartoon::studio

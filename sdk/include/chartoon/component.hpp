@@ -51,6 +51,10 @@ struct CHARTOON_API Renamer {
     std::function<std::string(const std::string&)> component;
 };
 
+// What a segment (joining point i to point i+1 of a list) can be: drawn as a spline through
+// its points, or not stroked.
+enum class SegmentFlag { Smooth, Invisible };
+
 // An operation a component type offers editors (a context-menu entry).
 struct CHARTOON_API ComponentAction {
     std::string key;
@@ -98,11 +102,39 @@ public:
     // references override and call the base.
     virtual void renameReferences(const Renamer& r);
 
-    // Further point lists a type lets editors edit (a skeleton's "body"): named as the
-    // PosedPointSet it reports. nullptr when there is no such list.
+    // The typed capabilities editors use (docs/architecture.md, "Contracts between host and
+    // plugins"): the host knows no type's property keys or action names.
+    //
+    // Point lists are named: "" is the component's own points; a type may offer further
+    // lists (a skeleton's "body"), named as the PosedPointSet it reports.
+    virtual std::vector<std::string> editableLists() const;
+    // nullptr when there is no such list ("" gives the own points).
     virtual std::vector<ControlPoint>* editablePoints(std::string_view list);
-    // Called after an editor moved point `index` of that list (a skeleton binds it anew).
+    const std::vector<ControlPoint>* editablePoints(std::string_view list) const {
+        return const_cast<Component*>(this)->editablePoints(list); // only looks
+    }
+    // Called after an editor moved point `index` of a list (a skeleton binds it anew).
     virtual void editedPoint(std::string_view list, std::size_t index);
+    // Inserts p before point `index` (clamped to the end) of a list, or removes point
+    // `index`, keeping what the type attaches to points in step: segment flags stay on their
+    // segments (both halves of a split segment keep its flags), bindings follow. Throws
+    // chartoon::Error for an unknown list or index.
+    virtual void insertPoint(std::string_view list, std::size_t index, const ControlPoint& p);
+    virtual void removePoint(std::string_view list, std::size_t index);
+
+    // Whether consecutive points of a list are joined by segments that take flags (a
+    // contour's are; an ellipse's or an image's points are not).
+    virtual bool hasSegments(std::string_view list) const;
+    virtual int segmentCount(std::string_view list) const; // 0 without segments
+    virtual bool segmentFlag(std::string_view list, int segment, SegmentFlag flag) const;
+    // Throws chartoon::Error when the list has no such segment.
+    virtual void setSegmentFlag(std::string_view list, int segment, SegmentFlag flag, bool on);
+
+    // Gives a new component (fresh from the factory) the shape an editor's palette makes,
+    // centred on `centre` and about `size` units across. Returns an empty string when done,
+    // or why this type has no such shape ("made by grouping components"). The base keeps
+    // the points the factory made, moved to `centre`, and refuses when there are none.
+    virtual std::string placeDefault(Point centre, double size);
 
     // The type's own operations, and running one by key (false: unknown key).
     virtual std::vector<ComponentAction> actions() const;

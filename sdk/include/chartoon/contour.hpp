@@ -30,6 +30,17 @@ private:
     std::vector<std::pair<int, int>> ranges_; // sorted, disjoint, not touching
 };
 
+// The segment count of a list of n points: open lists have n-1, closed ones n (the last
+// segment joins back to point 0).
+CHARTOON_API int segmentCountOf(std::size_t points, bool closed);
+
+// Segment flags kept on their segments when a point is inserted at `index` (it becomes
+// point `index`) or removed from it, for a list that has `pointsAfter` points afterwards.
+// A split segment leaves its flags on both halves; the two segments around a removed point
+// merge into one that has the flags of either.
+CHARTOON_API IndexRanges flagsAfterInsert(const IndexRanges& flags, std::size_t index, std::size_t pointsAfter, bool closed);
+CHARTOON_API IndexRanges flagsAfterRemove(const IndexRanges& flags, std::size_t index, std::size_t pointsAfter, bool closed);
+
 class XmlReader;
 struct XmlElement;
 

@@ -51,6 +51,20 @@ public:
     const std::vector<Error>& warnings() const noexcept { return warnings_; }
     // Throws the collected problems (an Error for one, an ErrorList for several).
     void throwIfAny() const;
+    // Runs f; a chartoon::Error it throws is collected instead, so reading goes on with
+    // the next item. Returns whether f succeeded.
+    template <class F>
+    bool collect(F&& f) {
+        try {
+            f();
+            return true;
+        } catch (const ErrorList& list) {
+            for (const auto& e : list.errors()) add(e);
+        } catch (const Error& e) {
+            add(e);
+        }
+        return false;
+    }
 
 private:
     std::vector<Error> errors_, warnings_;

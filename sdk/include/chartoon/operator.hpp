@@ -5,6 +5,7 @@
 #include <chartoon/animation.hpp>
 #include <chartoon/export.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
@@ -52,8 +53,10 @@ struct CHARTOON_API OperatorCall {
     double clamp(const std::string& parameter, double v) const;
 };
 
+// Starts with its size as the plugin was compiled, like ComponentType (docs/plugins.md).
 struct CHARTOON_API OperatorType {
-    std::shared_ptr<const void> library; // first: destroyed last (run lives in the plugin)
+    std::uint32_t structSize = sizeof(OperatorType);
+    std::shared_ptr<const void> library; // before run: destroyed after it (run lives in the plugin)
     std::string pluginId;
     std::string id;          // e.g. "smooth"
     std::string displayName; // e.g. "Smooth"

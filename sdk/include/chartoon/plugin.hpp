@@ -11,7 +11,7 @@
 
 #include <cstdint>
 
-#define CHARTOON_ABI_MAJOR 1
+#define CHARTOON_ABI_MAJOR 2
 #define CHARTOON_ABI_MINOR 0
 
 namespace chartoon {

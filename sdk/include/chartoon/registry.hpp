@@ -7,6 +7,7 @@
 #include <chartoon/operator.hpp>
 #include <chartoon/property.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -16,9 +17,13 @@
 
 namespace chartoon {
 
+// Every struct a plugin registers starts with its size as the plugin was compiled: fields
+// are only ever appended, and the registry reads no field beyond that size (see
+// docs/plugins.md, "Compatibility").
 struct CHARTOON_API ComponentType {
-    // Set by the host when the type came from a plugin. Declared first so that it is
-    // destroyed last: `create` holds code that lives in the plugin.
+    std::uint32_t structSize = sizeof(ComponentType);
+    // Set by the host when the type came from a plugin. Declared before the functions so
+    // that it is destroyed after them: `create` holds code that lives in the plugin.
     std::shared_ptr<const void> library;
     std::string pluginId;
 
@@ -30,6 +35,14 @@ struct CHARTOON_API ComponentType {
     std::string description;
     std::vector<PropertySpec> properties; // type-specific, after styleProperties()
     std::function<Component*()> create;
+    // Components of this type hold others (children(), mutableChildren()): editors group
+    // with such a type and Registry::createGroup() finds it.
+    bool groupsComponents = false;
+    // A new component needs a file first (an image's picture): editors ask for one with
+    // this filter (wx style, "Images (*.png)|*.png") and set it as this property before
+    // placeDefault(). Empty: no file is needed.
+    std::string fileProperty;
+    std::string fileFilter;
 };
 
 struct CHARTOON_API LoadedPlugin {
@@ -51,13 +64,17 @@ public:
     Registry(const Registry&) = delete;
     Registry& operator=(const Registry&) = delete;
 
-    // Throws chartoon::Error on an empty or duplicate id, a missing factory or version < 1.
+    // Throws chartoon::Error on an empty or duplicate id, a missing factory, version < 1 or a
+    // structSize this host cannot read.
     void addComponentType(ComponentType type);
     const ComponentType* componentType(std::string_view id) const;
     std::vector<const ComponentType*> componentTypes() const; // sorted by id
 
     // Throws chartoon::Error for an unknown type or a factory that fails.
     ComponentPtr create(std::string_view typeId) const;
+    // A new, empty component of the first type (by id) that groups components; throws
+    // chartoon::Error when no loaded plugin provides one.
+    ComponentPtr createGroup() const;
 
     // Throws chartoon::Error on an empty or duplicate id or a missing run function.
     void addOperator(OperatorType op);

@@ -36,7 +36,9 @@ void raiseComponent(Document& doc, const std::string& id, int steps); // within 
 void setProperty(Document& doc, const std::string& id, const std::string& key, const std::string& value);
 void setBehaviours(Document& doc, const std::string& id, const Behaviours& b);
 void runAction(Document& doc, const std::string& id, const std::string& action);
-void rebindSkeleton(Document& doc, const std::string& id);
+// Renames a component and every reference to it (slaves naming "id/point" anywhere);
+// refused when the new id is empty, holds '/' or is taken.
+void renameComponent(Document& doc, const std::string& from, const std::string& to);
 // Groups top-level components into a new composite; returns its id.
 std::string group(Document& doc, const Ids& ids, const std::string& id, const Registry& registry);
 // Dissolves a top-level composite; its parts take its placement; returns their ids.
@@ -53,7 +55,9 @@ void addPoint(Document& doc, const std::string& id, std::size_t index, const Con
 // Moves the rest position; a master's ranges move with it.
 void movePoint(Document& doc, const std::string& id, std::size_t index, Point rest, const std::string& mergeKey = {});
 void deletePoint(Document& doc, const std::string& id, std::size_t index);
-// A point of a further list a type lets editors edit (a skeleton's "body").
+// A point of a list the type names (Component::editableLists(); "" is the own points).
+void addListPoint(Document& doc, const std::string& id, const std::string& list, std::size_t index, const ControlPoint& p);
+void deleteListPoint(Document& doc, const std::string& id, const std::string& list, std::size_t index);
 void moveListPoint(Document& doc, const std::string& id, const std::string& list, std::size_t index, Point rest,
                    const std::string& mergeKey = {});
 // To master: no drives yet; to slave: `master` names it; to frozen or fixed: drives dropped.
@@ -61,11 +65,21 @@ void setPointKind(Document& doc, const std::string& id, std::size_t index, Point
 // axis 'x' or 'y'; a drive without a parameter removes it.
 void setPointDrive(Document& doc, const std::string& id, std::size_t index, char axis, const Drive& d,
                    const std::string& mergeKey = {});
+// Makes a point a master driven along one axis by a parameter (made first when `create`
+// holds it), its range [atMin, atMax] around the rest: one undo step.
+struct MasterSetup {
+    std::optional<Parameter> create; // a new parameter, added to the profile
+    std::string parameter;           // the parameter's id (create->id when creating)
+    char axis = 'y';
+    double atMin = 0, atMax = 0;     // where the point is at the parameter's min and max
+};
+void makeMaster(Document& doc, const std::string& id, std::size_t index, const MasterSetup& setup);
 void setPointGranularity(Document& doc, const std::string& id, std::size_t index, double step);
 void setPointLabel(Document& doc, const std::string& id, std::size_t index, const std::string& label);
 void setPointId(Document& doc, const std::string& id, std::size_t index, const std::string& pointId);
-void setSegmentSmooth(Document& doc, const std::string& id, int segment, bool on);
-void setSegmentInvisible(Document& doc, const std::string& id, int segment, bool on);
+// Segment `segment` of a list (joining its points segment and segment+1) smooth or
+// invisible; refused for types without segments there.
+void setSegmentFlag(Document& doc, const std::string& id, const std::string& list, int segment, SegmentFlag flag, bool on);
 
 // The face itself: name, canvas size, background (none: transparent).
 void setFaceInfo(Document& doc, const std::string& name, double width, double height, std::optional<Colour> background);

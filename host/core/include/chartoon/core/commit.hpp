@@ -1,6 +1,8 @@
 // Staging changes to a document, then pushing them as one undo step (as KiCad's COMMIT).
 // A commit that is not pushed, or whose result does not bind, leaves the document exactly
-// as it was.
+// as it was. Commits compose: a commit made while another is open on the same document
+// (a command called inside a gesture) becomes part of it, so the gesture is one undo step,
+// and the listeners hear of it once, with everything it changed.
 #pragma once
 
 #include <chartoon/core/document.hpp>
@@ -29,11 +31,14 @@ public:
     Face& face() { return doc_.face(); }
 
     // Binds the face and records the step. On a bind failure everything is put back and the
-    // chartoon::Error (naming what is wrong) is rethrown.
+    // chartoon::Error (naming what is wrong) is rethrown. Inside another commit it only
+    // binds: the outer one records the step.
     void push(std::string description, std::string mergeKey = {});
+    bool nested() const { return outer_ != nullptr; }
 
 private:
     Document& doc_;
+    Commit* outer_;
     FaceState before_;
     std::set<const Component*> fresh_; // made or cloned by this commit
     bool done_ = false;

@@ -5,12 +5,18 @@
 #include <chartoon/face.hpp>
 
 #include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
 
 namespace chartoon {
 class Registry;
 }
 
 namespace chartoon::core {
+
+class Commit;
 
 class Document {
 public:
@@ -32,10 +38,29 @@ public:
     void save();
     void saveAs(const std::filesystem::path& file);
 
-    bool undo() { return history_.undo(face_); }
-    bool redo() { return history_.redo(face_); }
+    bool undo();
+    bool redo();
+
+    // Views listen for what each step, undo and redo changed (the document's own view of
+    // itself: listeners move with it).
+    using Listener = std::function<void(const ChangeSet&)>;
+    void listen(Listener l) { listeners_.push_back(std::move(l)); }
+    void notify(const ChangeSet& changes);
+
+    // Where the parts of a composite grouped in this session were, so that ungrouping it puts
+    // them back: not part of the face (nor of its undo history), only a hint ungroup checks.
+    struct GroupOrigin {
+        std::string id;
+        Layer layer;
+        std::string previous; // the top-level component it was drawn after ("" : first)
+    };
+    std::map<std::string, std::vector<GroupOrigin>>& groupOrigins() { return groupOrigins_; }
 
 private:
+    std::map<std::string, std::vector<GroupOrigin>> groupOrigins_;
+    friend class Commit;
+    Commit* openCommit_ = nullptr; // the outermost commit being made, if any
+    std::vector<Listener> listeners_;
     Face face_;
     std::filesystem::path file_;
     History history_;

@@ -2,6 +2,7 @@
 // merge into one.
 #pragma once
 
+#include <chartoon/core/change_set.hpp>
 #include <chartoon/core/face_state.hpp>
 
 #include <cstdint>
@@ -15,6 +16,7 @@ struct UndoStep {
     std::string mergeKey; // steps with the same non-empty key merge until breakMerge()
     FaceState before, after;
     std::uint64_t serial = 0;
+    ChangeSet changes; // from before to after
 };
 
 class History {
@@ -24,8 +26,9 @@ public:
     bool canRedo() const { return !redo_.empty(); }
     std::string undoDescription() const { return undo_.empty() ? std::string() : undo_.back().description; }
     std::string redoDescription() const { return redo_.empty() ? std::string() : redo_.back().description; }
-    bool undo(Face& face);
-    bool redo(Face& face);
+    // What changed goes to `changes` when given.
+    bool undo(Face& face, ChangeSet* changes = nullptr);
+    bool redo(Face& face, ChangeSet* changes = nullptr);
     // Ends the current gesture: the next step will not merge into this one.
     void breakMerge() { mergeOpen_ = false; }
     void clear();
