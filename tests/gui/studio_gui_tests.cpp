@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "layers_panel.hpp"
+#include "master_dialog.hpp"
 #include "main_frame.hpp"
 #include "palette_panel.hpp"
 #include "parameters_panel.hpp"
@@ -24,7 +25,9 @@
 #include <wx/uiaction.h>
 #include <wx/utils.h>
 
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 using namespace chartoon;
@@ -45,9 +48,11 @@ void settle(int ms = 60) {
 }
 
 struct Studio {
-    StudioState state{*registry};
+    StudioState state;
     MainFrame* frame;
-    explicit Studio(const fs::path& file, std::function<int(const std::string&, const std::string&, long)> ask = {}) {
+    explicit Studio(const fs::path& file, std::function<int(const std::string&, const std::string&, long)> ask = {},
+                    Registry* plugins = nullptr)
+        : state(plugins ? *plugins : *registry) {
         state.ask = std::move(ask);
         frame = new MainFrame(state, file);
         frame->SetSize(1280, 800);
@@ -434,6 +439,182 @@ TEST_CASE("studio: P and L typed on the canvas start drawing a polygon and a pol
     sim.Char(WXK_ESCAPE);
     settle();
     CHECK(canvas->tool() == FaceCanvas::Tool::Select);
+}
+
+namespace {
+
+// Runs the context-menu entry with this label; false when the menu does not offer it.
+bool runMenu(FaceCanvas* canvas, const std::string& label) {
+    for (auto& item : canvas->menuItems())
+        if (item.label == label) {
+            item.run();
+            settle();
+            return true;
+        }
+    return false;
+}
+
+bool offers(FaceCanvas* canvas, const std::string& label) {
+    for (const auto& item : canvas->menuItems())
+        if (item.label == label) return true;
+    return false;
+}
+
+} // namespace
+
+TEST_CASE("studio: the palette shows every type, the refused ones with their reason") {
+    Registry withTests;
+    loadPlugins(withTests, defaultPluginDirectories());
+    loadPlugins(withTests, {CHARTOON_BAD_PLUGIN_DIR});
+    Studio s(blankFace(), {}, &withTests);
+    PalettePanel* palette = s.frame->palette();
+    std::string error;
+    s.state.onError = [&](const std::string& m) { error = m; };
+    auto reasonFor = [&](const std::string& type) -> std::optional<std::string> {
+        // Types come first, in id order, as the registry lists them.
+        const auto types = withTests.componentTypes();
+        for (std::size_t i = 0; i < types.size(); ++i)
+            if (types[i]->id == type) return palette->refusal(i);
+        return std::nullopt;
+    };
+    CHECK(reasonFor("chartoon.polygon") == std::string());
+    CHECK(reasonFor("chartoon.point-skeleton") == std::string());
+    CHECK_THAT(reasonFor("chartoon.composite").value_or("?"), Catch::Contains("made by grouping components"));
+    // The star of a plugin author: its factory makes no points, and it is listed, not dropped.
+    CHECK_THAT(reasonFor("test.star").value_or("?"), Catch::Contains("offers no shape to start from"));
+    CHECK(palette->rows() >= withTests.componentTypes().size());
+    // Placing a refused one says why and adds nothing.
+    CHECK_FALSE(palette->insert("type:chartoon.composite", {200, 200}, s.frame));
+    CHECK_THAT(error, Catch::Contains("Composite cannot be placed from the palette: a composite is made by grouping"));
+    CHECK(s.state.document().face().components().empty());
+    // A placeable one is the type's own default, checked.
+    REQUIRE(palette->insert("type:chartoon.edge-skeleton", {200, 200}, s.frame));
+    CHECK(s.state.document().face().components().size() == 1);
+    CHECK(s.state.document().history().undoCount() == 1);
+}
+
+TEST_CASE("studio: segments only where a type has them, masters with their parameter, Test Mode in and out, renaming") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    FaceCanvas* canvas = s.frame->canvas();
+    auto& doc = s.state.document();
+    auto pick = [&](const std::string& component, std::size_t point) {
+        s.state.selection().set({component});
+        s.state.selectedPoint() = PointRef{component, point};
+        s.state.changed(Change::Selection);
+        settle();
+    };
+    // An ellipse's points have no segments: no segment entries. A polygon's have.
+    pick("head", 1);
+    CHECK_FALSE(offers(canvas, "Smooth the segment after it"));
+    CHECK_FALSE(offers(canvas, "Hide the segment after it"));
+    pick("nose", 0); // nose segments: smooth 1-2, invisible 3
+    REQUIRE(runMenu(canvas, "Smooth the segment after it"));
+    CHECK(*doc.face().find("nose")->property("smooth") == "0-2");
+    CHECK(offers(canvas, "Straighten the segment after it"));
+    pick("nose", 3);
+    CHECK(offers(canvas, "Show the segment after it")); // 3 is invisible already
+
+    // Make a master from the menu: it asks for the parameter; one step makes the parameter,
+    // the master and a range whose crosses stand apart.
+    std::string askedFor;
+    s.state.askMaster = [&](const std::string& component, std::size_t index, char axis) -> std::optional<core::MasterSetup> {
+        askedFor = component + "/" + std::to_string(index) + axis;
+        return masterSetupFor(doc.face(), component, doc.face().find(component)->points[index], "nose.tip", axis);
+    };
+    pick("nose", 0);
+    const std::size_t steps = doc.history().undoCount();
+    REQUIRE(runMenu(canvas, "Make master (control point)…"));
+    CHECK(askedFor == "nose/0y");
+    CHECK(doc.history().undoCount() == steps + 1);
+    const ControlPoint& tip = doc.face().find("nose")->points[0];
+    CHECK(tip.kind == PointKind::Master);
+    CHECK(tip.y.parameter == "nose.tip");
+    CHECK(tip.y.atMin == Approx(tip.rest.y - 10));
+    CHECK(tip.y.atMax == Approx(tip.rest.y + 10));
+    REQUIRE(doc.face().profile.find("nose.tip"));
+    REQUIRE(doc.undo());
+    s.state.changed(Change::Document);
+    CHECK_FALSE(doc.face().profile.find("nose.tip"));
+
+    // A master without a parameter shows faint crosses; dragging one out asks, then the
+    // range ends where it was let go (and mirrored on the other side).
+    core::setPointKind(doc, "nose", 2, PointKind::Master);
+    pick("nose", 2);
+    const Point rest = doc.face().find("nose")->points[2].rest;
+    wxUIActionSimulator sim;
+    askedFor.clear();
+    dragTo(sim, s.screen({rest.x, rest.y - 10}), s.screen({rest.x, rest.y - 30}));
+    CHECK(askedFor == "nose/2y");
+    const ControlPoint& dragged = doc.face().find("nose")->points[2];
+    CHECK(dragged.y.parameter == "nose.tip");
+    CHECK(dragged.y.atMin == Approx(rest.y - 30).margin(1.5));
+    CHECK(dragged.y.atMax == Approx(rest.y + 30).margin(1.5));
+
+    // A slider moved outside Test Mode enters it, and the panel says so; leaving puts the
+    // sliders and the canvas back at neutral together.
+    REQUIRE_FALSE(s.state.testMode);
+    CHECK_THAT(s.frame->paneCaption("parameters").utf8_string(), Catch::Contains("at neutral"));
+    wxSlider* slider = s.frame->parameters()->slider("mouth.open");
+    REQUIRE(slider);
+    slider->SetValue(800);
+    wxCommandEvent moved(wxEVT_SLIDER, slider->GetId());
+    moved.SetEventObject(slider);
+    slider->GetEventHandler()->ProcessEvent(moved);
+    settle();
+    CHECK(s.state.testMode);
+    CHECK_THAT(s.frame->paneCaption("parameters").utf8_string(), Catch::Contains("Test Mode"));
+    CHECK(s.frame->GetStatusBar()->GetStatusText(2) == "Test Mode");
+    // In Test Mode a grabbed point names its component in the status bar.
+    s.state.selection().clear();
+    s.state.selectedPoint() = PointRef{"mouth", 1};
+    s.state.changed(Change::Selection);
+    settle();
+    CHECK_THAT(s.frame->GetStatusBar()->GetStatusText(1).utf8_string(), Catch::StartsWith("mouth  · point 1"));
+    s.state.setTestMode(false);
+    settle();
+    CHECK(s.state.testValues.empty());
+    const Parameter* open = doc.face().profile.find("mouth.open");
+    CHECK(slider->GetValue() == static_cast<int>(std::lround((open->neutral - open->min) / (open->max - open->min) * 1000)));
+
+    // Rename a component from its properties: the selection follows, undo puts it back.
+    s.state.selection().set({"flower"});
+    s.state.selectedPoint().reset();
+    s.state.changed(Change::Selection);
+    settle();
+    s.frame->properties()->grid()->ChangePropertyValue("c.id", wxString("daisy"));
+    settle();
+    CHECK(doc.face().find("daisy"));
+    CHECK(s.state.selection().ids() == std::vector<std::string>{"daisy"});
+    CHECK(doc.history().undoDescription() == "Rename flower to daisy");
+}
+
+TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, not at all in Test Mode") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    auto& doc = s.state.document();
+    // The flower image, in the top right: its middle pixel before and after.
+    const Component& flower = *doc.face().find("flower");
+    const Point mid = lerp(flower.points[0].rest, flower.points[1].rest, 0.5);
+    auto pixel = [&](wxImage& img) {
+        const double k = 400.0 / doc.face().width;
+        const int x = static_cast<int>(mid.x * k), y = static_cast<int>(mid.y * k);
+        return std::array<int, 3>{img.GetRed(x, y), img.GetGreen(x, y), img.GetBlue(x, y)};
+    };
+    wxImage shown = s.frame->canvas()->snapshot(400, 500);
+    core::setProperty(doc, "flower", "hidden", "true");
+    s.state.changed(Change::Document);
+    settle();
+    wxImage ghost = s.frame->canvas()->snapshot(400, 500);
+    ghost.SaveFile((test::outputDir() / "gui-hidden-ghosted.png").string(), wxBITMAP_TYPE_PNG);
+    s.state.setTestMode(true);
+    settle();
+    wxImage gone = s.frame->canvas()->snapshot(400, 500);
+    const auto a = pixel(shown), g = pixel(ghost), n = pixel(gone);
+    // Ghosted: a quarter of the way from the background to the picture, channel by channel.
+    for (int c = 0; c < 3; ++c) {
+        INFO("channel " << c << ": shown " << a[c] << ", ghosted " << g[c] << ", gone " << n[c]);
+        CHECK(std::abs(g[c] - (n[c] + (a[c] - n[c]) / 4.0)) <= 3);
+    }
+    CHECK(a != n); // the picture differs from what is behind it there
 }
 
 int main(int argc, char** argv) {

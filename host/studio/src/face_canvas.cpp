@@ -477,15 +477,13 @@ void FaceCanvas::key(wxKeyEvent& e) {
     e.Skip();
 }
 
-void FaceCanvas::contextMenu(wxPoint at) {
+std::vector<FaceCanvas::MenuItem> FaceCanvas::menuItems() {
+    std::vector<MenuItem> items;
+    if (!state_.hasDocument()) return items;
     auto& sel = state_.selection();
     auto& doc = state_.document();
-    wxMenu menu;
-    std::vector<std::function<void()>> actions;
-    auto item = [&](const wxString& label, std::function<void()> fn) {
-        menu.Append(static_cast<int>(wxID_HIGHEST + 1 + actions.size()), label);
-        actions.push_back(std::move(fn));
-    };
+    auto item = [&](const std::string& label, std::function<void()> fn) { items.push_back({label, std::move(fn)}); };
+    auto separator = [&] { items.push_back({"", {}}); };
     if (auto pt = state_.selectedPoint()) {
         const PointRef p = *pt;
         item("Make master (control point)…", [this, p] { makeMaster(p, 'y'); });
@@ -516,7 +514,7 @@ void FaceCanvas::contextMenu(wxPoint at) {
                 state_.run([&] { core::setSegmentFlag(doc, p.component, "", seg, SegmentFlag::Invisible, !hidden); });
             });
         }
-        menu.AppendSeparator();
+        separator();
     }
     if (!sel.empty()) {
         const auto ids = sel.ids();
@@ -530,6 +528,21 @@ void FaceCanvas::contextMenu(wxPoint at) {
         if (ids.size() == 1 && doc.face().indexOf(ids.front()) >= 0 && !doc.face().find(ids.front())->children().empty())
             item("Ungroup", [&, id = ids.front()] { state_.run([&] { sel.set(core::ungroup(doc, id)); }); });
         item("Delete", [&, ids] { state_.run([&] { core::removeComponents(doc, ids); }); });
+    }
+    return items;
+}
+
+void FaceCanvas::contextMenu(wxPoint at) {
+    std::vector<MenuItem> items = menuItems();
+    wxMenu menu;
+    std::vector<std::function<void()>> actions;
+    for (auto& it : items) {
+        if (it.label.empty()) {
+            menu.AppendSeparator();
+            continue;
+        }
+        menu.Append(static_cast<int>(wxID_HIGHEST + 1 + actions.size()), wxString::FromUTF8(it.label));
+        actions.push_back(std::move(it.run));
     }
     if (actions.empty()) return;
     const int chosen = GetPopupMenuSelectionFromUser(menu, at);

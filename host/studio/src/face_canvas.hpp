@@ -8,7 +8,10 @@
 
 #include <wx/panel.h>
 
+#include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace chartoon::studio {
 
@@ -41,6 +44,13 @@ public:
     void drag(wxPoint p);
     void release();
     void finishContour(); // the polygon tool's points become a component
+    // The context menu for what is selected (a point, components), in order; an empty label
+    // is a separator. Tests run entries by label.
+    struct MenuItem {
+        std::string label;
+        std::function<void()> run;
+    };
+    std::vector<MenuItem> menuItems();
 
 private:
     void paint(wxPaintEvent&);
