@@ -90,6 +90,16 @@ add_test(NAME out-of-tree-plugin
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/out_of_tree_plugin_test.cmake)
 set_tests_properties(out-of-tree-plugin PROPERTIES TIMEOUT 600)
 
+# The tutorials of docs/plugins.md, taken from the page, built against the installed SDK and
+# run: the documentation cannot drift from what works.
+add_test(NAME plugin-tutorials
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plugin-tutorials
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/plugin_tutorials_test.cmake)
+set_tests_properties(plugin-tutorials PROPERTIES TIMEOUT 600)
+
 # The studio driven as a person would, in a real window on a virtual display.
 add_executable(studio-tests gui/studio_gui_tests.cpp)
 target_link_libraries(studio-tests PRIVATE chartoon-studio-ui chartoon-test-support Catch2::Catch2 chartoon_warnings)
