@@ -16,6 +16,7 @@ ImageComponent::ImageComponent() {
 void ImageComponent::setFile(const std::filesystem::path& absolute) {
     image_ = RasterImage::load(absolute);
     file_ = absolute;
+    missing_.clear();
 }
 
 void ImageComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
@@ -25,6 +26,14 @@ void ImageComponent::load(const XmlElement& e, const LoadContext& ctx, int) {
     std::filesystem::path p(src);
     if (p.is_relative()) p = ctx.baseDirectory / p;
     p = std::filesystem::absolute(p).lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec)) {
+        // Moved or not copied along: kept, drawn as a placeholder, warned about.
+        file_ = p;
+        image_.reset();
+        missing_ = "image '" + src + "' is missing (looked for " + p.string() + "); a placeholder is drawn until the file is there";
+        return;
+    }
     try {
         setFile(p);
     } catch (const Error& err) {
@@ -42,14 +51,36 @@ void ImageComponent::check(const XmlReader& r, Diagnostics& out) const {
     if (points.size() != 2 && points.size() != 3)
         out.add(r.file(), line, "component '" + id + "': an image has 2 points (top-left, bottom-right) or 3 (top-left, top-right, bottom-left), it has " +
                                     std::to_string(points.size()));
-    if (!image_) out.add(r.file(), line, "component '" + id + "': no image file");
+    if (!missing_.empty()) out.warn(Error("component '" + id + "': " + missing_, r.file(), line));
+    else if (!image_) out.add(r.file(), line, "component '" + id + "': no image file");
 }
 
 void ImageComponent::pose(const PoseContext&, std::span<const Point> pts, PosedComponent& out) const {
-    if (!image_ || (pts.size() != 2 && pts.size() != 3)) return;
+    if (pts.size() != 2 && pts.size() != 3) return;
     Point tl = pts[0];
     Point tr = pts.size() == 3 ? pts[1] : Point{pts[1].x, pts[0].y};
     Point bl = pts.size() == 3 ? pts[2] : Point{pts[0].x, pts[1].y};
+    if (!image_) {
+        // The missing picture's place: a grey frame, crossed.
+        const Point br = tr + (bl - tl);
+        Drawable& d = out.drawables.emplace_back();
+        d.fill.moveTo(tl);
+        d.fill.lineTo(tr);
+        d.fill.lineTo(br);
+        d.fill.lineTo(bl);
+        d.fill.close();
+        d.stroke = d.fill;
+        d.stroke.moveTo(tl);
+        d.stroke.lineTo(br);
+        d.stroke.moveTo(tr);
+        d.stroke.lineTo(bl);
+        d.style = style;
+        d.style.filled = true;
+        d.style.fill = Colour{0xee, 0xee, 0xee, 255};
+        d.style.stroke = Colour{0x99, 0x99, 0x99, 255};
+        d.style.strokeWidth = std::max(1.0, style.strokeWidth);
+        return;
+    }
     const double w = image_->width(), h = image_->height();
     Drawable& d = out.drawables.emplace_back();
     d.kind = Drawable::Kind::Image;

@@ -31,6 +31,9 @@ public:
 private:
     std::filesystem::path file_; // absolute
     std::shared_ptr<const RasterImage> image_;
+    // The file named was not there: the face still opens (a placeholder is drawn, the check
+    // warns), so the designer can point it at the picture again.
+    std::string missing_;
 };
 
 ComponentType imageType();

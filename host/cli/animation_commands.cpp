@@ -51,6 +51,7 @@ Action addSampleCommand(CLI::App& app) {
         std::optional<Profile> profile;
         if (!a->face.empty()) profile = loadProfileOf(a->face);
         if (a->to && !(*a->to >= 0)) throw UserError("--to must be a time of 0 s or later");
+        checkFrameRateOption(a->fps);
         MovieScript m = sampleAnimation(anim, profile ? &*profile : nullptr, a->fps, a->from, a->to.value_or(-1));
         saveMovieScript(m, a->output);
         std::cout << "wrote " << a->output << ": " << m.frames() << " frames at " << formatNumber(m.fps) << " fps, "

@@ -1,9 +1,11 @@
 #include "cli_support.hpp"
 
 #include <chartoon/face_io.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/plugin_loader.hpp>
 #include <chartoon/xml.hpp>
 
+#include <cmath>
 #include <iostream>
 
 namespace chartoon::cli {
@@ -56,7 +58,7 @@ std::optional<Colour> parseBackground(const std::string& text) {
 Profile loadProfileOf(const std::string& file) {
     const std::string ext = std::filesystem::path(file).extension().string();
     if (ext == ".ctprofile") return loadProfile(file);
-    if (ext == ".ctface") return loadFace(file, registry()).profile;
+    if (ext == ".ctface") return loadFaceWarning(file).profile;
     throw UserError("--face takes a .ctface or a .ctprofile, not '" + file + "'");
 }
 
@@ -64,6 +66,21 @@ void addSetOption(CLI::App& cmd, std::vector<std::string>& sets) {
     cmd.add_option("--set", sets, "Set a parameter, ID=VALUE (repeatable); others stay at their neutral")
         ->type_name("ID=VALUE")
         ->allow_extra_args(false);
+}
+
+void checkFrameRateOption(double fps) {
+    if (!std::isfinite(fps) || !(fps >= limits::minFrameRate) || fps > limits::frameRate)
+        throw UserError("--fps must be from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate));
+}
+
+Face loadFaceWarning(const std::filesystem::path& file) {
+    Diagnostics warnings;
+    Face face = loadFace(file, registry(), &warnings);
+    for (const auto& w : warnings.warnings()) {
+        const std::string where = w.file().empty() ? file.string() : w.file() + (w.line() ? ":" + std::to_string(w.line()) : "");
+        std::cerr << where << ": warning: " << w.message() << "\n";
+    }
+    return face;
 }
 
 } // namespace chartoon::cli

@@ -36,6 +36,13 @@ std::optional<Colour> parseBackground(const std::string& text);
 // The parameters the animation tools work with: a .ctprofile, or the profile of a .ctface.
 Profile loadProfileOf(const std::string& file);
 
+// --fps of any command: finite, from limits::minFrameRate to limits::frameRate (a UserError).
+void checkFrameRateOption(double fps);
+
+// A face for a command: what it warns about (a missing image, drawn as a placeholder) goes to
+// stderr as "file:line: warning: …"; problems throw as always.
+Face loadFaceWarning(const std::filesystem::path& file);
+
 // Adds the --set option to a subcommand.
 void addSetOption(CLI::App& cmd, std::vector<std::string>& sets);
 

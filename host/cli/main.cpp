@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // --help and --version exit 0; every mistake on the command line exits 2, as the
+        // commands' own usage errors do (CLI11's codes, 101–120, are its internals).
+        return app.exit(e) == 0 ? 0 : 2;
     }
     try {
         for (auto& [cmd, action] : commands)

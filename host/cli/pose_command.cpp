@@ -99,7 +99,7 @@ Action addPoseCommand(CLI::App& app) {
     cmd->add_option("FACE", o->face, "The .ctface file")->required()->check(CLI::ExistingFile);
     addSetOption(*cmd, o->sets);
     return [o] {
-        Face face = loadFace(o->face, registry());
+        Face face = loadFaceWarning(o->face);
         ParameterValues values(face.profile);
         applyAssignments(face, values, o->sets);
         std::cout << toJson(face, values, pose(face, values)).dump(2) << "\n";

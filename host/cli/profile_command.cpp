@@ -17,7 +17,7 @@ Action addProfileCommand(CLI::App& app) {
     cmd->add_option("FACE", o->face, "The .ctface file")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", o->output, "The .ctprofile to write (default: standard output)")->type_name("FILE");
     return [o] {
-        Face face = loadFace(o->face, registry());
+        Face face = loadFaceWarning(o->face);
         if (o->output.empty()) {
             std::cout << writeXmlText(profileToXml(face.profile, face.name));
         } else {

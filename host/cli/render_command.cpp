@@ -52,8 +52,7 @@ std::pair<int, int> outputSize(const Face& face, const std::string& size) {
 }
 
 void checkTimes(const RenderOptions& o) {
-    if (!std::isfinite(o.fps) || !(o.fps >= limits::minFrameRate) || o.fps > limits::frameRate)
-        throw UserError("--fps must be from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate));
+    checkFrameRateOption(o.fps);
     if (!std::isfinite(o.from) || o.from < 0) throw UserError("--from must be a time of 0 s or later");
     if (o.to && (!std::isfinite(*o.to) || *o.to < 0)) throw UserError("--to must be a time of 0 s or later");
     if (o.to && *o.to > limits::duration) throw UserError("--to may be at most " + formatNumber(limits::duration) + " s");
@@ -61,7 +60,7 @@ void checkTimes(const RenderOptions& o) {
 
 int runAnimated(const RenderOptions& o) {
     checkTimes(o);
-    Face face = loadFace(o.face, registry());
+    Face face = loadFaceWarning(o.face);
     std::vector<std::string> warnings;
     auto source = player::openValueSource(o.animation, face.profile, &warnings);
     for (const auto& w : warnings) std::cerr << "chartoon: warning: " << w << "\n";
@@ -106,7 +105,7 @@ int runRender(const RenderOptions& o) {
 
     // A part renders on its own, on a canvas fitted round it.
     Face face = std::filesystem::path(o.face).extension() == ".ctpart" ? partAsFace(loadPart(o.face, registry()))
-                                                                      : loadFace(o.face, registry());
+                                                                      : loadFaceWarning(o.face);
     ParameterValues values(face.profile);
     applyAssignments(face, values, o.sets);
 

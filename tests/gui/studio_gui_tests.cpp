@@ -16,6 +16,7 @@
 #include <chartoon/core/commands.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/plugin_loader.hpp>
+#include <chartoon/pose.hpp>
 #include <chartoon/xml.hpp>
 
 #include <wx/app.h>
@@ -615,6 +616,38 @@ TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, n
         CHECK(std::abs(g[c] - (n[c] + (a[c] - n[c]) / 4.0)) <= 3);
     }
     CHECK(a != n); // the picture differs from what is behind it there
+}
+
+TEST_CASE("studio: a face whose image is missing opens, says so, and is mended by pointing at the file") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "tests/data/missing-image.ctface");
+    REQUIRE(s.state.hasDocument());
+    CHECK(s.state.document().face().find("pic"));
+    CHECK_THAT(s.frame->lastError(), Catch::Contains("Opened, with warnings"));
+    CHECK_THAT(s.frame->lastError(), Catch::Contains("image 'no-such-picture.png' is missing"));
+    const std::string flower = (fs::path(CHARTOON_SOURCE_DIR) / "repertoire/images/flower.png").string();
+    REQUIRE(s.state.run([&] { core::setProperty(s.state.document(), "pic", "src", flower); }));
+    ParameterValues v(s.state.document().face().profile);
+    CHECK(pose(s.state.document().face(), v).find("pic")->drawables.at(0).kind == Drawable::Kind::Image);
+}
+
+TEST_CASE("studio: two faces of one name in two folders keep two autosaves") {
+    const fs::path a = test::outputDir() / "gui-autosave-a" / "face.ctface", b = test::outputDir() / "gui-autosave-b" / "face.ctface";
+    for (const auto& f : {a, b}) {
+        fs::create_directories(f.parent_path());
+        fs::copy_file(blankFace(), f, fs::copy_options::overwrite_existing);
+    }
+    fs::path first, second;
+    {
+        Studio s(a);
+        first = s.frame->autosaveFile();
+    }
+    {
+        Studio s(b);
+        second = s.frame->autosaveFile();
+    }
+    CHECK(first != second);
+    CHECK(first.parent_path() == second.parent_path());
+    CHECK_THAT(first.filename().string(), Catch::StartsWith("face-"));
 }
 
 int main(int argc, char** argv) {

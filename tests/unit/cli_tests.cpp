@@ -261,3 +261,57 @@ TEST_CASE("cli: sample, op and ops") {
         CHECK_THAT(ops.out, Catch::Contains(std::string(id) + "  —  "));
     CHECK(test::runChartoon("bench --help").status == 0);
 }
+
+TEST_CASE("cli: every mistake on the command line exits 2, with the same message in every command") {
+    // A number that is not one, to CLI11 itself, and a rate out of range, to the commands.
+    auto word = test::runChartoon("render " + q(face) + " --fps abc -o " + q(test::outputDir() / "x.png"));
+    CHECK(word.status == 2);
+    CHECK_THAT(word.err, Catch::Contains("--fps = abc"));
+    const fs::path anim = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim";
+    auto render = test::runChartoon("render " + q(face) + " -a " + q(anim) + " --fps 0 -o " + q(test::outputDir() / "r%d.png"));
+    auto sample = test::runChartoon("sample " + q(anim) + " --fps 0 -o " + q(test::outputDir() / "s.ctmovie"));
+    CHECK(render.status == 2);
+    CHECK(sample.status == 2);
+    CHECK(render.err == "chartoon: --fps must be from 0.001 to 1000\n");
+    CHECK(sample.err == render.err);
+    CHECK(test::runChartoon("render --no-such-option").status == 2);
+    CHECK(test::runChartoon("--help").status == 0);
+}
+
+TEST_CASE("cli: an image sequence's summary names its first and last files") {
+    const fs::path dir = test::outputDir() / "summary";
+    fs::remove_all(dir);
+    const fs::path anim = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim";
+    // 0 to 0.2 s at 25 fps: frames 0…5.
+    auto r = test::runChartoon("render " + q(face) + " -a " + q(anim) + " --to 0.2 -o " + q(dir / "f%03d.png"));
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::StartsWith("wrote " + (dir / "f000.png").string() + " … f005.png: 6 frames"));
+}
+
+TEST_CASE("cli: a face whose image is missing opens with a warning and draws a placeholder") {
+    const fs::path dir = test::outputDir() / "missing-image";
+    fs::create_directories(dir);
+    const fs::path f = dir / "moved.ctface";
+    test::writeFile(f, test::faceXml("", R"(<component type="chartoon.image" id="photo" src="gone.png"><points>
+      <point kind="frozen" x="10" y="10"/><point kind="frozen" x="60" y="40"/></points></component>)"));
+    auto v = test::runChartoon("validate " + q(f));
+    CHECK(v.status == 0);
+    CHECK_THAT(v.out, Catch::Contains("ok (with warnings)"));
+    CHECK_THAT(v.err, Catch::Contains(f.string() + ":"));
+    CHECK_THAT(v.err, Catch::Contains("warning: component 'photo': image 'gone.png' is missing (looked for " + (dir / "gone.png").string()));
+    auto r = test::runChartoon("render " + q(f) + " -o " + q(dir / "moved.png") + " --size 200x200 --background '#ffffff'");
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("image 'gone.png' is missing"));
+    // faceXml's canvas is 200 × 200 units: pixels are units. Inside the rectangle, off its
+    // diagonals, the placeholder's light grey #eeeeee; outside, the background.
+    RasterCanvas png = RasterCanvas::readPng(dir / "moved.png");
+    auto at = [&](int x, int y) { return png.data() + y * png.stride() + x * 4; };
+    CHECK(int(at(45, 15)[0]) == 0xee);
+    CHECK(int(at(45, 15)[1]) == 0xee);
+    CHECK(int(at(80, 80)[0]) == 0xff);
+    // Saved again, the reference is kept for when the file is back.
+    auto again = test::runChartoon("insert " + q(f) + " " + q(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eye.ctpart") +
+                                   " --at 80,80 --scale 0.2 -o " + q(dir / "kept.ctface"));
+    REQUIRE(again.status == 0);
+    CHECK_THAT(test::readFile(dir / "kept.ctface"), Catch::Contains("src=\"gone.png\""));
+}

@@ -4,6 +4,7 @@
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/pose.hpp>
+#include <chartoon/xml.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -117,4 +118,23 @@ TEST_CASE("saving over a file replaces it atomically and keeps nothing else") {
     int n = 0;
     for (auto& e : fs::directory_iterator(dir)) (void)e, ++n;
     CHECK(n == 1);
+}
+
+TEST_CASE("a face whose image file is missing loads, warns with the image's line and keeps the reference") {
+    const fs::path file = fs::path(CHARTOON_SOURCE_DIR) / "tests/data/missing-image.ctface";
+    Diagnostics warnings;
+    Face f = loadFace(file, test::plugins(), &warnings);
+    REQUIRE(warnings.warnings().size() == 1);
+    const Error& w = warnings.warnings()[0];
+    CHECK(w.file() == file.string());
+    CHECK(w.line() == 6);
+    CHECK_THAT(w.message(), Catch::StartsWith("component 'pic': image 'no-such-picture.png' is missing"));
+    // Posed, it is a placeholder: a filled frame where the picture would be.
+    ParameterValues v(f.profile);
+    const Pose p = pose(f, v);
+    REQUIRE(p.find("pic"));
+    REQUIRE(p.find("pic")->drawables.size() == 1);
+    CHECK(p.find("pic")->drawables[0].kind == Drawable::Kind::Shape);
+    // Written back, it still names the file.
+    CHECK_THAT(writeXmlText(faceToXml(f, file.parent_path())), Catch::Contains("src=\"no-such-picture.png\""));
 }

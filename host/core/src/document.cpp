@@ -8,8 +8,8 @@ Document::Document(Face face, std::filesystem::path file) : face_(std::move(face
     if (!face_.bound()) face_.bind();
 }
 
-Document Document::open(const std::filesystem::path& file, const Registry& registry) {
-    return Document(loadFace(file, registry), file);
+Document Document::open(const std::filesystem::path& file, const Registry& registry, Diagnostics* warnings) {
+    return Document(loadFace(file, registry, warnings), file);
 }
 
 bool Document::undo() {

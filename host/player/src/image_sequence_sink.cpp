@@ -42,6 +42,14 @@ void ImageSequenceSink::begin(const FrameFormat&) {
 void ImageSequenceSink::write(std::size_t index, const RasterCanvas* pixels, const std::string* svg) {
     if (svg) writeFileAtomically(fileFor(index), *svg);
     else if (pixels) pixels->writePng(fileFor(index));
+    if (written_++ == 0) first_ = index;
+    last_ = index;
+}
+
+std::string ImageSequenceSink::describe() const {
+    if (written_ == 0) return pattern_;
+    if (written_ == 1) return fileFor(first_).string();
+    return fileFor(first_).string() + " … " + fileFor(last_).filename().string();
 }
 
 } // namespace chartoon::player

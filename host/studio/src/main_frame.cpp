@@ -21,7 +21,11 @@
 #include <wx/statusbr.h>
 #include <wx/textdlg.h>
 
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+
+#include <unistd.h>
 
 namespace chartoon::studio {
 
@@ -139,8 +143,15 @@ std::filesystem::path MainFrame::autosaveFile() const {
     std::filesystem::path dir;
     if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) dir = std::filesystem::path(x) / "chartoon/autosave";
     else if (const char* h = std::getenv("HOME")) dir = std::filesystem::path(h) / ".local/share/chartoon/autosave";
+    // Named after the file and where it is, so that two faces called face.ctface in two
+    // folders keep two autosaves (an untitled face's is this process's own).
     const auto& f = state_.document().file();
-    return dir / ((f.empty() ? std::string("untitled") : f.stem().string()) + ".autosave.ctface");
+    if (f.empty()) return dir / ("untitled-" + std::to_string(::getpid()) + ".autosave.ctface");
+    std::uint64_t h = 1469598103934665603ull; // FNV-1a of the absolute path
+    for (unsigned char c : std::filesystem::absolute(f).lexically_normal().string()) h = (h ^ c) * 1099511628211ull;
+    char tag[17];
+    std::snprintf(tag, sizeof tag, "%016llx", static_cast<unsigned long long>(h));
+    return dir / (f.stem().string() + "-" + std::string(tag, 8) + ".autosave.ctface");
 }
 
 void MainFrame::autosaveNow() {
@@ -154,8 +165,9 @@ void MainFrame::autosaveNow() {
 }
 
 bool MainFrame::open(const std::filesystem::path& file) {
+    Diagnostics warnings;
     try {
-        core::Document doc = file.empty() ? core::Document(Face{}) : core::Document::open(file, state_.registry());
+        core::Document doc = file.empty() ? core::Document(Face{}) : core::Document::open(file, state_.registry(), &warnings);
         state_.setDocument(std::move(doc));
     } catch (const Error& e) {
         showError(e.what());
@@ -163,6 +175,13 @@ bool MainFrame::open(const std::filesystem::path& file) {
         return false;
     }
     if (!file.empty()) history_.AddFileToHistory(wxString::FromUTF8(std::filesystem::absolute(file).string()));
+    // Opened, with something to say (a missing image is drawn as a placeholder until its
+    // file is set again in the properties).
+    if (!warnings.warnings().empty()) {
+        std::string text = "Opened, with warnings:";
+        for (const auto& w : warnings.warnings()) text += std::string("\n") + w.what();
+        showError(text);
+    }
     // A newer autosave of this face means the last session ended without saving.
     std::error_code ec;
     const auto auto_ = autosaveFile();

@@ -11,6 +11,7 @@
 #include <vector>
 
 namespace chartoon {
+class Diagnostics;
 class Registry;
 }
 
@@ -22,7 +23,8 @@ class Document {
 public:
     explicit Document(Face face, std::filesystem::path file = {});
     // Throws chartoon::Error (with file:line) when the face cannot be read.
-    static Document open(const std::filesystem::path& file, const Registry& registry);
+    // What it warns about (a missing image, unknown attributes) goes to `warnings` when given.
+    static Document open(const std::filesystem::path& file, const Registry& registry, Diagnostics* warnings = nullptr);
 
     Face& face() { return face_; }
     const Face& face() const { return face_; }

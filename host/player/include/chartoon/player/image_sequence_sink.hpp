@@ -16,12 +16,14 @@ public:
     void begin(const FrameFormat& format) override;
     void write(std::size_t index, const RasterCanvas* pixels, const std::string* svg) override;
     void finish() override {}
-    std::string describe() const override { return pattern_; }
+    // The files written: "out/f000.png … out/f149.png" (the pattern before any is written).
+    std::string describe() const override;
     std::filesystem::path fileFor(std::size_t index) const;
 
 private:
     std::string pattern_;
     bool svg_ = false;
+    std::size_t written_ = 0, first_ = 0, last_ = 0;
 };
 
 bool isImageSequencePattern(const std::string& output);
