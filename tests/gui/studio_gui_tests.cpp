@@ -618,6 +618,38 @@ TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, n
     CHECK(a != n); // the picture differs from what is behind it there
 }
 
+TEST_CASE("studio: panels update from what changed: a drag rebuilds none of them") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    auto& doc = s.state.document();
+    s.state.selection().set({"nose"});
+    s.state.changed(Change::Selection);
+    settle();
+    auto counts = [&] { return std::array<int, 3>{s.frame->layers()->rebuilds(), s.frame->properties()->rebuilds(), s.frame->parameters()->rebuilds()}; };
+    const auto before = counts();
+    // A drag: ten moves of the nose, merged into one step; nothing any panel shows changes.
+    for (int i = 1; i <= 10; ++i) s.state.run([&] { core::moveComponents(doc, {"nose"}, {1, 0}, "drag"); });
+    settle();
+    CHECK(counts() == before);
+    CHECK(doc.history().undoDescription() == "Move nose");
+    // Its fill: the properties show it; the layers and the sliders do not.
+    s.state.run([&] { core::setProperty(doc, "nose", "fill", "#ff0000"); });
+    settle();
+    CHECK(counts() == std::array<int, 3>{before[0], before[1] + 1, before[2]});
+    // A new parameter: the sliders (and the parameter choices of the properties).
+    s.state.run([&] { core::addParameter(doc, {"nose.wiggle", "Wiggle", "nose", -1, 0, 1, 0}); });
+    settle();
+    CHECK(counts() == std::array<int, 3>{before[0], before[1] + 2, before[2] + 1});
+    // A new layer for it: the layers list.
+    s.state.run([&] { core::setLayer(doc, {"nose"}, Layer{Layer::Kind::Foreground, 7}); });
+    settle();
+    CHECK(counts()[0] == before[0] + 1);
+    // Undo tells the panels too: the layer goes back.
+    REQUIRE(doc.undo());
+    s.state.changed(Change::Document);
+    settle();
+    CHECK(counts()[0] == before[0] + 2);
+}
+
 TEST_CASE("studio: a face whose image is missing opens, says so, and is mended by pointing at the file") {
     Studio s(fs::path(CHARTOON_SOURCE_DIR) / "tests/data/missing-image.ctface");
     REQUIRE(s.state.hasDocument());

@@ -84,6 +84,7 @@ void LayersPanel::reselect() {
 
 void LayersPanel::rebuild() {
     if (!state_.hasDocument()) return;
+    ++rebuilds_;
     building_ = true;
     list_->DeleteAllItems();
     rows_.clear();

@@ -16,6 +16,8 @@ class LayersPanel : public wxPanel {
 public:
     LayersPanel(wxWindow* parent, StudioState& state);
     void rebuild();
+    // How often the panel was built anew: it follows the change sets, so a drag does not.
+    int rebuilds() const { return rebuilds_; }
 
 private:
     StudioState& state_;
@@ -26,6 +28,7 @@ private:
     std::vector<std::string> rows_;
     void reselect(); // the rows' selection from the studio's
     bool building_ = false;
+    int rebuilds_ = 0;
 };
 
 } // namespace chartoon::studio

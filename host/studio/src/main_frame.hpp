@@ -28,6 +28,7 @@ public:
     ParametersPanel* parameters() { return parameters_; }
     PropertiesPanel* properties() { return properties_; }
     PalettePanel* palette() { return palette_; }
+    LayersPanel* layers() { return layers_; }
     wxString paneCaption(const wxString& pane) { return aui_.GetPane(pane).caption; }
     // Opens a face; problems are shown, the current document stays as it was.
     bool open(const std::filesystem::path& file);

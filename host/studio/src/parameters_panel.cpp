@@ -24,7 +24,9 @@ ParametersPanel::ParametersPanel(wxWindow* parent, StudioState& state) : wxScrol
     SetName("parameters");
     SetScrollRate(0, 10);
     state_.listen([this](int changes) {
-        if (changes & static_cast<int>(Change::Document)) rebuild();
+        // Rows are the parameters: only a change of the profile (or another document) rebuilds.
+        const core::ChangeSet* cs = state_.documentChanges();
+        if ((changes & static_cast<int>(Change::Document)) && (!cs || cs->profile)) rebuild();
         syncValues();
     });
 }
@@ -38,11 +40,7 @@ wxSlider* ParametersPanel::slider(const std::string& id) {
 void ParametersPanel::rebuild() {
     if (!state_.hasDocument()) return;
     const Profile& prof = state_.document().face().profile;
-    std::string shape;
-    for (const auto& p : prof.parameters())
-        shape += p.id + "|" + p.label + "|" + p.group + "|" + formatNumber(p.min) + formatNumber(p.neutral) + formatNumber(p.max) + ";";
-    if (shape == shape_) return;
-    shape_ = shape;
+    ++rebuilds_;
     Freeze();
     DestroyChildren();
     rows_.clear();

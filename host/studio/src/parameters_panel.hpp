@@ -15,6 +15,8 @@ class ParametersPanel : public wxScrolledWindow {
 public:
     ParametersPanel(wxWindow* parent, StudioState& state);
     void rebuild();
+    // How often the panel was built anew: it follows the change sets, so a drag does not.
+    int rebuilds() const { return rebuilds_; }
     void syncValues();
     // A new parameter (-1, 0, 1); an id in use is refused with a message.
     bool addParameter(const std::string& id);
@@ -30,7 +32,7 @@ private:
         wxStaticText* value;
     };
     std::vector<Row> rows_;
-    std::string shape_; // the profile's ids, to rebuild only when they change
+    int rebuilds_ = 0;
 };
 
 } // namespace chartoon::studio

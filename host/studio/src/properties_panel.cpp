@@ -35,10 +35,13 @@ PropertiesPanel::PropertiesPanel(wxWindow* parent, StudioState& state) : wxPanel
     SetSizer(sizer);
     grid_->Bind(wxEVT_PG_CHANGED, &PropertiesPanel::changed, this);
     state_.listen([this](int changes) {
-        if (changes & static_cast<int>(Change::Selection)) return rebuild();
-        if (!(changes & static_cast<int>(Change::Document))) return;
+        // Another object to show (every edit signals the selection too: it may prune it), or
+        // a change of what is shown.
+        const bool other = (changes & static_cast<int>(Change::Selection)) &&
+                           (state_.selection().ids() != shownIds_ || state_.selectedPoint() != shownPoint_);
         const core::ChangeSet* cs = state_.documentChanges();
-        if (!cs || shows(*cs)) rebuild();
+        const bool changed = (changes & static_cast<int>(Change::Document)) && (!cs || shows(*cs));
+        if (other || changed) rebuild();
     });
 }
 
@@ -57,6 +60,9 @@ bool PropertiesPanel::shows(const core::ChangeSet& cs) const {
 void PropertiesPanel::rebuild() {
     if (building_ || !state_.hasDocument()) return;
     const Face& face = state_.document().face();
+    ++rebuilds_;
+    shownIds_ = state_.selection().ids();
+    shownPoint_ = state_.selectedPoint();
     building_ = true;
     grid_->Clear();
     if (state_.selection().empty() && !state_.selectedPoint()) {

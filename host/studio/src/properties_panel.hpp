@@ -15,6 +15,8 @@ class PropertiesPanel : public wxPanel {
 public:
     PropertiesPanel(wxWindow* parent, StudioState& state);
     void rebuild();
+    // How often the panel was built anew: it follows the change sets, so a drag does not.
+    int rebuilds() const { return rebuilds_; }
     wxPropertyGrid* grid() { return grid_; }
 
 private:
@@ -23,6 +25,9 @@ private:
     StudioState& state_;
     wxPropertyGrid* grid_;
     bool building_ = false;
+    int rebuilds_ = 0;
+    std::vector<std::string> shownIds_; // what the grid shows: the selection …
+    std::optional<PointRef> shownPoint_; // … or the selected point
 };
 
 } // namespace chartoon::studio
