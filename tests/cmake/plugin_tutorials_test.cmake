@@ -9,20 +9,7 @@ endforeach()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  set(out "${out}" PARENT_SCOPE)
-endfunction()
-
-function(expect text want what)
-  string(FIND "${text}" "${want}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "${what} does not contain '${want}':\n${text}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/script_support.cmake)
 
 # The tutorials' files, as the page shows them.
 file(STRINGS ${DOC} lines)

@@ -2,6 +2,7 @@
 #include "master_dialog.hpp"
 
 #include <chartoon/cairo_renderer.hpp>
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/core/commands.hpp>
 #include <chartoon/core/test_mode.hpp>
 #include <chartoon/face.hpp>
@@ -504,9 +505,10 @@ std::vector<FaceCanvas::MenuItem> FaceCanvas::menuItems() {
         // Only types whose points are joined by segments offer them (a skeleton's own are
         // the skeleton drawing's; its body's are shaped in its properties).
         if (const Component* c = doc.face().find(p.component);
-            c && c->hasSegments("") && static_cast<int>(p.index) < c->segmentCount("")) {
+            c && guarded(*c, "listing the segments of", [&] { return c->hasSegments("") && static_cast<int>(p.index) < c->segmentCount(""); })) {
             const int seg = static_cast<int>(p.index);
-            const bool smooth = c->segmentFlag("", seg, SegmentFlag::Smooth), hidden = c->segmentFlag("", seg, SegmentFlag::Invisible);
+            const bool smooth = guarded(*c, "reading a segment of", [&] { return c->segmentFlag("", seg, SegmentFlag::Smooth); });
+            const bool hidden = guarded(*c, "reading a segment of", [&] { return c->segmentFlag("", seg, SegmentFlag::Invisible); });
             item(smooth ? "Straighten the segment after it" : "Smooth the segment after it", [&, p, seg, smooth] {
                 state_.run([&] { core::setSegmentFlag(doc, p.component, "", seg, SegmentFlag::Smooth, !smooth); });
             });
@@ -520,7 +522,7 @@ std::vector<FaceCanvas::MenuItem> FaceCanvas::menuItems() {
         const auto ids = sel.ids();
         if (ids.size() == 1)
             if (const Component* c = doc.face().find(ids.front()))
-                for (const auto& a : c->actions()) item(a.label, [&, id = ids.front(), key = a.key] { state_.run([&] { core::runAction(doc, id, key); }); });
+                for (const auto& a : guarded(*c, "listing the operations of", [&] { return c->actions(); })) item(a.label, [&, id = ids.front(), key = a.key] { state_.run([&] { core::runAction(doc, id, key); }); });
         item("Flip left-right", [&, ids] { state_.run([&] { core::flipComponents(doc, ids, true); }); });
         item("Flip upside down", [&, ids] { state_.run([&] { core::flipComponents(doc, ids, false); }); });
         item("Duplicate", [&, ids] { state_.run([&] { sel.set(core::duplicateComponents(doc, ids, {10, 10}, state_.registry())); }); });
@@ -533,7 +535,13 @@ std::vector<FaceCanvas::MenuItem> FaceCanvas::menuItems() {
 }
 
 void FaceCanvas::contextMenu(wxPoint at) {
-    std::vector<MenuItem> items = menuItems();
+    std::vector<MenuItem> items;
+    try {
+        items = menuItems();
+    } catch (const Error& e) {
+        if (state_.onError) state_.onError(e.what());
+        return;
+    }
     wxMenu menu;
     std::vector<std::function<void()>> actions;
     for (auto& it : items) {

@@ -3,6 +3,7 @@
 #include <chartoon/core/commands.hpp>
 #include <chartoon/core/commit.hpp>
 #include <chartoon/face.hpp>
+#include <chartoon/plugin_call.hpp>
 #include <chartoon/property.hpp>
 #include <chartoon/xml.hpp>
 
@@ -111,7 +112,12 @@ void PropertiesPanel::rebuild() {
             std::vector<PropertySpec> specs = styleProperties();
             for (const auto& s : c->type().properties) specs.push_back(s);
             for (const auto& s : specs) {
-                const auto value = c->property(s.key);
+                std::optional<std::string> value;
+                try {
+                    value = guarded(*c, "reading a property of", [&] { return c->property(s.key); });
+                } catch (const Error& e) {
+                    if (state_.onError) state_.onError(e.what());
+                }
                 if (!value) continue;
                 const wxString label = wxString::FromUTF8(s.label), key = wxString::FromUTF8("p." + s.key);
                 wxPGProperty* prop = nullptr;

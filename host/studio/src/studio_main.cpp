@@ -6,6 +6,7 @@
 
 #include <wx/app.h>
 #include <wx/image.h>
+#include <wx/msgdlg.h>
 
 namespace {
 
@@ -25,6 +26,21 @@ public:
             for (const auto& r : registry_.rejectedPlugins()) why += "\n" + r.file + ": " + r.reason;
             frame->showError(why);
         }
+        return true;
+    }
+
+    // Whatever still escapes an event handler is shown, and the studio goes on: the document
+    // is as the failed command left it, which commits keep unchanged.
+    bool OnExceptionInMainLoop() override {
+        std::string what = "unknown exception";
+        try {
+            throw;
+        } catch (const std::exception& e) {
+            what = e.what();
+        } catch (...) {
+        }
+        wxMessageBox(wxString::FromUTF8("Something went wrong: " + what + "\n\nYour work is kept; please save it."), "CharToon Studio",
+                     wxOK | wxICON_ERROR);
         return true;
     }
 

@@ -36,6 +36,11 @@ bool StudioState::run(const std::function<void()>& command) {
     } catch (const Error& e) {
         if (onError) onError(e.what());
         return false;
+    } catch (const std::exception& e) {
+        // Calls into plugins are guarded and come back as chartoon::Error; anything else
+        // is a bug, reported instead of escaping through a wx handler.
+        if (onError) onError(std::string("unexpected failure (please report it): ") + e.what());
+        return false;
     }
 }
 
