@@ -109,6 +109,12 @@ Action addOpCommand(CLI::App& app) {
             if (eq == std::string::npos || eq == 0) throw UserError("--arg takes KEY=VALUE, not '" + kv + "'");
             call.args[kv.substr(0, eq)] = kv.substr(eq + 1);
         }
+        // A wrong --arg is a mistake on the command line (exit 2), not a failed run.
+        try {
+            checkOperatorArguments(*op, call.args);
+        } catch (const Error& e) {
+            throw UserError(e.message());
+        }
         std::optional<Profile> profile;
         if (!a->face.empty()) {
             profile = loadProfileOf(a->face);
@@ -127,7 +133,7 @@ Action addOpCommand(CLI::App& app) {
         Animation clip;
         call.clip = &clip;
         for (const auto& ch : call.channels)
-            if (!doc.animation().find(ch) && op->id != "paste" && op->id != "combine")
+            if (!doc.animation().find(ch) && !op->createsChannels)
                 std::cerr << "chartoon: warning: the animation has no channel '" << ch << "'\n";
         doc.apply(*op, call);
         saveAnimation(doc.animation(), a->output);

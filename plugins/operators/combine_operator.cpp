@@ -26,6 +26,7 @@ std::vector<std::string> list(const std::string& text) {
 OperatorType combineOperator() {
     OperatorType op;
     op.id = "combine";
+    op.createsChannels = true;
     op.displayName = "Combine";
     op.description = "Makes the target channel, within the slice, the max, min, average or weighted sum of source channels.";
     op.arguments = {

@@ -114,6 +114,7 @@ OperatorType copyOperator() {
 OperatorType pasteOperator() {
     OperatorType op;
     op.id = "paste";
+    op.createsChannels = true;
     op.displayName = "Paste";
     op.description = "Pastes a clip (another animation) at the slice's start, over what is there or pushing it later.";
     op.arguments = {

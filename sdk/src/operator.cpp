@@ -60,9 +60,9 @@ std::string rangeText(const OperatorArgument& a) {
 
 } // namespace
 
-void runOperator(const OperatorType& op, Animation& animation, OperatorCall call) {
+void checkOperatorArguments(const OperatorType& op, std::map<std::string, std::string>& args) {
     const std::string who = "operator '" + op.id + "'";
-    for (const auto& [key, value] : call.args) {
+    for (const auto& [key, value] : args) {
         auto it = std::find_if(op.arguments.begin(), op.arguments.end(), [&](const OperatorArgument& a) { return a.key == key; });
         if (it == op.arguments.end()) {
             std::string known;
@@ -87,10 +87,15 @@ void runOperator(const OperatorType& op, Animation& animation, OperatorCall call
         }
     }
     for (const auto& a : op.arguments) {
-        if (call.args.count(a.key)) continue;
+        if (args.count(a.key)) continue;
         if (a.required) throw Error(who + " needs the argument '" + a.key + "' (" + a.description + ")");
-        call.args[a.key] = a.defaultValue;
+        args[a.key] = a.defaultValue;
     }
+}
+
+void runOperator(const OperatorType& op, Animation& animation, OperatorCall call) {
+    const std::string who = "operator '" + op.id + "'";
+    checkOperatorArguments(op, call.args);
     if (!std::isfinite(call.t0) || call.t0 < 0 || std::isnan(call.t1))
         throw Error(who + ": the slice must start at a finite time of 0 s or later");
     if (op.usesSlice && call.t1 < call.t0) throw Error(who + ": the slice ends (" + formatNumber(call.t1) + " s) before it starts (" + formatNumber(call.t0) + " s)");

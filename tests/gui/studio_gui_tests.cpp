@@ -508,7 +508,14 @@ TEST_CASE("studio: segments only where a type has them, masters with their param
     pick("head", 1);
     CHECK_FALSE(offers(canvas, "Smooth the segment after it"));
     CHECK_FALSE(offers(canvas, "Hide the segment after it"));
+    // An ellipse has exactly three points: neither added nor deleted from the menu.
+    CHECK_FALSE(offers(canvas, "Delete point"));
+    CHECK_FALSE(offers(canvas, "Add a point after this one"));
+    CHECK(offers(canvas, "Make fixed"));
+    CHECK_FALSE(offers(canvas, "Make frozen")); // it is frozen already
     pick("nose", 0); // nose segments: smooth 1-2, invisible 3
+    CHECK(offers(canvas, "Delete point"));              // 4 points: a polygon keeps 3
+    CHECK(offers(canvas, "Add a point after this one"));
     REQUIRE(runMenu(canvas, "Smooth the segment after it"));
     CHECK(*doc.face().find("nose")->property("smooth") == "0-2");
     CHECK(offers(canvas, "Straighten the segment after it"));

@@ -252,7 +252,7 @@ TEST_CASE("cli: sample, op and ops") {
     CHECK(unknown.status != 0);
     CHECK_THAT(unknown.err, Catch::Contains("no operator 'wobble'"));
     auto badArg = test::runChartoon("op smooth " + q(anim) + " --arg radious=3 -o " + q(out));
-    CHECK(badArg.status == 1);
+    CHECK(badArg.status == 2); // a mistake on the command line
     CHECK_THAT(badArg.err, Catch::Contains("has no argument 'radious'"));
     auto ops = test::runChartoon("ops");
     CHECK(ops.status == 0);

@@ -96,20 +96,21 @@ TEST_CASE("limits: operators refuse arguments and results that are not finite, a
     const std::string before = test::readFile(in);
     struct Case {
         std::string op, args, message;
+        int status; // 2: a mistake in the arguments; 1: a run that would write what cannot be read back
     };
     for (const Case& c : std::vector<Case>{
-             {"smooth", "--arg radius=2147483647", "argument 'radius' must be from 1 to 1000, not 2147483647"},
-             {"smooth", "--arg passes=1000000000", "argument 'passes' must be from 1 to 100"},
-             {"time-scale", "--arg factor=1e308", "argument 'factor' must be from 0.000001 to 1000000"},
-             {"speed", "--arg factor=1e-308", "argument 'factor' must be from 0.000001 to 1000000"},
-             {"tremble", "--arg frequency=1e7", "argument 'frequency' must be from 0.001 to 1000"},
-             {"value-scale", "--arg factor=nan", "must be a finite number, not 'nan'"},
+             {"smooth", "--arg radius=2147483647", "argument 'radius' must be from 1 to 1000, not 2147483647", 2},
+             {"smooth", "--arg passes=1000000000", "argument 'passes' must be from 1 to 100", 2},
+             {"time-scale", "--arg factor=1e308", "argument 'factor' must be from 0.000001 to 1000000", 2},
+             {"speed", "--arg factor=1e-308", "argument 'factor' must be from 0.000001 to 1000000", 2},
+             {"tremble", "--arg frequency=1e7", "argument 'frequency' must be from 0.001 to 1000", 2},
+             {"value-scale", "--arg factor=nan", "must be a finite number, not 'nan'", 2},
              {"combine", "--arg target=x --arg sources=brow.left.y,brow.right.y --arg mode=sum --arg weights=1e308,1e308",
-              "would write a value that is not a finite number"},
+              "would write a value that is not a finite number", 1},
          }) {
         INFO(c.op << " " << c.args);
         auto r = test::runChartoon("op " + c.op + " " + q(in) + " " + c.args + " -o " + q(in));
-        CHECK(r.status == 1);
+        CHECK(r.status == c.status);
         CHECK_THAT(r.err, Catch::Contains(c.message));
         CHECK(test::readFile(in) == before);
     }

@@ -3,6 +3,8 @@
 
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/plugin_call.hpp>
+#include <chartoon/xml.hpp>
+#include <chartoon/error.hpp>
 #include <chartoon/core/commands.hpp>
 #include <chartoon/core/test_mode.hpp>
 #include <chartoon/face.hpp>
@@ -37,6 +39,8 @@ void FaceCanvas::setTool(Tool t) {
     tool_ = t;
     contour_.clear();
     SetCursor(t == Tool::Select ? wxNullCursor : wxCursor(wxCURSOR_CROSS));
+    // The status bar says "Drawing" at once, before the first click.
+    if (state_.hasDocument()) state_.changed(Change::View);
     Refresh();
 }
 
@@ -478,6 +482,40 @@ void FaceCanvas::key(wxKeyEvent& e) {
     e.Skip();
 }
 
+namespace {
+
+// A new point halfway to the next one, frozen: what "Add a point after this one" inserts.
+ControlPoint pointAfter(const Component& c, std::size_t index) {
+    ControlPoint np = c.points[index];
+    np.kind = PointKind::Frozen;
+    np.x = np.y = Drive{};
+    np.master.clear();
+    np.id.clear();
+    np.rest = lerp(np.rest, c.points[(index + 1) % c.points.size()].rest, 0.5);
+    return np;
+}
+
+// Whether the type's own check accepts the component with that point added after (or
+// removed): the menu offers only what the type allows (an ellipse has exactly three points).
+bool acceptsPointChange(const Component& c, std::size_t index, bool add) {
+    try {
+        return guarded(c, "trying a point on", [&] {
+            ComponentPtr trial = clone(c);
+            if (add) trial->insertPoint("", index + 1, pointAfter(c, index));
+            else trial->removePoint("", index);
+            const XmlReader r("");
+            Diagnostics before, after;
+            c.check(r, before);
+            trial->check(r, after);
+            return after.errors().size() <= before.errors().size();
+        });
+    } catch (const Error&) {
+        return false;
+    }
+}
+
+} // namespace
+
 std::vector<FaceCanvas::MenuItem> FaceCanvas::menuItems() {
     std::vector<MenuItem> items;
     if (!state_.hasDocument()) return items;
@@ -487,21 +525,20 @@ std::vector<FaceCanvas::MenuItem> FaceCanvas::menuItems() {
     auto separator = [&] { items.push_back({"", {}}); };
     if (auto pt = state_.selectedPoint()) {
         const PointRef p = *pt;
-        item("Make master (control point)…", [this, p] { makeMaster(p, 'y'); });
+        const Component* pc = doc.face().find(p.component);
+        if (!pc || p.index >= pc->points.size()) return items;
+        const PointKind now = pc->points[p.index].kind;
+        // The kinds it is not already.
+        if (now != PointKind::Master) item("Make master (control point)…", [this, p] { makeMaster(p, 'y'); });
         for (auto [kind, label] : {std::pair{PointKind::Frozen, "Make frozen"}, std::pair{PointKind::Fixed, "Make fixed"}})
-            item(label, [&, p, kind = kind] { state_.run([&] { core::setPointKind(doc, p.component, p.index, kind); }); });
-        item("Delete point", [&, p] { state_.run([&] { core::deletePoint(doc, p.component, p.index); }); });
-        item("Add a point after this one", [&, p] {
-            const Component* c = doc.face().find(p.component);
-            ControlPoint np = c->points[p.index];
-            np.kind = PointKind::Frozen;
-            np.x = np.y = Drive{};
-            np.master.clear();
-            np.id.clear();
-            const Point next = c->points[(p.index + 1) % c->points.size()].rest;
-            np.rest = lerp(np.rest, next, 0.5);
-            state_.run([&] { core::addPoint(doc, p.component, p.index + 1, np); });
-        });
+            if (now != kind) item(label, [&, p, kind = kind] { state_.run([&] { core::setPointKind(doc, p.component, p.index, kind); }); });
+        if (acceptsPointChange(*pc, p.index, false))
+            item("Delete point", [&, p] { state_.run([&] { core::deletePoint(doc, p.component, p.index); }); });
+        if (acceptsPointChange(*pc, p.index, true))
+            item("Add a point after this one", [&, p] {
+                const ControlPoint np = pointAfter(*doc.face().find(p.component), p.index);
+                state_.run([&] { core::addPoint(doc, p.component, p.index + 1, np); });
+            });
         // Only types whose points are joined by segments offer them (a skeleton's own are
         // the skeleton drawing's; its body's are shaped in its properties).
         if (const Component* c = doc.face().find(p.component);

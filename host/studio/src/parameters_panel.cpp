@@ -86,6 +86,8 @@ void ParametersPanel::rebuild() {
             const Parameter* par = state_.document().face().profile.find(id);
             if (!par) return;
             state_.testValues[id] = par->quantize(par->min + (par->max - par->min) * s->GetValue() / steps);
+            for (auto& r : rows_)
+                if (r.id == id) r.shown = s->GetValue(); // where the user put it
             // Moving a slider is trying the motion: it enters Test Mode, visibly (the menu, the
             // panel's title and the status bar say so).
             if (!state_.testMode) state_.setTestMode(true);
@@ -93,7 +95,7 @@ void ParametersPanel::rebuild() {
         });
         auto menu = [this, id](wxMouseEvent&) { editParameter(id); };
         label->Bind(wxEVT_RIGHT_DOWN, menu);
-        rows_.push_back({id, s, value});
+        rows_.push_back({id, s, value, -1});
     }
     SetSizer(sizer);
     FitInside();
@@ -109,7 +111,15 @@ void ParametersPanel::syncValues() {
         const Parameter* p = prof.find(r.id);
         if (!p) continue;
         const double value = p->quantize(v.get(r.id));
-        r.slider->SetValue(static_cast<int>(std::lround((value - p->min) / (p->max - p->min) * steps)));
+        const int pos = static_cast<int>(std::lround((value - p->min) / (p->max - p->min) * steps));
+        if (pos != r.shown) {
+            // GTK can leave a knob drawn where a drag left it (after Escape ended the drag)
+            // while reporting the new value already, and then ignores setting that same
+            // value: another one first makes it draw.
+            if (r.slider->GetValue() == pos) r.slider->SetValue(pos == 0 ? 1 : pos - 1);
+            r.slider->SetValue(pos);
+            r.shown = pos;
+        }
         r.value->SetLabel(wxString::FromUTF8(formatNumber(std::round(value * 100) / 100)));
     }
 }

@@ -30,6 +30,7 @@ private:
         std::string id;
         wxSlider* slider;
         wxStaticText* value;
+        int shown = -1; // the position this panel last gave the knob (or the user dragged it to)
     };
     std::vector<Row> rows_;
     int rebuilds_ = 0;

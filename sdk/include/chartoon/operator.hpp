@@ -64,7 +64,16 @@ struct CHARTOON_API OperatorType {
     std::vector<OperatorArgument> arguments;
     bool usesSlice = true;   // false: works on the whole animation (change speed)
     std::function<void(Animation&, const OperatorCall&)> run;
+    // Writes channels the animation may not have yet (paste, combine): a chosen channel
+    // that is missing is not a mistake to warn about.
+    bool createsChannels = false;
 };
+
+// Checks arguments against the schema — unknown keys, missing required ones, numbers that
+// are not or lie outside their range, booleans and choices — and fills in the defaults;
+// throws chartoon::Error naming the operator and the argument. runOperator() does this
+// first; a command line calls it itself to tell a mistake in its arguments from a failure.
+CHARTOON_API void checkOperatorArguments(const OperatorType& op, std::map<std::string, std::string>& args);
 
 // Checks the call's arguments against the schema (unknown keys, missing required ones,
 // numbers that are not), fills in defaults, runs the operator, and turns whatever it throws
