@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include <chartoon/face_io.hpp>
+#include <chartoon/part.hpp>
 
 #include <iostream>
 #include <memory>
@@ -13,16 +14,27 @@ Action addProfileCommand(CLI::App& app) {
         std::string face, output;
     };
     auto o = std::make_shared<Options>();
-    CLI::App* cmd = app.add_subcommand("profile", "Write the profile (the parameter list) of a face as a .ctprofile");
-    cmd->add_option("FACE", o->face, "The .ctface file")->required()->check(CLI::ExistingFile);
+    CLI::App* cmd = app.add_subcommand("profile", "Write the profile (the parameter list) of a face or a part as a .ctprofile");
+    cmd->add_option("FACE", o->face, "The .ctface (or .ctpart) file")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", o->output, "The .ctprofile to write (default: standard output)")->type_name("FILE");
     return [o] {
-        Face face = loadFaceWarning(o->face);
-        if (o->output.empty()) {
-            std::cout << writeXmlText(profileToXml(face.profile, face.name));
+        // A part has a profile too: the parameters its control mechanism brings into a face.
+        Profile profile;
+        std::string name;
+        if (std::filesystem::path(o->face).extension() == ".ctpart") {
+            Part part = loadPart(o->face, registry());
+            profile = part.parameters;
+            name = part.name;
         } else {
-            saveProfile(face.profile, face.name, o->output);
-            std::cout << "wrote " << o->output << " (" << face.profile.size() << " parameters)\n";
+            Face face = loadFaceWarning(o->face);
+            profile = face.profile;
+            name = face.name;
+        }
+        if (o->output.empty()) {
+            std::cout << writeXmlText(profileToXml(profile, name));
+        } else {
+            saveProfile(profile, name, o->output);
+            std::cout << "wrote " << o->output << " (" << profile.size() << " parameters)\n";
         }
         return 0;
     };

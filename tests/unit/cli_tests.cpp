@@ -315,3 +315,10 @@ TEST_CASE("cli: a face whose image is missing opens with a warning and draws a p
     REQUIRE(again.status == 0);
     CHECK_THAT(test::readFile(dir / "kept.ctface"), Catch::Contains("src=\"gone.png\""));
 }
+
+TEST_CASE("cli: profile lists a part's parameters too") {
+    auto r = test::runChartoon("profile " + q(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eye.ctpart"));
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("<chartoon-profile"));
+    CHECK_THAT(r.out, Catch::Contains("id=\"gaze.x\""));
+}

@@ -141,7 +141,10 @@ void PropertiesPanel::rebuild() {
                     prop = new wxEnumProperty(label, key, choices, wxArrayInt(), sel);
                     break;
                 }
-                case K::File: prop = new wxFileProperty(label, key, wxString::FromUTF8(*value)); break;
+                case K::File:
+                    prop = new wxFileProperty(label, key, wxString::FromUTF8(*value));
+                    prop->SetAttribute(wxPG_FILE_SHOW_FULL_PATH, true); // which file, not only its name
+                    break;
                 case K::Text: prop = new wxStringProperty(label, key, wxString::FromUTF8(*value)); break;
                 }
                 prop->SetHelpString(wxString::FromUTF8(s.description));
