@@ -11,6 +11,7 @@
 #include <wx/textdlg.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <sstream>
 
@@ -113,11 +114,13 @@ void ParametersPanel::syncValues() {
         const double value = p->quantize(v.get(r.id));
         const int pos = static_cast<int>(std::lround((value - p->min) / (p->max - p->min) * steps));
         if (pos != r.shown) {
-            // GTK can leave a knob drawn where a drag left it (after Escape ended the drag)
-            // while reporting the new value already, and then ignores setting that same
-            // value: another one first makes it draw.
-            if (r.slider->GetValue() == pos) r.slider->SetValue(pos == 0 ? 1 : pos - 1);
             r.slider->SetValue(pos);
+            // GTK can leave the knob drawn where the user dragged it (until the pointer
+            // passes over it) when only the value is set: draw it again once GTK has placed it.
+            CallAfter([slider = r.slider] {
+                slider->Refresh();
+                slider->Update();
+            });
             r.shown = pos;
         }
         r.value->SetLabel(wxString::FromUTF8(formatNumber(std::round(value * 100) / 100)));
