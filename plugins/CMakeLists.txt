@@ -1,2 +1,3 @@
-# First-party plugins that are not component types: animation operators, exporters.
+# First-party plugins that are not component types: animation operators and file formats.
 add_subdirectory(operators)
+add_subdirectory(formats-native)

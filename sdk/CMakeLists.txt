@@ -26,6 +26,7 @@ add_library(chartoon-sdk SHARED
   src/animation.cpp
   src/movie_script.cpp
   src/operator.cpp
+  src/importer.cpp
 )
 add_library(CharToon::sdk ALIAS chartoon-sdk)
 target_include_directories(chartoon-sdk PUBLIC

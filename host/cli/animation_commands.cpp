@@ -16,11 +16,8 @@
 namespace chartoon::cli {
 namespace {
 
-// An animation from a .ctanim, or from a .ctmovie (one knot per frame).
-Animation readAnimationOrMovie(const std::string& file) {
-    if (std::filesystem::path(file).extension() == ".ctmovie") return movieToAnimation(loadMovieScript(file));
-    return loadAnimation(file);
-}
+// An animation from any file an importer reads: knots as they are, frames one knot each.
+Animation readAnimationOrMovie(const std::string& file) { return registry().importFile(file).toAnimation(); }
 
 std::vector<std::string> splitList(const std::string& s) {
     std::vector<std::string> out;
@@ -47,7 +44,7 @@ Action addSampleCommand(CLI::App& app) {
     cmd->add_option("--face", a->face, "A .ctface or .ctprofile whose every parameter gets a column (neutral where not animated)");
     cmd->add_option("-o,--output", a->output, "The .ctmovie to write")->required();
     return [a] {
-        Animation anim = loadAnimation(a->anim);
+        Animation anim = readAnimationOrMovie(a->anim);
         std::optional<Profile> profile;
         if (!a->face.empty()) profile = loadProfileOf(a->face);
         if (a->to && !(*a->to >= 0)) throw UserError("--to must be a time of 0 s or later");

@@ -15,6 +15,7 @@ Action addPoseCommand(CLI::App& app);
 Action addProfileCommand(CLI::App& app);
 Action addValidateCommand(CLI::App& app);
 Action addPluginsCommand(CLI::App& app);
+Action addFormatsCommand(CLI::App& app);
 Action addInsertCommand(CLI::App& app);
 Action addLibraryCommand(CLI::App& app);
 Action addSampleCommand(CLI::App& app);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     add(addProfileCommand);
     add(addValidateCommand);
     add(addPluginsCommand);
+    add(addFormatsCommand);
     add(addInsertCommand);
     add(addLibraryCommand);
     add(addSampleCommand);

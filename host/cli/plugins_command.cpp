@@ -19,6 +19,7 @@ Action addPluginsCommand(CLI::App& app) {
         for (const auto& p : reg.loadedPlugins()) {
             std::cout << "  " << p.id << " " << p.version << "  " << p.file << "\n";
             for (const auto& o : p.operators) std::cout << "    operator " << o << "\n";
+            for (const auto& i : p.importers) std::cout << "    importer " << i << "\n";
             for (const auto& t : p.types) {
                 const ComponentType* ct = reg.componentType(t);
                 std::cout << "    component type " << t << " v" << (ct ? ct->version : 0) << "  "
@@ -28,6 +29,21 @@ Action addPluginsCommand(CLI::App& app) {
         if (!reg.rejectedPlugins().empty()) {
             std::cout << "Rejected plugins:\n";
             for (const auto& r : reg.rejectedPlugins()) std::cout << "  " << r.file << ": " << r.reason << "\n";
+        }
+        return 0;
+    };
+}
+
+Action addFormatsCommand(CLI::App& app) {
+    app.add_subcommand("formats", "List the file formats that can be read (importers, each a plugin) with their extensions");
+    return [] {
+        Registry& reg = registry();
+        std::cout << "Importers (files of values over time: -a of render, op, sample, validate):\n";
+        if (reg.importerTypes().empty()) std::cout << "  (none loaded)\n";
+        for (const auto* t : reg.importerTypes()) {
+            std::string ext;
+            for (const auto& e : t->extensions) ext += (ext.empty() ? "" : " ") + e;
+            std::cout << "  " << t->id << "  " << ext << "  " << t->displayName << "  (plugin " << t->pluginId << ")\n";
         }
         return 0;
     };

@@ -25,6 +25,7 @@ struct RenderOptions {
     std::string face, output, size, background, animation, audio;
     std::vector<std::string> sets;
     double fps = 25, from = 0;
+    bool fpsGiven = false; // else a source with a rate of its own plays at it
     std::optional<double> to;
     unsigned threads = 0;
 };
@@ -62,11 +63,13 @@ int runAnimated(const RenderOptions& o) {
     checkTimes(o);
     Face face = loadFaceWarning(o.face);
     std::vector<std::string> warnings;
-    auto source = player::openValueSource(o.animation, face.profile, &warnings);
+    auto source = player::openValueSource(registry(), o.animation, face.profile, &warnings);
     for (const auto& w : warnings) std::cerr << "chartoon: warning: " << w << "\n";
     player::ExportOptions e;
     std::tie(e.width, e.height) = outputSize(face, o.size);
-    e.fps = o.fps;
+    // A movie script (or a tracker's frames) is played at its own rate unless told otherwise.
+    e.fps = !o.fpsGiven && source->nativeFps() > 0 ? source->nativeFps() : o.fps;
+    checkFrameRateOption(e.fps);
     e.from = o.from;
     e.to = o.to.value_or(-1);
     e.threads = o.threads;
@@ -138,8 +141,11 @@ Action addRenderCommand(CLI::App& app) {
                     "What to write: OUT.png or OUT.svg; with -a OUT.mp4, OUT.webm, OUT.gif, DIR/frame_%04d.png or DIR/frame_%04d.svg")
         ->required()
         ->type_name("OUT");
-    cmd->add_option("-a,--animation", o->animation, "An animation (.ctanim) or movie script (.ctmovie) to play")->check(CLI::ExistingFile)->type_name("ANIM|MOVIE");
-    cmd->add_option("--fps", o->fps, "Frames per second (default 25)");
+    cmd->add_option("-a,--animation", o->animation, "What to play: an animation (.ctanim), a movie script (.ctmovie) or any file an importer reads (`chartoon formats`)")
+        ->check(CLI::ExistingFile)
+        ->type_name("SOURCE");
+    cmd->add_option("--fps", o->fps, "Frames per second (default: the source's own rate, else 25)")
+        ->each([o](const std::string&) { o->fpsGiven = true; });
     cmd->add_option("--from", o->from, "Start time in seconds (default 0)");
     cmd->add_option("--to", o->to, "End time in seconds (default: the animation's end)");
     cmd->add_option("--threads", o->threads, "Rendering threads (default: every core; at most 4 per core)");

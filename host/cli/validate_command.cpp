@@ -17,8 +17,8 @@ Action addValidateCommand(CLI::App& app) {
     auto files = std::make_shared<std::vector<std::string>>();
     CLI::App* cmd = app.add_subcommand(
         "validate",
-        "Check CharToon files (.ctface, .ctprofile, .ctpart, .ctanim, .ctmovie); prints file:line: message for each problem "
-        "and each warning, exit 1 if any problem");
+        "Check CharToon files (.ctface, .ctprofile, .ctpart) and every file an importer reads (.ctanim, .ctmovie, … "
+        "`chartoon formats`); prints file:line: message for each problem and each warning, exit 1 if any problem");
     cmd->add_option("FILE", *files, "Files to check")->required();
     return [files] {
         int bad = 0;
@@ -32,9 +32,7 @@ Action addValidateCommand(CLI::App& app) {
                 if (ext == ".ctface") loadFace(p, registry(), &warnings);
                 else if (ext == ".ctprofile") loadProfile(p, &warnings);
                 else if (ext == ".ctpart") loadPart(p, registry(), &warnings);
-                else if (ext == ".ctanim") loadAnimation(p, &warnings);
-                else if (ext == ".ctmovie") loadMovieScript(p);
-                else throw Error("unknown kind of file '" + ext + "' (expected .ctface, .ctprofile, .ctpart, .ctanim or .ctmovie)", f);
+                else registry().importFile(p, &warnings); // one lookup for every format of values over time
             } catch (const Error& e) {
                 std::cerr << e.what() << "\n";
                 ok = false;

@@ -124,6 +124,7 @@ bool loadPlugin(Registry& registry, const fs::path& file) {
     LoadedPlugin info{id, version, name, {}, {}};
     for (const auto* t : staged.componentTypes()) info.types.push_back(t->id);
     for (const auto* o : staged.operatorTypes()) info.operators.push_back(o->id);
+    for (const auto* i : staged.importerTypes()) info.importers.push_back(i->id);
     try {
         registry.merge(std::move(staged), id, std::shared_ptr<const void>(lib, lib.get()));
     } catch (const Error& e) {

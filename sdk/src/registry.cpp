@@ -75,6 +75,12 @@ void Registry::merge(Registry&& staged, const std::string& pluginId,
             throw Error("operator '" + id + "' is already registered by " + owner);
         }
     }
+    for (const auto& [id, t] : staged.importers_) {
+        if (auto mine = importers_.find(id); mine != importers_.end()) {
+            std::string owner = mine->second->pluginId.empty() ? "the host" : "plugin '" + mine->second->pluginId + "'";
+            throw Error("importer '" + id + "' is already registered by " + owner);
+        }
+    }
     for (const auto& [id, t] : staged.componentTypes_) {
         if (auto mine = componentTypes_.find(id); mine != componentTypes_.end()) {
             std::string owner = mine->second->pluginId.empty() ? "the host" : "plugin '" + mine->second->pluginId + "'";
@@ -93,6 +99,12 @@ void Registry::merge(Registry&& staged, const std::string& pluginId,
         operators_.emplace(id, std::move(t));
     }
     staged.operators_.clear();
+    for (auto& [id, t] : staged.importers_) {
+        t->pluginId = pluginId;
+        t->library = library;
+        importers_.emplace(id, std::move(t));
+    }
+    staged.importers_.clear();
 }
 
 } // namespace chartoon

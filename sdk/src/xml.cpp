@@ -126,15 +126,16 @@ XmlElement fromTree(const std::string& name, const pt::ptree& tree, int parentLi
     return e;
 }
 
-pt::ptree toTree(const XmlElement& e) {
-    pt::ptree tree(e.text);
+// Built in place: returning subtrees by value copied each one into its parent, so a deep
+// document took time quadratic in its depth (found by the fuzzer: seconds for 1 MiB).
+void fillTree(pt::ptree& tree, const XmlElement& e) {
+    tree.data() = e.text;
     if (!e.attributes.empty()) {
-        pt::ptree& attrs = tree.put_child("<xmlattr>", pt::ptree());
+        pt::ptree& attrs = tree.push_back({"<xmlattr>", pt::ptree()})->second;
         // push_back, not add(): add() reads the name as a path and splits it at dots.
         for (const auto& [k, v] : e.attributes) attrs.push_back({k, pt::ptree(v)});
     }
-    for (const auto& c : e.children) tree.push_back({c.name, toTree(c)});
-    return tree;
+    for (const auto& c : e.children) fillTree(tree.push_back({c.name, pt::ptree()})->second, c);
 }
 
 } // namespace
@@ -246,7 +247,7 @@ XmlDocument readXmlFile(const std::filesystem::path& path) {
 
 std::string writeXmlText(const XmlElement& root) {
     pt::ptree tree;
-    tree.push_back({root.name, toTree(root)});
+    fillTree(tree.push_back({root.name, pt::ptree()})->second, root);
     std::ostringstream out;
     pt::write_xml(out, tree, pt::xml_writer_make_settings<std::string>(' ', 2));
     return out.str();

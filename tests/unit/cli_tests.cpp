@@ -322,3 +322,29 @@ TEST_CASE("cli: profile lists a part's parameters too") {
     CHECK_THAT(r.out, Catch::Contains("<chartoon-profile"));
     CHECK_THAT(r.out, Catch::Contains("id=\"gaze.x\""));
 }
+
+TEST_CASE("cli: formats lists the importers, and a source with a rate of its own plays at it") {
+    auto f = test::runChartoon("formats");
+    REQUIRE(f.status == 0);
+    CHECK_THAT(f.out, Catch::Contains("chartoon.ctanim  .ctanim  CharToon animation  (plugin chartoon.formats-native)"));
+    CHECK_THAT(f.out, Catch::Contains("chartoon.ctmovie  .ctmovie"));
+    const fs::path dir = test::outputDir() / "native-rate";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path anim = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim";
+    REQUIRE(test::runChartoon("sample " + q(anim) + " --fps 30 -o " + q(dir / "m.ctmovie")).status == 0);
+    // 0 to 0.5 s at the movie's 30 fps: frames 0…15; with --fps 10: 0…5.
+    auto own = test::runChartoon("render " + q(face) + " -a " + q(dir / "m.ctmovie") + " --to 0.5 -o " + q(dir / "a%03d.png"));
+    REQUIRE(own.status == 0);
+    CHECK_THAT(own.out, Catch::Contains(": 16 frames, 400x500 at 30 fps"));
+    auto told = test::runChartoon("render " + q(face) + " -a " + q(dir / "m.ctmovie") + " --fps 10 --to 0.5 -o " + q(dir / "b%03d.png"));
+    REQUIRE(told.status == 0);
+    CHECK_THAT(told.out, Catch::Contains(": 6 frames, 400x500 at 10 fps"));
+    // validate takes what an importer reads, found by content when renamed; nothing else.
+    fs::copy_file(anim, dir / "renamed.xml");
+    auto renamed = test::runChartoon("validate " + q(dir / "renamed.xml"));
+    CHECK(renamed.status == 0);
+    auto text = test::runChartoon("validate " + q(fs::path(CHARTOON_SOURCE_DIR) / "README.md"));
+    CHECK(text.status == 1);
+    CHECK_THAT(text.err, Catch::Contains("README.md: no importer reads this file"));
+}

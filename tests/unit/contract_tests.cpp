@@ -368,3 +368,76 @@ TEST_CASE("moving and scaling a component without a scale behaviour leaves its a
     scaleComponents(doc, {"nose"}, 2, 2, {10, 10});
     CHECK(doc.face().find("nose")->behaviours.scaleAnchor == Point{-810, -2010});
 }
+
+TEST_CASE("importers are registered like any plugin kind and found by extension, then by content") {
+    Registry r;
+    ImporterType t;
+    t.id = "test.tsv";
+    t.extensions = {".TSV"};
+    t.read = [](const fs::path&, Diagnostics*) {
+        ImportedData d;
+        d.animation.channel("x").insert({0, 1});
+        return d;
+    };
+    ImporterType noDot = t;
+    noDot.id = "test.nodot";
+    noDot.extensions = {"tsv"};
+    CHECK_THROWS_WITH(r.addImporter(noDot), Catch::Contains("an extension is written with its dot, like .csv, not 'tsv'"));
+    ImporterType small = t;
+    small.structSize = 12;
+    CHECK_THROWS_WITH(r.addImporter(small), Catch::Contains("was registered with a 12-byte importer struct"));
+    ImporterType noRead = t;
+    noRead.read = nullptr;
+    CHECK_THROWS_WITH(r.addImporter(noRead), Catch::Contains("has no read function"));
+    r.addImporter(t);
+    CHECK(r.importerType("test.tsv")->extensions == std::vector<std::string>{".tsv"}); // lower case
+    CHECK_THROWS_WITH(r.addImporter(t), Catch::Contains("already registered"));
+    // One that knows its files by their first bytes, whatever they are called.
+    ImporterType marked;
+    marked.id = "test.marked";
+    marked.extensions = {".mk"};
+    marked.sniff = [](const fs::path&, std::string_view head) { return head.rfind("MARK", 0) == 0; };
+    marked.read = [](const fs::path&, Diagnostics*) -> ImportedData { throw std::runtime_error("boom"); };
+    r.addImporter(marked);
+    const fs::path dir = test::outputDir() / "importers";
+    fs::create_directories(dir);
+    test::writeFile(dir / "a.tsv", "x\n");
+    test::writeFile(dir / "b.mk", "MARK 1\n");
+    test::writeFile(dir / "c.txt", "MARK renamed\n");
+    test::writeFile(dir / "d.mk", "not marked\n");
+    test::writeFile(dir / "e.txt", "nothing\n");
+    CHECK(r.importerFor(dir / "a.tsv") == r.importerType("test.tsv"));
+    CHECK(r.importerFor(dir / "b.mk") == r.importerType("test.marked"));
+    CHECK(r.importerFor(dir / "c.txt") == r.importerType("test.marked")); // by content
+    CHECK(r.importerFor(dir / "d.mk") == r.importerType("test.marked"));  // named so, not recognised: it says why
+    CHECK(r.importerFor(dir / "e.txt") == nullptr);
+    CHECK(r.importFile(dir / "a.tsv").animation.find("x")->knots.size() == 1);
+    CHECK_THROWS_WITH(r.importFile(dir / "e.txt"), Catch::Contains("no importer reads this file (`chartoon formats` lists them: .mk, .tsv)"));
+    // What an importer throws comes back naming it.
+    CHECK_THROWS_WITH(r.importFile(dir / "b.mk"), Catch::Contains("importer 'test.marked' (plugin '') failed: boom"));
+}
+
+TEST_CASE("the native formats are importers of a plugin: an animation as knots, a movie script as frames at its rate") {
+    const Registry& r = test::plugins();
+    const ImporterType* anim = r.importerType("chartoon.ctanim");
+    const ImporterType* movie = r.importerType("chartoon.ctmovie");
+    REQUIRE(anim);
+    REQUIRE(movie);
+    CHECK(anim->pluginId == "chartoon.formats-native");
+    const fs::path dir = test::outputDir() / "importers";
+    fs::create_directories(dir);
+    test::writeFile(dir / "m.ctmovie", "# fps 30\nframe\ttime\tx\n0\t0\t0\n1\t0.0333\t0.5\n2\t0.0667\t1\n");
+    ImportedData m = r.importFile(dir / "m.ctmovie");
+    REQUIRE(m.frames);
+    CHECK(m.nativeFps() == 30);
+    CHECK(m.duration() == Approx(2.0 / 30));
+    CHECK(m.channelNames() == std::vector<std::string>{"x"});
+    // As knots: one per frame at i/30 s.
+    const Animation a = m.toAnimation();
+    REQUIRE(a.find("x"));
+    CHECK(a.find("x")->valueAt(1.0 / 30, 0) == Approx(0.5));
+    ImportedData k = r.importFile(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim");
+    CHECK_FALSE(k.frames);
+    CHECK(k.nativeFps() == 0);
+    CHECK_FALSE(k.animation.channels.empty());
+}

@@ -76,3 +76,22 @@ TEST_CASE("atomic writes replace the file and leave no temporary behind") {
     CHECK(files == 1);
     CHECK_THROWS_AS(writeFileAtomically(dir / "no-such-dir" / "x.txt", "three"), Error);
 }
+
+TEST_CASE("a deep document is written and read back whole") {
+    // 200 levels (under the depth limit of 256): written without copying subtrees per level.
+    XmlElement root("chartoon-animation");
+    XmlElement* at = &root;
+    for (int i = 0; i < 200; ++i) at = &at->addChild("level").set("n", i);
+    at->text = "bottom";
+    const std::string text = writeXmlText(root);
+    XmlDocument back = readXmlText(text, "deep.xml");
+    const XmlElement* e = &back.root;
+    int depth = 0;
+    while (!e->children.empty()) {
+        e = &e->children.front();
+        ++depth;
+    }
+    CHECK(depth == 200);
+    CHECK(e->text == "bottom");
+    CHECK(*e->attribute("n") == "199");
+}

@@ -1,5 +1,6 @@
 #include <chartoon/error.hpp>
 #include <chartoon/player/value_source.hpp>
+#include <chartoon/registry.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,28 +16,22 @@ void MovieSource::valuesAt(double t, ParameterValues& out) const {
     movie_.valuesAt(std::min(static_cast<std::size_t>(f), movie_.frames() - 1), out);
 }
 
-std::unique_ptr<ValueSource> openValueSource(const std::filesystem::path& file, const Profile& profile,
+std::unique_ptr<ValueSource> makeValueSource(ImportedData data, const Profile& profile, const std::string& name,
                                              std::vector<std::string>* warnings) {
-    const std::string ext = file.extension().string();
-    if (ext == ".ctmovie") {
-        MovieReadOptions o;
-        o.profile = &profile;
-        MovieReadReport report;
-        MovieScript m = loadMovieScript(file, o, &report);
-        if (warnings)
-            for (const auto& c : report.unknownColumns)
-                warnings->push_back(file.string() + ": column '" + c + "' is not a parameter of the face; ignored");
-        return std::make_unique<MovieSource>(std::move(m));
-    }
-    if (ext == ".ctanim") {
-        Animation a = loadAnimation(file);
-        if (warnings)
-            for (const auto& c : a.channels)
-                if (!profile.find(c.parameter))
-                    warnings->push_back(file.string() + ": channel '" + c.parameter + "' is not a parameter of the face; ignored");
-        return std::make_unique<AnimationSource>(std::move(a));
-    }
-    throw Error("not an animation or movie script (expected .ctanim or .ctmovie)", file.string());
+    if (warnings)
+        for (const auto& c : data.channelNames())
+            if (!profile.find(c)) warnings->push_back(name + ": channel '" + c + "' is not a parameter of the face; ignored");
+    if (data.frames) return std::make_unique<MovieSource>(std::move(*data.frames));
+    return std::make_unique<AnimationSource>(std::move(data.animation));
+}
+
+std::unique_ptr<ValueSource> openValueSource(const Registry& registry, const std::filesystem::path& file,
+                                             const Profile& profile, std::vector<std::string>* warnings) {
+    Diagnostics diagnostics;
+    ImportedData data = registry.importFile(file, &diagnostics);
+    if (warnings)
+        for (const auto& w : diagnostics.warnings()) warnings->push_back(w.what());
+    return makeValueSource(std::move(data), profile, file.string(), warnings);
 }
 
 } // namespace chartoon::player

@@ -4,6 +4,7 @@
 
 #include <chartoon/component.hpp>
 #include <chartoon/export.hpp>
+#include <chartoon/importer.hpp>
 #include <chartoon/operator.hpp>
 #include <chartoon/property.hpp>
 
@@ -49,6 +50,7 @@ struct CHARTOON_API LoadedPlugin {
     std::string id, version, file;
     std::vector<std::string> types;     // component types
     std::vector<std::string> operators; // animation operators
+    std::vector<std::string> importers; // file formats read
 };
 
 struct CHARTOON_API RejectedPlugin {
@@ -81,6 +83,20 @@ public:
     const OperatorType* operatorType(std::string_view id) const;
     std::vector<const OperatorType*> operatorTypes() const; // sorted by id
 
+    // Throws chartoon::Error on an empty or duplicate id, no read function, no extension or
+    // an extension without its dot, or a structSize this host cannot read.
+    void addImporter(ImporterType importer);
+    const ImporterType* importerType(std::string_view id) const;
+    std::vector<const ImporterType*> importerTypes() const; // sorted by id
+    // The importer of a file: among those naming its extension, the first whose sniff accepts
+    // its first bytes (or that has none), else the first of them (its reader says what is
+    // wrong); with no importer naming it, any whose sniff accepts the bytes (a renamed file).
+    // nullptr when none reads it.
+    const ImporterType* importerFor(const std::filesystem::path& file) const;
+    // Reads a file with its importer; throws chartoon::Error naming the file when none reads
+    // it, and turns anything else the importer throws into an Error naming it and its plugin.
+    ImportedData importFile(const std::filesystem::path& file, Diagnostics* warnings = nullptr) const;
+
     // Moves everything `staged` holds into this registry, all or nothing: throws
     // chartoon::Error (and changes nothing) when an id is already taken.
     void merge(Registry&& staged, const std::string& pluginId,
@@ -96,6 +112,7 @@ private:
     std::vector<RejectedPlugin> rejected_;
     std::map<std::string, std::shared_ptr<ComponentType>, std::less<>> componentTypes_;
     std::map<std::string, std::shared_ptr<OperatorType>, std::less<>> operators_;
+    std::map<std::string, std::shared_ptr<ImporterType>, std::less<>> importers_;
 };
 
 } // namespace chartoon

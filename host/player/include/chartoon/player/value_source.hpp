@@ -3,10 +3,15 @@
 #pragma once
 
 #include <chartoon/animation.hpp>
+#include <chartoon/importer.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/parameter.hpp>
 
 #include <memory>
+
+namespace chartoon {
+class Registry;
+}
 
 namespace chartoon::player {
 
@@ -14,6 +19,8 @@ class ValueSource {
 public:
     virtual ~ValueSource() = default;
     virtual double duration() const = 0;
+    // The source's own frame rate (a movie script's, a tracker's), 0 when it has none.
+    virtual double nativeFps() const { return 0; }
     // Every parameter of out's profile at time t (neutral where the source says nothing).
     virtual void valuesAt(double t, ParameterValues& out) const = 0;
 };
@@ -32,6 +39,7 @@ class MovieSource final : public ValueSource {
 public:
     explicit MovieSource(MovieScript m) : movie_(std::move(m)) {}
     double duration() const override { return movie_.duration(); }
+    double nativeFps() const override { return movie_.fps; }
     // The script's frame nearest to t: played at another rate, frames repeat or drop.
     void valuesAt(double t, ParameterValues& out) const override;
 
@@ -39,8 +47,13 @@ private:
     MovieScript movie_;
 };
 
-// A .ctanim or a .ctmovie, by extension.
-std::unique_ptr<ValueSource> openValueSource(const std::filesystem::path& file, const Profile& profile,
+// What an importer read, as a source: frames frame by frame, knots interpolated. Channels
+// the profile lacks are named in `warnings`.
+std::unique_ptr<ValueSource> makeValueSource(ImportedData data, const Profile& profile, const std::string& name,
                                              std::vector<std::string>* warnings = nullptr);
+
+// Any file an importer of the registry reads (docs/architecture.md, "Formats").
+std::unique_ptr<ValueSource> openValueSource(const Registry& registry, const std::filesystem::path& file,
+                                             const Profile& profile, std::vector<std::string>* warnings = nullptr);
 
 } // namespace chartoon::player

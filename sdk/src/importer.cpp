@@ -1,0 +1,111 @@
+#include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
+#include <chartoon/registry.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+namespace chartoon {
+
+std::vector<std::string> ImportedData::channelNames() const {
+    if (frames) return frames->columns;
+    std::vector<std::string> names;
+    for (const auto& c : animation.channels) names.push_back(c.parameter);
+    return names;
+}
+
+Animation ImportedData::toAnimation() const { return frames ? movieToAnimation(*frames) : animation; }
+
+void Registry::addImporter(ImporterType importer) {
+    if (importer.structSize < sizeof(ImporterType))
+        throw Error("importer '" + importer.id + "' was registered with a " + std::to_string(importer.structSize) +
+                    "-byte importer struct; this host reads " + std::to_string(sizeof(ImporterType)) + " bytes (rebuild the plugin against this SDK)");
+    importer.structSize = sizeof(ImporterType);
+    if (importer.id.empty()) throw Error("an importer needs an id");
+    if (!importer.read) throw Error("importer '" + importer.id + "' has no read function");
+    if (importer.extensions.empty()) throw Error("importer '" + importer.id + "' names no file extension");
+    for (auto& e : importer.extensions) {
+        if (e.size() < 2 || e[0] != '.') throw Error("importer '" + importer.id + "': an extension is written with its dot, like .csv, not '" + e + "'");
+        std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    }
+    if (importers_.count(importer.id)) throw Error("importer '" + importer.id + "' is already registered");
+    if (importer.displayName.empty()) importer.displayName = importer.id;
+    std::string id = importer.id;
+    importers_.emplace(std::move(id), std::make_shared<ImporterType>(std::move(importer)));
+}
+
+const ImporterType* Registry::importerType(std::string_view id) const {
+    auto it = importers_.find(id);
+    return it == importers_.end() ? nullptr : it->second.get();
+}
+
+std::vector<const ImporterType*> Registry::importerTypes() const {
+    std::vector<const ImporterType*> out;
+    for (const auto& [id, t] : importers_) out.push_back(t.get());
+    return out;
+}
+
+namespace {
+
+std::string headOf(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+    return head;
+}
+
+bool sniffs(const ImporterType& t, const std::filesystem::path& file, std::string_view head) {
+    try {
+        return t.sniff(file, head);
+    } catch (...) {
+        return false; // a sniff that throws says no
+    }
+}
+
+} // namespace
+
+const ImporterType* Registry::importerFor(const std::filesystem::path& file) const {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::error_code ec;
+    const std::string head = std::filesystem::is_regular_file(file, ec) ? headOf(file) : std::string();
+    const ImporterType* byName = nullptr;
+    for (const auto& [id, t] : importers_) {
+        if (std::find(t->extensions.begin(), t->extensions.end(), ext) == t->extensions.end()) continue;
+        if (!t->sniff || sniffs(*t, file, head)) return t.get();
+        if (!byName) byName = t.get();
+    }
+    // Named like one but not recognised: that importer says what is wrong with it.
+    if (byName) return byName;
+    if (!head.empty())
+        for (const auto& [id, t] : importers_)
+            if (t->sniff && sniffs(*t, file, head)) return t.get();
+    return nullptr;
+}
+
+ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics* warnings) const {
+    checkInputFile(file, limits::movieBytes, "file of values over time");
+    const ImporterType* t = importerFor(file);
+    if (!t) {
+        std::string known;
+        for (const auto& [id, imp] : importers_)
+            for (const auto& e : imp->extensions) known += (known.empty() ? "" : ", ") + e;
+        throw Error("no importer reads this file (`chartoon formats` lists them: " + (known.empty() ? std::string("none loaded") : known) + ")",
+                    file.string());
+    }
+    try {
+        return t->read(file, warnings);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw Error("importer '" + t->id + "' (plugin '" + t->pluginId + "') failed: " + e.what(), file.string());
+    } catch (...) {
+        throw Error("importer '" + t->id + "' (plugin '" + t->pluginId + "') failed", file.string());
+    }
+}
+
+} // namespace chartoon
