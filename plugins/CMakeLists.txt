@@ -1,3 +1,4 @@
 # First-party plugins that are not component types: animation operators and file formats.
 add_subdirectory(operators)
 add_subdirectory(formats-native)
+add_subdirectory(formats-trackers)
