@@ -93,8 +93,14 @@ ImporterType liveLinkCsvImporter() {
             if (cells.size() < 3 || !lower(cells[0], "Timecode") || !lower(cells[1], "BlendShapeCount"))
                 throw Error("not a Live Link Face take: the header must start with Timecode,BlendShapeCount", name, lineNo);
             for (std::size_t i = 2; i < cells.size(); ++i) {
-                if (cells[i].empty()) throw Error("column " + std::to_string(i + 1) + " has no name", name, lineNo);
-                columns.emplace_back(cells[i]);
+                const std::string_view c = cells[i];
+                if (c.empty()) throw Error("column " + std::to_string(i + 1) + " has no name", name, lineNo);
+                // Channel names become parameter ids and movie-script columns.
+                if (std::any_of(c.begin(), c.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == '"'; }))
+                    throw Error("column " + std::to_string(i + 1) + "'s name holds a tab, a quote or a control character", name, lineNo);
+                if (std::find(columns.begin(), columns.end(), c) != columns.end())
+                    throw Error("column '" + std::string(c) + "' appears twice in the header", name, lineNo);
+                columns.emplace_back(c);
             }
             break;
         }
@@ -111,6 +117,8 @@ ImporterType liveLinkCsvImporter() {
             Row r{0, 0, lineNo, {}};
             if (!parseTimecode(cells[0], r.seconds, r.frames))
                 throw Error("'" + std::string(cells[0]) + "' is not a timecode like 00:32:09:07.867", name, lineNo);
+            if (r.frames >= limits::frameRate)
+                throw Error("frame " + formatNumber(r.frames) + " of the timecode is past any frame rate (at most " + formatNumber(limits::frameRate) + ")", name, lineNo);
             r.values.reserve(columns.size());
             for (std::size_t i = 2; i < cells.size(); ++i) {
                 auto v = parseNumber(cells[i]);
@@ -132,9 +140,17 @@ ImporterType liveLinkCsvImporter() {
         long previous = -1;
         std::size_t filled = 0;
         for (auto& r : rows) {
-            const long index = std::lround((r.seconds + r.frames / fps - t0) * fps);
+            const double at = (r.seconds + r.frames / fps - t0) * fps;
+            if (!(at < static_cast<double>(limits::frameCount)))
+                throw Error("the take would be longer than " + std::to_string(limits::frameCount) + " frames", name, r.line);
+            const long index = std::lround(at);
             if (index <= previous)
                 throw Error("the timecode goes back or repeats (frame " + std::to_string(index) + " after " + std::to_string(previous) + ")", name, r.line);
+            // The app drops a frame now and then; a jump of more than a second is not that
+            // but a take cut or joined, and filling it would invent motion.
+            if (previous >= 0 && index - previous > static_cast<long>(fps))
+                throw Error("the timecode jumps " + formatNumber(static_cast<double>(index - previous) / fps) + " s ahead; frames dropped by the app are filled only up to a second",
+                            name, r.line);
             if (previous >= 0 && index > previous + 1) {
                 const std::vector<double> before = m.rows.back();
                 for (long k = previous + 1; k < index; ++k) {

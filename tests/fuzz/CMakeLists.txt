@@ -5,7 +5,7 @@ target_link_libraries(chartoon-fuzz PRIVATE chartoon-sdk chartoon-test-support c
 add_dependencies(chartoon-fuzz chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
   chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators chartoon-formats-native chartoon-formats-trackers)
 
-foreach(reader face part profile animation movie xml)
+foreach(reader face part profile animation movie xml import)
   add_test(NAME fuzz-${reader}
     COMMAND chartoon-fuzz ${reader}
       --corpus ${PROJECT_SOURCE_DIR}/repertoire ${PROJECT_SOURCE_DIR}/tests/data

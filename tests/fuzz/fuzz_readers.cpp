@@ -99,7 +99,7 @@ private:
 // ---------------------------------------------------------------------------------------
 // Readers.
 
-enum class Reader { Face, Part, Profile, Animation, Movie, Xml };
+enum class Reader { Face, Part, Profile, Animation, Movie, Xml, Import };
 
 struct ReaderInfo {
     Reader reader;
@@ -107,13 +107,14 @@ struct ReaderInfo {
     std::string_view extension; // of the saved inputs; seeds: see seedExtensions()
 };
 
-constexpr std::array<ReaderInfo, 6> readers{{
+constexpr std::array<ReaderInfo, 7> readers{{
     {Reader::Face, "face", ".ctface"},
     {Reader::Part, "part", ".ctpart"},
     {Reader::Profile, "profile", ".ctprofile"},
     {Reader::Animation, "animation", ".ctanim"},
     {Reader::Movie, "movie", ".ctmovie"},
     {Reader::Xml, "xml", ".xml"},
+    {Reader::Import, "import", ".csv"}, // the importers of other tools' files (a tracker's CSV)
 }};
 
 std::vector<std::string> seedExtensions(Reader r) {
@@ -124,6 +125,7 @@ std::vector<std::string> seedExtensions(Reader r) {
     case Reader::Animation: return {".ctanim"};
     case Reader::Movie: return {".ctmovie"};
     case Reader::Xml: return {".ctface", ".ctpart", ".ctprofile", ".ctanim", ".ctmovie"};
+    case Reader::Import: return {".csv"};
     }
     return {};
 }
@@ -136,7 +138,7 @@ struct Outcome {
     bool accepted = false; // the input was read successfully (and everything after worked)
 };
 
-fs::path gProfileFile, gProfileBackFile;
+fs::path gProfileFile, gProfileBackFile, gImportFile;
 
 void writeBytes(const fs::path& p, const std::string& bytes) {
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -214,6 +216,25 @@ Outcome execute(Reader reader, const std::string& input, const fs::path& base, R
         std::string text = writeXmlText(animationToXml(a));
         gPhase = "read back";
         readAnimation(readXmlText(text, "fuzz-back.ctanim"));
+        break;
+    }
+    case Reader::Import: {
+        // Through the registry, as every command reads such a file; what it gives is written
+        // back as a movie script (or an animation) and read again.
+        gPhase = "write input file";
+        writeBytes(gImportFile, input);
+        gPhase = "read";
+        ImportedData d = test::plugins().importFile(gImportFile);
+        gPhase = "write back";
+        if (d.frames) {
+            std::string text = writeMovieScript(*d.frames);
+            gPhase = "read back";
+            readMovieScript(text, "fuzz-back.ctmovie");
+        } else {
+            std::string text = writeXmlText(animationToXml(d.animation));
+            gPhase = "read back";
+            readAnimation(readXmlText(text, "fuzz-back.ctanim"));
+        }
         break;
     }
     case Reader::Movie: {
@@ -457,7 +478,7 @@ std::string randomBytes(Rng& rng, std::size_t n) {
 
 class Mutator {
 public:
-    Mutator(Reader reader, const std::vector<Seed>& seeds, Dictionary dict) : xml_(reader != Reader::Movie), seeds_(seeds), dict_(std::move(dict)) {}
+    Mutator(Reader reader, const std::vector<Seed>& seeds, Dictionary dict) : xml_(reader != Reader::Movie && reader != Reader::Import), seeds_(seeds), dict_(std::move(dict)) {}
 
     // Applies one mutation; returns its description.
     std::string mutate(std::string& s, Rng& rng) {
@@ -919,7 +940,7 @@ struct Options {
     if (!problem.empty()) std::cerr << "chartoon-fuzz: " << problem << "\n";
     std::cerr << "usage: chartoon-fuzz READER --corpus DIR... [--seconds S] [--runs N] [--seed K] [--crashes DIR]\n"
                  "                     [--timeout S] [--memory MIB] [--replay FILE...] [--verbose]\n"
-                 "  READER: face, part, profile, animation, movie or xml\n"
+                 "  READER: face, part, profile, animation, movie, xml or import\n"
                  "  --seconds S   stop after S seconds (default 60 unless --runs is given)\n"
                  "  --runs N      stop after N executions\n"
                  "  --seed K      the random seed (default 1); a seed and a corpus give the same inputs\n"
@@ -995,6 +1016,7 @@ int main(int argc, char** argv) {
     std::string tmpName = "chartoon-fuzz-" + std::to_string(::getpid());
     gProfileFile = fs::temp_directory_path() / (tmpName + ".ctprofile");
     gProfileBackFile = fs::temp_directory_path() / (tmpName + "-back.ctprofile");
+    gImportFile = fs::temp_directory_path() / (tmpName + ".csv");
 
     // The component types must exist, or every face would be refused for the same reason.
     if (opt.reader == Reader::Face || opt.reader == Reader::Part || opt.reader == Reader::Profile) {
@@ -1060,6 +1082,7 @@ int main(int argc, char** argv) {
         }
         fs::remove(gProfileFile, ec);
         fs::remove(gProfileBackFile, ec);
+        fs::remove(gImportFile, ec);
         std::cout << "replay " << opt.readerName << ": " << executions << " inputs, " << findings.total << " findings\n";
         return findings.total ? 1 : 0;
     }
@@ -1119,6 +1142,7 @@ int main(int argc, char** argv) {
     double took = elapsed();
     fs::remove(gProfileFile, ec);
     fs::remove(gProfileBackFile, ec);
+    fs::remove(gImportFile, ec);
     std::cout << "  " << accepted << " read successfully, " << refused << " refused with chartoon::Error; slowest input "
               << static_cast<long>(slowest * 1000) << " ms (" << slowestWhat.substr(0, 300) << ")\n";
     for (const auto& [sig, n] : findings.bySignature)

@@ -118,3 +118,12 @@ TEST_CASE("broken Live Link Face takes are refused with their line, a skipped fr
     const auto& rows = d.frames->rows;
     CHECK(rows[3][0] == Approx((rows[2][0] + rows[4][0]) / 2));
 }
+
+TEST_CASE("a Live Link Face take that jumps more than a second is refused, not filled") {
+    REQUIRE(fs::exists(take));
+    auto lines = linesOf(take);
+    // 00:32:09:… becomes 00:32:19:… from line 11 on: ten seconds missing.
+    for (std::size_t i = 10; i < lines.size(); ++i) lines[i].replace(0, 8, "00:32:19");
+    const fs::path f = writeLines("jump.csv", lines);
+    CHECK_THROWS_WITH(test::plugins().importFile(f), Catch::StartsWith(f.string() + ":11: the timecode jumps"));
+}
