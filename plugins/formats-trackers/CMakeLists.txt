@@ -1,2 +1,2 @@
-# The tracker formats plugin (chartoon.formats-trackers): importers for what face trackers export, starting with Live Link Face's CSV takes.
-chartoon_add_plugin(chartoon-formats-trackers plugin.cpp live_link_csv.cpp)
+# The tracker formats plugin (chartoon.formats-trackers): importers for what face trackers export — Live Link Face takes and OpenFace FeatureExtraction, both CSV.
+chartoon_add_plugin(chartoon-formats-trackers plugin.cpp csv.cpp live_link_csv.cpp openface_csv.cpp)

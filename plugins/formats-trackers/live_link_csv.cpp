@@ -1,4 +1,5 @@
 #include "live_link_csv.hpp"
+#include "csv.hpp"
 
 #include <chartoon/error.hpp>
 #include <chartoon/input_file.hpp>
@@ -12,24 +13,6 @@
 
 namespace chartoon::formats {
 namespace {
-
-std::vector<std::string_view> splitCells(std::string_view line) {
-    std::vector<std::string_view> cells;
-    while (true) {
-        const auto comma = line.find(',');
-        std::string_view cell = line.substr(0, comma);
-        while (!cell.empty() && (cell.front() == ' ' || cell.front() == '\t')) cell.remove_prefix(1);
-        while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\t' || cell.back() == '\r')) cell.remove_suffix(1);
-        cells.push_back(cell);
-        if (comma == std::string_view::npos) break;
-        line.remove_prefix(comma + 1);
-    }
-    return cells;
-}
-
-bool lower(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); });
-}
 
 // The take's rate is not written in the file: the frame numbers tell it (they count up to
 // the rate within each second). A take of under a second is taken to be at the app's default.
@@ -75,7 +58,7 @@ ImporterType liveLinkCsvImporter() {
     t.sniff = [](const std::filesystem::path&, std::string_view head) {
         const auto eol = head.find('\n');
         const auto cells = splitCells(head.substr(0, eol));
-        return cells.size() > 2 && lower(cells[0], "Timecode") && lower(cells[1], "BlendShapeCount");
+        return cells.size() > 2 && equalsIgnoringCase(cells[0], "Timecode") && equalsIgnoringCase(cells[1], "BlendShapeCount");
     };
     t.read = [](const std::filesystem::path& file, Diagnostics* warnings) {
         const std::string name = file.string();
@@ -87,16 +70,16 @@ ImporterType liveLinkCsvImporter() {
         while (std::getline(in, line)) {
             ++lineNo;
             if (lineNo == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-            if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+            if (blankLine(line)) continue;
             const auto cells = splitCells(line);
             // Both spellings of the count column are written by versions of the app.
-            if (cells.size() < 3 || !lower(cells[0], "Timecode") || !lower(cells[1], "BlendShapeCount"))
+            if (cells.size() < 3 || !equalsIgnoringCase(cells[0], "Timecode") || !equalsIgnoringCase(cells[1], "BlendShapeCount"))
                 throw Error("not a Live Link Face take: the header must start with Timecode,BlendShapeCount", name, lineNo);
             for (std::size_t i = 2; i < cells.size(); ++i) {
                 const std::string_view c = cells[i];
                 if (c.empty()) throw Error("column " + std::to_string(i + 1) + " has no name", name, lineNo);
                 // Channel names become parameter ids and movie-script columns.
-                if (std::any_of(c.begin(), c.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == '"'; }))
+                if (!writableName(c))
                     throw Error("column " + std::to_string(i + 1) + "'s name holds a tab, a quote or a control character", name, lineNo);
                 if (std::find(columns.begin(), columns.end(), c) != columns.end())
                     throw Error("column '" + std::string(c) + "' appears twice in the header", name, lineNo);
@@ -110,7 +93,7 @@ ImporterType liveLinkCsvImporter() {
         bool crossedASecond = false;
         while (std::getline(in, line)) {
             ++lineNo;
-            if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+            if (blankLine(line)) continue;
             const auto cells = splitCells(line);
             if (cells.size() != columns.size() + 2)
                 throw Error("this row has " + std::to_string(cells.size()) + " cells; the header has " + std::to_string(columns.size() + 2), name, lineNo);

@@ -1,11 +1,15 @@
 // chartoon.formats-trackers — importers for face trackers' exports.
 #include "live_link_csv.hpp"
+#include "openface_csv.hpp"
 
 #include <chartoon/plugin.hpp>
 
 namespace {
 
-void registerPlugin(chartoon::Registry& r) { r.addImporter(chartoon::formats::liveLinkCsvImporter()); }
+void registerPlugin(chartoon::Registry& r) {
+    r.addImporter(chartoon::formats::liveLinkCsvImporter());
+    r.addImporter(chartoon::formats::openFaceCsvImporter());
+}
 
 } // namespace
 

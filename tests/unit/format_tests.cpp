@@ -127,3 +127,77 @@ TEST_CASE("a Live Link Face take that jumps more than a second is refused, not f
     const fs::path f = writeLines("jump.csv", lines);
     CHECK_THROWS_WITH(test::plugins().importFile(f), Catch::StartsWith(f.string() + ":11: the timecode jumps"));
 }
+
+namespace {
+
+const fs::path openFace = fs::path(CHARTOON_REALDATA_DIR) / "openface-pyfeat/OpenFace_Test.csv";
+
+int columnOf(const MovieScript& m, const std::string& c) { return m.column(c); }
+
+} // namespace
+
+TEST_CASE("a real OpenFace export (the older layout): frames from 1, action units, gaze and head pose") {
+    REQUIRE(fs::exists(openFace));
+    const ImporterType* imp = test::plugins().importerFor(openFace);
+    REQUIRE(imp);
+    CHECK(imp->id == "openface.csv");
+    Diagnostics warnings;
+    ImportedData d = test::plugins().importFile(openFace, &warnings);
+    REQUIRE(d.frames);
+    const MovieScript& m = *d.frames;
+    // 100 rows, frames 1…100; its timestamps step by 1 ms (an image sequence without a rate):
+    // read at OpenFace's 30 fps, with a warning.
+    CHECK(m.frames() == 100);
+    CHECK(m.fps == 30);
+    REQUIRE(warnings.warnings().size() == 1);
+    CHECK_THAT(warnings.warnings()[0].message(), Catch::Contains("the timestamps step by 0.001 s"));
+    // 6 gaze, 6 pose, 17 intensities and 18 presences; no landmarks.
+    CHECK(m.columns.size() == 47);
+    CHECK(columnOf(m, "x_0") < 0);
+    REQUIRE(columnOf(m, "AU01_r") >= 0);
+    REQUIRE(columnOf(m, "pose_Rx") >= 0);
+    const auto au1 = static_cast<std::size_t>(columnOf(m, "AU01_r"));
+    CHECK(m.rows[0][au1] == 0.6773);
+    CHECK(m.rows[1][au1] == 0.5958);
+    CHECK(m.rows[98][au1] == 0.2157);
+}
+
+TEST_CASE("OpenFace: failed frames are gaps filled from their neighbours, one face of several is read, broken rows are refused") {
+    const fs::path dir = test::outputDir() / "formats";
+    fs::create_directories(dir);
+    // OpenFace 2.x: face_id, and spaces after the commas. Frame 2 failed; face 1 appears too.
+    const fs::path two = dir / "openface2.csv";
+    test::writeFile(two, "frame, face_id, timestamp, confidence, success, gaze_angle_x, AU12_r, x_0\n"
+                         "1, 0, 0.000, 0.98, 1, 0.1, 1.0, 300\n"
+                         "1, 1, 0.000, 0.90, 1, 0.5, 4.0, 100\n"
+                         "2, 0, 0.040, 0.10, 0, 0.0, 0.0, 0\n"
+                         "3, 0, 0.080, 0.97, 1, 0.3, 2.0, 302\n");
+    Diagnostics warnings;
+    ImportedData d = test::plugins().importFile(two, &warnings);
+    REQUIRE(d.frames);
+    const MovieScript& m = *d.frames;
+    CHECK(m.fps == 25); // 40 ms steps
+    CHECK(m.columns == std::vector<std::string>{"gaze_angle_x", "AU12_r"});
+    REQUIRE(m.frames() == 3);
+    // Frame 2 failed: halfway between frames 1 and 3, not the zeros it holds.
+    CHECK(m.rows[1][0] == Approx(0.2));
+    CHECK(m.rows[1][1] == Approx(1.5));
+    CHECK(m.rows[0][1] == 1.0); // face 0's, not face 1's
+    REQUIRE(warnings.warnings().size() == 2);
+    CHECK_THAT(warnings.warnings()[0].message(), Catch::Contains("the file tracks 2 faces; face 0 (the first) is read"));
+    CHECK_THAT(warnings.warnings()[1].message(), Catch::Contains("1 frames without a tracked face were filled"));
+    auto refused = [&](const std::string& name, const std::string& text, const std::string& message) {
+        const fs::path f = dir / name;
+        test::writeFile(f, text);
+        INFO(name);
+        CHECK_THROWS_WITH(test::plugins().importFile(f), f.string() + ":" + message);
+    };
+    const std::string header = "frame, timestamp, confidence, success, AU12_r\n";
+    refused("of-ragged.csv", header + "1, 0, 1, 1, 0.5\n2, 0.04, 1, 1\n", "3: this row has 4 cells; the header has 5");
+    refused("of-text.csv", header + "1, 0, 1, 1, 0.5\n2, 0.04, 1, 1, big\n", "3: AU12_r: 'big' is not a number");
+    refused("of-back.csv", header + "2, 0.04, 1, 1, 0.5\n1, 0, 1, 1, 0.5\n", "3: frame 1 comes after frame 2");
+    refused("of-frame.csv", header + "1.5, 0, 1, 1, 0.5\n", "2: frame '1.5' is not a frame number (a whole number up to 1000000)");
+    const fs::path failed = dir / "of-failed.csv";
+    test::writeFile(failed, header + "1, 0, 0.1, 0, 0.5\n");
+    CHECK_THROWS_WITH(test::plugins().importFile(failed), failed.string() + ": OpenFace tracked no face in any frame (success is 0 throughout)");
+}
