@@ -2,3 +2,4 @@
 add_subdirectory(operators)
 add_subdirectory(formats-native)
 add_subdirectory(formats-trackers)
+add_subdirectory(formats-lipsync)

@@ -79,7 +79,7 @@ add_dependencies(cli-tests chartoon chartoon-test-plugins)
 # Every suite needs the first-party plugins built.
 foreach(suite model-tests structure-tests core-tests contract-tests format-tests animation-tests player-tests render-tests plugin-tests cli-tests)
   add_dependencies(${suite} chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
-    chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators chartoon-formats-native chartoon-formats-trackers)
+    chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators chartoon-formats-native chartoon-formats-trackers chartoon-formats-lipsync)
 endforeach()
 
 # Installs the build into a scratch prefix, builds tests/out-of-tree-plugin against the
@@ -106,7 +106,7 @@ set_tests_properties(plugin-tutorials PROPERTIES TIMEOUT 600)
 add_executable(studio-tests gui/studio_gui_tests.cpp)
 target_link_libraries(studio-tests PRIVATE chartoon-studio-ui chartoon-test-support Catch2::Catch2 chartoon_warnings)
 add_dependencies(studio-tests chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
-  chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators chartoon-formats-native chartoon-formats-trackers)
+  chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators chartoon-formats-native chartoon-formats-trackers chartoon-formats-lipsync)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME studio-gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:studio-tests>)
 set_tests_properties(studio-gui PROPERTIES TIMEOUT 300

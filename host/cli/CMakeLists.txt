@@ -1,4 +1,4 @@
-# The `chartoon` command: render (images, videos), pose, profile, validate, plugins, insert, library, sample, op, ops and bench.
+# The `chartoon` command: render (images, videos), pose, profile, validate, plugins, formats, channels, insert, library, sample, op, ops and bench.
 add_executable(chartoon
   main.cpp
   cli_support.cpp
@@ -7,6 +7,7 @@ add_executable(chartoon
   profile_command.cpp
   validate_command.cpp
   plugins_command.cpp
+  channels_command.cpp
   insert_command.cpp
   animation_commands.cpp
   bench_command.cpp)

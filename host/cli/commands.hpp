@@ -16,6 +16,7 @@ Action addProfileCommand(CLI::App& app);
 Action addValidateCommand(CLI::App& app);
 Action addPluginsCommand(CLI::App& app);
 Action addFormatsCommand(CLI::App& app);
+Action addChannelsCommand(CLI::App& app);
 Action addInsertCommand(CLI::App& app);
 Action addLibraryCommand(CLI::App& app);
 Action addSampleCommand(CLI::App& app);

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     add(addValidateCommand);
     add(addPluginsCommand);
     add(addFormatsCommand);
+    add(addChannelsCommand);
     add(addInsertCommand);
     add(addLibraryCommand);
     add(addSampleCommand);

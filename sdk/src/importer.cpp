@@ -77,12 +77,12 @@ const ImporterType* Registry::importerFor(const std::filesystem::path& file) con
         if (!t->sniff || sniffs(*t, file, head)) return t.get();
         if (!byName) byName = t.get();
     }
-    // Named like one but not recognised: that importer says what is wrong with it.
-    if (byName) return byName;
+    // Another format's, renamed: known by its content.
     if (!head.empty())
         for (const auto& [id, t] : importers_)
             if (t->sniff && sniffs(*t, file, head)) return t.get();
-    return nullptr;
+    // Named like one but not recognised: that importer says what is wrong with it.
+    return byName;
 }
 
 ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics* warnings) const {

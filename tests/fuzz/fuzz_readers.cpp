@@ -125,7 +125,7 @@ std::vector<std::string> seedExtensions(Reader r) {
     case Reader::Animation: return {".ctanim"};
     case Reader::Movie: return {".ctmovie"};
     case Reader::Xml: return {".ctface", ".ctpart", ".ctprofile", ".ctanim", ".ctmovie"};
-    case Reader::Import: return {".csv"};
+    case Reader::Import: return {".csv", ".tsv", ".json"}; // and .xml: Rhubarb's, see seeds()
     }
     return {};
 }
@@ -139,6 +139,9 @@ struct Outcome {
 };
 
 fs::path gProfileFile, gProfileBackFile, gImportFile;
+// The import reader writes its input under the seed's extension, so that the importers of
+// that extension (and the sniffs of the others) are the ones tried.
+std::string gSeedExtension = ".csv";
 
 void writeBytes(const fs::path& p, const std::string& bytes) {
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -222,9 +225,10 @@ Outcome execute(Reader reader, const std::string& input, const fs::path& base, R
         // Through the registry, as every command reads such a file; what it gives is written
         // back as a movie script (or an animation) and read again.
         gPhase = "write input file";
-        writeBytes(gImportFile, input);
+        const fs::path file = fs::path(gImportFile).replace_extension(gSeedExtension);
+        writeBytes(file, input);
         gPhase = "read";
-        ImportedData d = test::plugins().importFile(gImportFile);
+        ImportedData d = test::plugins().importFile(file);
         gPhase = "write back";
         if (d.frames) {
             std::string text = writeMovieScript(*d.frames);
@@ -1077,12 +1081,13 @@ int main(int argc, char** argv) {
                 return 2;
             }
             std::size_t before = findings.total;
+            gSeedExtension = fs::path(f).extension().string();
             bool ok = run(*text, fs::absolute(f).parent_path(), f.string(), false);
             std::cout << f.string() << ": " << (findings.total > before ? "FINDING" : ok ? "read" : "refused") << "\n";
         }
         fs::remove(gProfileFile, ec);
         fs::remove(gProfileBackFile, ec);
-        fs::remove(gImportFile, ec);
+        for (const char* e : {".csv", ".tsv", ".json", ".xml"}) fs::remove(fs::path(gImportFile).replace_extension(e), ec);
         std::cout << "replay " << opt.readerName << ": " << executions << " inputs, " << findings.total << " findings\n";
         return findings.total ? 1 : 0;
     }
@@ -1112,7 +1117,10 @@ int main(int argc, char** argv) {
     constexpr std::size_t poolSize = 256;
 
     // Each seed once as it is, then mutants until the time or the runs are used up.
-    for (std::size_t i = 0; i < seeds.size(); ++i) run(seeds[i].text, seeds[i].base, seeds[i].name + " (unmutated)", true);
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+        gSeedExtension = fs::path(seeds[i].name).extension().string();
+        run(seeds[i].text, seeds[i].base, seeds[i].name + " (unmutated)", true);
+    }
     while ((opt.runs == 0 || executions < opt.runs) && (opt.seconds < 0 || elapsed() < opt.seconds)) {
         std::size_t seedIndex;
         std::string input;
@@ -1133,6 +1141,7 @@ int main(int argc, char** argv) {
         description += "; mutations:";
         for (std::size_t m = 0; m < count; ++m) description += (m ? "; " : " ") + mutator.mutate(input, rng);
         if (input.size() > maxInputBytes) input.resize(maxInputBytes);
+        gSeedExtension = fs::path(seeds[seedIndex].name).extension().string();
         if (run(input, seeds[seedIndex].base, description, true)) {
             if (pool.size() < poolSize) pool.push_back({input, seedIndex});
             else pool[rng.below(poolSize)] = {input, seedIndex};
@@ -1142,7 +1151,7 @@ int main(int argc, char** argv) {
     double took = elapsed();
     fs::remove(gProfileFile, ec);
     fs::remove(gProfileBackFile, ec);
-    fs::remove(gImportFile, ec);
+    for (const char* e : {".csv", ".tsv", ".json", ".xml"}) fs::remove(fs::path(gImportFile).replace_extension(e), ec);
     std::cout << "  " << accepted << " read successfully, " << refused << " refused with chartoon::Error; slowest input "
               << static_cast<long>(slowest * 1000) << " ms (" << slowestWhat.substr(0, 300) << ")\n";
     for (const auto& [sig, n] : findings.bySignature)

@@ -348,3 +348,17 @@ TEST_CASE("cli: formats lists the importers, and a source with a rate of its own
     CHECK(text.status == 1);
     CHECK_THAT(text.err, Catch::Contains("README.md: no importer reads this file"));
 }
+
+TEST_CASE("cli: channels says what a file holds") {
+    auto r = test::runChartoon("channels " + q(fs::path(CHARTOON_SOURCE_DIR) / "tests/data/formats/rhubarb-cues.tsv"));
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("read by rhubarb.tsv (Rhubarb Lip Sync mouth cues (TSV))"));
+    CHECK_THAT(r.out, Catch::Contains("knots (no frame rate of its own), 0.6 s"));
+    CHECK_THAT(r.out, Catch::Contains("9 channels: viseme.A viseme.B"));
+    CHECK_THAT(r.out, Catch::Contains("label track 'mouth': 6 labels — X 0–0.12, B 0.12–0.3, E 0.3–0.41, F 0.41–0.52, A 0.52–0.6, X 0.6–0.6"));
+    auto take = test::runChartoon("channels " + q(fs::path(CHARTOON_SOURCE_DIR) / "tests/data/formats/live-link-take.csv"));
+    REQUIRE(take.status == 0);
+    // 01:02:03:58.5 … 01:02:04:03.5 at 60 fps: frames 0…5, one (4) missing and filled.
+    CHECK_THAT(take.out, Catch::Contains("6 frames at 60 fps, 0.083 s"));
+    CHECK_THAT(take.err, Catch::Contains("1 frames missing from the take were filled"));
+}

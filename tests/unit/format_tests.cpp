@@ -201,3 +201,54 @@ TEST_CASE("OpenFace: failed frames are gaps filled from their neighbours, one fa
     test::writeFile(failed, header + "1, 0, 0.1, 0, 0.5\n");
     CHECK_THROWS_WITH(test::plugins().importFile(failed), failed.string() + ": OpenFace tracked no face in any frame (success is 0 throughout)");
 }
+
+TEST_CASE("Rhubarb's mouth cues in all three of its formats: one label track, a channel per shape") {
+    const fs::path dir = fs::path(CHARTOON_REALDATA_DIR) / "rhubarb-official-readme-examples";
+    REQUIRE(fs::exists(dir / "hi.tsv"));
+    const std::vector<Label> expected{{0, 0.05, "X"}, {0.05, 0.27, "D"}, {0.27, 0.31, "C"}, {0.31, 0.43, "B"}, {0.43, 0.47, "X"}};
+    for (const char* ext : {"xml", "json", "tsv"}) {
+        INFO(ext);
+        const fs::path f = dir / (std::string("hi.") + ext);
+        REQUIRE(test::plugins().importerFor(f));
+        CHECK(test::plugins().importerFor(f)->id == std::string("rhubarb.") + ext);
+        ImportedData d = test::plugins().importFile(f);
+        REQUIRE(d.labels.size() == 1);
+        CHECK(d.labels[0].name == "mouth");
+        // TSV gives starts only: each cue lasts until the next starts, and its last line (X
+        // again at 0.47, where the sound ends) extends the X before it: the same five cues.
+        CHECK(d.labels[0].labels == expected);
+        // viseme.D is 1 from 0.05 to 0.27 and 0 around; viseme.C from 0.27 to 0.31.
+        const Channel* vd = d.animation.find("viseme.D");
+        const Channel* vc = d.animation.find("viseme.C");
+        REQUIRE(vd);
+        REQUIRE(vc);
+        CHECK(vd->valueAt(0.02, 0) == 0);
+        CHECK(vd->valueAt(0.1, 0) == 1);
+        CHECK(vd->valueAt(0.3, 0) == 0);
+        CHECK(vc->valueAt(0.29, 0) == 1);
+        CHECK(d.animation.channels.size() == 9);
+        CHECK_FALSE(d.frames);
+    }
+}
+
+TEST_CASE("broken mouth cues are refused with their line") {
+    const fs::path dir = test::outputDir() / "formats";
+    fs::create_directories(dir);
+    auto refused = [&](const std::string& name, const std::string& text, const std::string& message) {
+        const fs::path f = dir / name;
+        test::writeFile(f, text);
+        INFO(name);
+        CHECK_THROWS_WITH(test::plugins().importFile(f), f.string() + ":" + message);
+    };
+    refused("space.tsv", "0.00\tX\n0.05 D\n", "2: expected a time and a mouth shape separated by a tab, like 0.05<tab>D");
+    refused("shape.tsv", "0.00\tX\n0.05\tQ\n", "2: 'Q' is not a mouth shape (A to H, or X)");
+    refused("order.tsv", "0.00\tX\n0.30\tD\n0.10\tC\n", "3: the cue starts (0.1 s) before the one before it (0.3 s)");
+    refused("no-end.xml", "<rhubarbResult>\n<mouthCues>\n<mouthCue start=\"0\">X</mouthCue>\n</mouthCues>\n</rhubarbResult>\n",
+            "3: <mouthCue> needs the attribute 'end'");
+    refused("backwards.xml", "<rhubarbResult><mouthCues>\n<mouthCue start=\"0.5\" end=\"0.2\">A</mouthCue>\n</mouthCues></rhubarbResult>\n",
+            "2: the cue ends (0.2 s) before it starts (0.5 s)");
+    refused("bad.json", "{\n  \"mouthCues\": [\n    { \"start\": 0, \"end\": 0.1, \"value\": \"X\" },,\n  ]\n}\n", "3: not well-formed JSON");
+    refused("value.json", "{\n\"mouthCues\": [\n{ \"start\": 0, \"end\": 0.1 }\n]\n}\n",
+            "3: mouth cue 1 needs a numeric start and end and a value (its shape)");
+    refused("other.json", "{ \"mouthCues\": 3 }\n", "1: not Rhubarb's JSON: it has no \"mouthCues\" list");
+}

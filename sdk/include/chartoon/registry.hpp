@@ -89,9 +89,9 @@ public:
     const ImporterType* importerType(std::string_view id) const;
     std::vector<const ImporterType*> importerTypes() const; // sorted by id
     // The importer of a file: among those naming its extension, the first whose sniff accepts
-    // its first bytes (or that has none), else the first of them (its reader says what is
-    // wrong); with no importer naming it, any whose sniff accepts the bytes (a renamed file).
-    // nullptr when none reads it.
+    // its first bytes (or that has none); else any other whose sniff accepts them (a renamed
+    // file); else the first naming the extension (its reader says what is wrong). nullptr
+    // when none would read it.
     const ImporterType* importerFor(const std::filesystem::path& file) const;
     // Reads a file with its importer; throws chartoon::Error naming the file when none reads
     // it, and turns anything else the importer throws into an Error naming it and its plugin.
