@@ -1036,6 +1036,13 @@ int main(int argc, char** argv) {
     findings.dir = opt.crashes;
     findings.readerName = opt.readerName;
     findings.extension = opt.extension;
+    // The import reader's inputs (and so its saved findings) take their seed's extension.
+    auto useSeedExtension = [&](const fs::path& seed) {
+        gSeedExtension = seed.extension().string();
+        if (opt.reader != Reader::Import || gSeedExtension.size() >= sizeof gExtension) return;
+        std::strcpy(gExtension, gSeedExtension.c_str());
+        findings.extension = gSeedExtension;
+    };
     installSignalHandlers();
     Rng rng(opt.seed);
     std::uint64_t executions = 0, accepted = 0, refused = 0;
@@ -1081,7 +1088,7 @@ int main(int argc, char** argv) {
                 return 2;
             }
             std::size_t before = findings.total;
-            gSeedExtension = fs::path(f).extension().string();
+            useSeedExtension(f);
             bool ok = run(*text, fs::absolute(f).parent_path(), f.string(), false);
             std::cout << f.string() << ": " << (findings.total > before ? "FINDING" : ok ? "read" : "refused") << "\n";
         }
@@ -1118,7 +1125,7 @@ int main(int argc, char** argv) {
 
     // Each seed once as it is, then mutants until the time or the runs are used up.
     for (std::size_t i = 0; i < seeds.size(); ++i) {
-        gSeedExtension = fs::path(seeds[i].name).extension().string();
+        useSeedExtension(seeds[i].name);
         run(seeds[i].text, seeds[i].base, seeds[i].name + " (unmutated)", true);
     }
     while ((opt.runs == 0 || executions < opt.runs) && (opt.seconds < 0 || elapsed() < opt.seconds)) {
@@ -1141,7 +1148,7 @@ int main(int argc, char** argv) {
         description += "; mutations:";
         for (std::size_t m = 0; m < count; ++m) description += (m ? "; " : " ") + mutator.mutate(input, rng);
         if (input.size() > maxInputBytes) input.resize(maxInputBytes);
-        gSeedExtension = fs::path(seeds[seedIndex].name).extension().string();
+        useSeedExtension(seeds[seedIndex].name);
         if (run(input, seeds[seedIndex].base, description, true)) {
             if (pool.size() < poolSize) pool.push_back({input, seedIndex});
             else pool[rng.below(poolSize)] = {input, seedIndex};
