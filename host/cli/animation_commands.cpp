@@ -96,6 +96,9 @@ Action addOpCommand(CLI::App& app) {
     return [a] {
         const OperatorType* op = registry().operatorType(a->name);
         if (!op) throw UserError("no operator '" + a->name + "' (`chartoon ops` lists them)");
+        for (const std::string* out : {&a->output, &a->clip})
+            if (!out->empty() && std::filesystem::path(*out).extension() != ".ctanim")
+                throw UserError("op writes animations (.ctanim), not '" + *out + "'; `chartoon sample` makes a movie script of one");
         core::AnimationDocument doc(readAnimationOrMovie(a->anim), a->anim);
         OperatorCall call;
         call.t0 = a->from.value_or(0);

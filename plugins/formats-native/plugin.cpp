@@ -5,6 +5,9 @@
 #include <chartoon/movie_script.hpp>
 #include <chartoon/plugin.hpp>
 
+#include <cctype>
+#include <string>
+
 namespace {
 
 using namespace chartoon;
@@ -29,7 +32,23 @@ ImporterType movieImporter() {
     t.id = "chartoon.ctmovie";
     t.displayName = "CharToon movie script";
     t.extensions = {".ctmovie"};
-    // Tab-separated text has no mark of its own: known by its extension.
+    // Text: "#" lines, then a header of frame and time columns (tabs, or commas from a
+    // spreadsheet). Known by that when renamed; never by XML.
+    t.sniff = [](const std::filesystem::path&, std::string_view head) {
+        std::size_t at = 0;
+        if (head.substr(0, 3) == "\xEF\xBB\xBF") at = 3;
+        while (at < head.size()) {
+            const auto eol = head.find('\n', at);
+            std::string_view line = head.substr(at, eol == std::string_view::npos ? std::string_view::npos : eol - at);
+            at = eol == std::string_view::npos ? head.size() : eol + 1;
+            while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
+            if (line.empty() || line.front() == '#') continue;
+            std::string low(line.substr(0, 12));
+            for (auto& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+            return low.starts_with("frame\ttime") || low.starts_with("frame,time") || low.starts_with("\"frame\"");
+        }
+        return false;
+    };
     t.read = [](const std::filesystem::path& file, Diagnostics*) {
         ImportedData d;
         d.frames = loadMovieScript(file);

@@ -102,6 +102,8 @@ ImporterType liveLinkCsvImporter() {
                 throw Error("'" + std::string(cells[0]) + "' is not a timecode like 00:32:09:07.867", name, lineNo);
             if (r.frames >= limits::frameRate)
                 throw Error("frame " + formatNumber(r.frames) + " of the timecode is past any frame rate (at most " + formatNumber(limits::frameRate) + ")", name, lineNo);
+            if (auto count = parseNumber(cells[1]); !count || *count < 0 || *count != std::floor(*count))
+                throw Error("the blendshape count '" + std::string(cells[1]) + "' is not a whole number", name, lineNo);
             r.values.reserve(columns.size());
             for (std::size_t i = 2; i < cells.size(); ++i) {
                 auto v = parseNumber(cells[i]);
@@ -132,7 +134,7 @@ ImporterType liveLinkCsvImporter() {
             // The app drops a frame now and then; a jump of more than a second is not that
             // but a take cut or joined, and filling it would invent motion.
             if (previous >= 0 && index - previous > static_cast<long>(fps))
-                throw Error("the timecode jumps " + formatNumber(static_cast<double>(index - previous) / fps) + " s ahead; frames dropped by the app are filled only up to a second",
+                throw Error("the timecode jumps " + formatNumber(std::round(static_cast<double>(index - previous) / fps * 100) / 100) + " s ahead; frames dropped by the app are filled only up to a second",
                             name, r.line);
             if (previous >= 0 && index > previous + 1) {
                 const std::vector<double> before = m.rows.back();
@@ -148,7 +150,7 @@ ImporterType liveLinkCsvImporter() {
             previous = index;
         }
         if (filled && warnings)
-            warnings->warn(Error(std::to_string(filled) + " frames missing from the take were filled in between their neighbours", name));
+            warnings->warn(Error(std::to_string(filled) + (filled == 1 ? " frame" : " frames") + " missing from the take filled in between its neighbours", name));
         ImportedData d;
         d.frames = std::move(m);
         return d;

@@ -72,6 +72,7 @@ Animation readAnimation(const XmlDocument& doc) {
     r.expectRoot(root, "chartoon-animation", animationFormatVersion, "animation");
     Animation a;
     a.name = r.string(root, "name");
+    (void)root.attribute("duration"); // written for people reading the file: known, not needed
     Diagnostics diag;
     for (const auto& ce : root.children) {
         try {

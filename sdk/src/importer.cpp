@@ -89,16 +89,37 @@ ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics
     checkInputFile(file, limits::movieBytes, "file of values over time");
     const ImporterType* t = importerFor(file);
     if (!t) {
-        std::string known;
+        std::vector<std::string> exts;
         for (const auto& [id, imp] : importers_)
-            for (const auto& e : imp->extensions) known += (known.empty() ? "" : ", ") + e;
+            for (const auto& e : imp->extensions)
+                if (std::find(exts.begin(), exts.end(), e) == exts.end()) exts.push_back(e);
+        std::sort(exts.begin(), exts.end());
+        std::string known;
+        for (const auto& e : exts) known += (known.empty() ? "" : ", ") + e;
         throw Error("no importer reads this file (`chartoon formats` lists them: " + (known.empty() ? std::string("none loaded") : known) + ")",
                     file.string());
     }
+    // Chosen by its extension alone (no sniff recognised the file): say which formats were
+    // tried, with the reader's own reason.
+    std::string others;
+    if (t->sniff) {
+        std::error_code ec;
+        const std::string head = headOf(file);
+        if (!sniffs(*t, file, head)) {
+            std::string ext = file.extension().string();
+            std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            for (const auto& [id, imp] : importers_)
+                if (std::find(imp->extensions.begin(), imp->extensions.end(), ext) != imp->extensions.end())
+                    others += (others.empty() ? "" : ", ") + imp->displayName;
+        }
+    }
     try {
         return t->read(file, warnings);
-    } catch (const Error&) {
-        throw;
+    } catch (const Error& e) {
+        if (others.find(", ") == std::string::npos) throw;
+        throw Error("not a file of any format read as " + file.extension().string() + " (" + others + "); as a " + t->displayName + ": " +
+                        e.message(),
+                    e.file(), e.line());
     } catch (const std::bad_alloc&) {
         throw;
     } catch (const std::exception& e) {

@@ -347,6 +347,20 @@ TEST_CASE("cli: formats lists the importers, and a source with a rate of its own
     auto text = test::runChartoon("validate " + q(fs::path(CHARTOON_SOURCE_DIR) / "README.md"));
     CHECK(text.status == 1);
     CHECK_THAT(text.err, Catch::Contains("README.md: no importer reads this file"));
+    // op writes animations only; a movie script is sample's.
+    auto wrong = test::runChartoon("op smooth " + q(anim) + " -o " + q(dir / "x.ctmovie"));
+    CHECK(wrong.status == 2);
+    CHECK_THAT(wrong.err, Catch::Contains("op writes animations (.ctanim), not"));
+    // A movie script renamed is known by its content; an animation named .ctmovie is read as one.
+    fs::copy_file(dir / "m.ctmovie", dir / "m.txt");
+    CHECK(test::runChartoon("validate " + q(dir / "m.txt")).status == 0);
+    fs::copy_file(anim, dir / "anim.ctmovie");
+    CHECK(test::runChartoon("validate " + q(dir / "anim.ctmovie")).status == 0);
+    // A source whose channels the face has none of says so once.
+    auto none = test::runChartoon("render " + q(face) + " -a " + q(fs::path(CHARTOON_SOURCE_DIR) / "tests/data/formats/live-link-take.csv") +
+                                  " -o " + q(dir / "n%03d.png"));
+    REQUIRE(none.status == 0);
+    CHECK_THAT(none.err, Catch::Contains("none of its 9 channels is a parameter of the face, which stays at its neutral"));
 }
 
 TEST_CASE("cli: channels says what a file holds") {
@@ -360,5 +374,5 @@ TEST_CASE("cli: channels says what a file holds") {
     REQUIRE(take.status == 0);
     // 01:02:03:58.5 … 01:02:04:03.5 at 60 fps: frames 0…5, one (4) missing and filled.
     CHECK_THAT(take.out, Catch::Contains("6 frames at 60 fps, 0.083 s"));
-    CHECK_THAT(take.err, Catch::Contains("1 frames missing from the take were filled"));
+    CHECK_THAT(take.err, Catch::Contains("1 frame missing from the take filled"));
 }

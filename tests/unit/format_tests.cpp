@@ -100,7 +100,10 @@ TEST_CASE("broken Live Link Face takes are refused with their line, a skipped fr
     {
         auto l = lines; // named .csv, but not a take: its reader says why
         l[0].replace(0, 8, "Time");
-        refused("other.csv", l, "1: not a Live Link Face take: the header must start with Timecode,BlendShapeCount");
+        // Named .csv but neither format: both are named, with the first one's reason.
+        refused("other.csv", l,
+                "1: not a file of any format read as .csv (Live Link Face take (CSV), OpenFace FeatureExtraction (CSV)); as a Live Link Face "
+                "take (CSV): not a Live Link Face take: the header must start with Timecode,BlendShapeCount");
     }
     // The other spelling of the count column, and a frame the app dropped: filled in between.
     auto l = lines;
@@ -113,7 +116,7 @@ TEST_CASE("broken Live Link Face takes are refused with their line, a skipped fr
     REQUIRE(d.frames);
     CHECK(d.frames->frames() == 328);
     REQUIRE(warnings.warnings().size() == 1);
-    CHECK_THAT(warnings.warnings()[0].message(), Catch::Contains("1 frames missing from the take were filled in between"));
+    CHECK_THAT(warnings.warnings()[0].message(), Catch::Contains("1 frame missing from the take filled in between its neighbours"));
     // Frame 3 (the dropped row) lies halfway between frames 2 and 4.
     const auto& rows = d.frames->rows;
     CHECK(rows[3][0] == Approx((rows[2][0] + rows[4][0]) / 2));

@@ -18,9 +18,23 @@ void MovieSource::valuesAt(double t, ParameterValues& out) const {
 
 std::unique_ptr<ValueSource> makeValueSource(ImportedData data, const Profile& profile, const std::string& name,
                                              std::vector<std::string>* warnings) {
-    if (warnings)
-        for (const auto& c : data.channelNames())
-            if (!profile.find(c)) warnings->push_back(name + ": channel '" + c + "' is not a parameter of the face; ignored");
+    if (warnings) {
+        // One line, however many: a tracker's 61 channels on a face that has none of them
+        // is one fact (mapping a source onto a face's parameters is a .ctmap's work).
+        const auto names = data.channelNames();
+        std::vector<std::string> unknown;
+        for (const auto& c : names)
+            if (!profile.find(c)) unknown.push_back(c);
+        if (!unknown.empty() && unknown.size() == names.size()) {
+            warnings->push_back(name + ": none of its " + std::to_string(names.size()) + " channels is a parameter of the face, which stays at its neutral");
+        } else if (!unknown.empty()) {
+            std::string list;
+            for (std::size_t i = 0; i < unknown.size() && i < 6; ++i) list += (i ? ", " : "") + unknown[i];
+            if (unknown.size() > 6) list += ", … (" + std::to_string(unknown.size()) + " in all)";
+            warnings->push_back(name + (unknown.size() == 1 ? ": channel " : ": channels ") + list + (unknown.size() == 1 ? " is" : " are") +
+                                " not parameters of the face; ignored");
+        }
+    }
     if (data.frames) return std::make_unique<MovieSource>(std::move(*data.frames));
     return std::make_unique<AnimationSource>(std::move(data.animation));
 }
