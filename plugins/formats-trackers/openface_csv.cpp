@@ -48,6 +48,7 @@ ImporterType openFaceCsvImporter() {
         std::string line;
         int lineNo = 0;
         int frameCol = -1, faceCol = -1, timeCol = -1, successCol = -1;
+        std::size_t headerCells = 0; // for ragged rows
         std::vector<int> channelCols;
         std::vector<std::string> columns;
         while (std::getline(in, line)) {
@@ -55,6 +56,7 @@ ImporterType openFaceCsvImporter() {
             if (lineNo == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
             if (blankLine(line)) continue;
             const auto cells = splitCells(line);
+            headerCells = cells.size();
             std::set<std::string_view> seen;
             for (std::size_t i = 0; i < cells.size(); ++i) {
                 const std::string_view c = cells[i];
@@ -74,14 +76,6 @@ ImporterType openFaceCsvImporter() {
             break;
         }
         if (frameCol < 0) throw Error("the file is empty", name);
-        std::size_t headerCells = 0;
-        {
-            // The header's cell count, for ragged rows.
-            std::ifstream again(file, std::ios::binary);
-            std::string h;
-            while (std::getline(again, h) && blankLine(h)) {}
-            headerCells = splitCells(h).size();
-        }
         std::vector<Sample> samples;
         std::set<long> faces;
         long face = -1; // the one read: the first in the file

@@ -64,13 +64,21 @@ bool sniffs(const ImporterType& t, const std::filesystem::path& file, std::strin
     }
 }
 
-} // namespace
-
-const ImporterType* Registry::importerFor(const std::filesystem::path& file) const {
+std::string lowerExtension(const std::filesystem::path& file) {
     std::string ext = file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+} // namespace
+
+// The choice of importerFor(); `recognised` says whether a sniff (or the absence of one)
+// chose it, rather than the extension alone.
+const ImporterType* Registry::chooseImporter(const std::filesystem::path& file, bool& recognised) const {
+    const std::string ext = lowerExtension(file);
     std::error_code ec;
     const std::string head = std::filesystem::is_regular_file(file, ec) ? headOf(file) : std::string();
+    recognised = true;
     const ImporterType* byName = nullptr;
     for (const auto& [id, t] : importers_) {
         if (std::find(t->extensions.begin(), t->extensions.end(), ext) == t->extensions.end()) continue;
@@ -82,12 +90,19 @@ const ImporterType* Registry::importerFor(const std::filesystem::path& file) con
         for (const auto& [id, t] : importers_)
             if (t->sniff && sniffs(*t, file, head)) return t.get();
     // Named like one but not recognised: that importer says what is wrong with it.
+    recognised = false;
     return byName;
+}
+
+const ImporterType* Registry::importerFor(const std::filesystem::path& file) const {
+    bool recognised = false;
+    return chooseImporter(file, recognised);
 }
 
 ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics* warnings) const {
     checkInputFile(file, limits::movieBytes, "file of values over time");
-    const ImporterType* t = importerFor(file);
+    bool recognised = false;
+    const ImporterType* t = chooseImporter(file, recognised);
     if (!t) {
         std::vector<std::string> exts;
         for (const auto& [id, imp] : importers_)
@@ -102,16 +117,11 @@ ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics
     // Chosen by its extension alone (no sniff recognised the file): say which formats were
     // tried, with the reader's own reason.
     std::string others;
-    if (t->sniff) {
-        std::error_code ec;
-        const std::string head = headOf(file);
-        if (!sniffs(*t, file, head)) {
-            std::string ext = file.extension().string();
-            std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            for (const auto& [id, imp] : importers_)
-                if (std::find(imp->extensions.begin(), imp->extensions.end(), ext) != imp->extensions.end())
-                    others += (others.empty() ? "" : ", ") + imp->displayName;
-        }
+    if (!recognised) {
+        const std::string ext = lowerExtension(file);
+        for (const auto& [id, imp] : importers_)
+            if (std::find(imp->extensions.begin(), imp->extensions.end(), ext) != imp->extensions.end())
+                others += (others.empty() ? "" : ", ") + imp->displayName;
     }
     try {
         return t->read(file, warnings);

@@ -113,6 +113,7 @@ private:
     std::map<std::string, std::shared_ptr<ComponentType>, std::less<>> componentTypes_;
     std::map<std::string, std::shared_ptr<OperatorType>, std::less<>> operators_;
     std::map<std::string, std::shared_ptr<ImporterType>, std::less<>> importers_;
+    const ImporterType* chooseImporter(const std::filesystem::path& file, bool& recognised) const;
 };
 
 } // namespace chartoon
