@@ -5,6 +5,9 @@
 #include "test_support.hpp"
 
 #include <chartoon/live_source.hpp>
+#include <chartoon/face_io.hpp>
+#include <chartoon/mapping/map_file.hpp>
+#include <chartoon/mapping/mapper.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -509,4 +512,96 @@ TEST_CASE("LLV recordings import as Live Link frames at the stream's rate, gaps 
     gzwrite(out, all.data(), 5 + 10 * 324 + 100);
     gzclose(out);
     CHECK_THAT(test::importError(cut), Catch::Contains("cut.gesichter: the recording ends in frame 11 of 3660"));
+}
+
+namespace {
+
+// One frame through a protocol's encoder and decoder, as a sender and the player would see it.
+Seen sentAndRead(const std::string& name, const std::vector<std::string>& channels, const std::vector<double>& values) {
+    Diagnostics warnings;
+    auto e = protocol(name).createEncoder(channels, &warnings);
+    std::vector<std::vector<unsigned char>> packets;
+    e->encode(0, values, packets);
+    auto d = protocol(name).createDecoder();
+    Sink s;
+    for (const auto& p : packets) REQUIRE(decode(*d, p, s) == LiveDecode::Frames);
+    REQUIRE(s.frames.size() == 1);
+    return s.frames.back();
+}
+
+// The face's values for one decoded frame, through a shipped map; `calibration` frames of
+// `rest` come first, for maps whose rests are a take's opening mean.
+ParameterValues throughMap(const std::string& mapName, const Face& face, const Seen& rest, const Seen& frame, int calibration) {
+    const mapping::MapFile m = mapping::loadMap(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/maps" / mapName);
+    Diagnostics bindWarnings;
+    mapping::Mapper mapper(m, frame.channels, face.profile, &bindWarnings);
+    for (const auto& w : bindWarnings.warnings()) UNSCOPED_INFO(w.what());
+    CHECK(bindWarnings.warnings().empty());
+    CHECK(mapper.parameters().size() == m.entries.size());
+    ParameterValues v(face.profile);
+    for (int i = 0; i < calibration; ++i) {
+        std::copy(rest.values.begin(), rest.values.end(), mapper.inputs().begin());
+        mapper.observe();
+        mapper.map(v);
+    }
+    std::copy(frame.values.begin(), frame.values.end(), mapper.inputs().begin());
+    mapper.observe();
+    mapper.map(v);
+    return v;
+}
+
+Face bundledFace(const std::string& name) {
+    return loadFace(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces" / (name + ".ctface"), test::plugins());
+}
+
+} // namespace
+
+TEST_CASE("OpenSeeFace: the shipped maps bind on every bundled face, and on the default face move what they say") {
+    const std::vector<std::string> all = {"eye_open_l", "eye_open_r", "eyebrow_updown_l", "eyebrow_updown_r",
+                                          "mouth_corner_updown_l", "mouth_corner_updown_r", "mouth_open"};
+    // At rest: eyes 0.8 open (the tracker rarely says 1), features at the performer's median (0).
+    const Seen rest = sentAndRead("openseeface", all, {0.8, 0.8, 0, 0, 0, 0, 0});
+    for (const char* name : {"long", "round"}) {
+        INFO(name);
+        (void)throughMap(std::string("openseeface-") + name + ".ctmap", bundledFace(name), rest, rest, 10);
+    }
+    const Face face = bundledFace("default");
+    // Left eye shut (1 + 1.4 × (−0.8 + 0.03 dead zone) < 0: shut), right eye half open (0.4:
+    // 1 + 1.4 × (−0.4 + 0.03) = 0.482), left brow up 0.5, the corners up 0.25 and 0.75 (smile
+    // 0.5), the mouth open 0.5; each less the 0.05 dead zone, the mouth's times 1.2.
+    const Seen f = sentAndRead("openseeface", all, {0, 0.4, 0.5, 0, 0.25, 0.75, 0.5});
+    const ParameterValues v = throughMap("openseeface-default.ctmap", face, rest, f, 10);
+    CHECK(v.at(*face.profile.indexOf("eye.left.open")) == Approx(0));
+    CHECK(v.at(*face.profile.indexOf("eye.right.open")) == Approx(0.482));
+    CHECK(v.at(*face.profile.indexOf("brow.left.y")) == Approx(0.45));
+    CHECK(v.at(*face.profile.indexOf("brow.right.y")) == Approx(0));
+    CHECK(v.at(*face.profile.indexOf("mouth.smile")) == Approx(0.45));
+    CHECK(v.at(*face.profile.indexOf("mouth.open")) == Approx(1.2 * 0.45));
+}
+
+TEST_CASE("VMC: the shipped VRM maps bind on every bundled face, and on the default face show what the avatar shows") {
+    const std::vector<std::string> presets = {"Blink", "Blink_L", "Blink_R", "A", "I", "U", "E", "O", "Joy", "Angry",
+                                              "Sorrow", "Fun", "LookUp", "LookDown", "LookLeft", "LookRight"};
+    const Seen rest = sentAndRead("vmc", presets, std::vector<double>(presets.size(), 0.0));
+    for (const char* name : {"long", "round"}) {
+        INFO(name);
+        (void)throughMap(std::string("vrm-") + name + ".ctmap", bundledFace(name), rest, rest, 0);
+    }
+    const Face face = bundledFace("default");
+    auto value = [&](std::map<std::string, double> set, const std::string& parameter) {
+        std::vector<double> values;
+        for (const auto& p : presets) values.push_back(set.count(p) ? set[p] : 0.0);
+        const ParameterValues v = throughMap("vrm-default.ctmap", face, rest, sentAndRead("vmc", presets, values), 0);
+        return v.at(*face.profile.indexOf(parameter));
+    };
+    // The avatar winks its own left eye: on the screen that is the right one.
+    CHECK(value({{"Blink_L", 1}}, "eye.right.open") == Approx(0));
+    CHECK(value({{"Blink_L", 1}}, "eye.left.open") == Approx(1));
+    CHECK(value({{"Blink", 0.75}}, "eye.left.open") == Approx(0.25));
+    // It looks to its left, the screen's right.
+    CHECK(value({{"LookLeft", 0.5}}, "gaze.x") == Approx(0.5));
+    CHECK(value({{"A", 0.25}, {"O", 0.5}}, "mouth.open") == Approx(0.5));
+    CHECK(value({{"Joy", 0.5}, {"Fun", 0.5}}, "mouth.smile") == Approx(0.75));
+    CHECK(value({{"Angry", 1}}, "brow.left.y") == Approx(-0.8));
+    CHECK(value({{"Sorrow", 1}}, "brow.left.inner") == Approx(0.8));
 }
