@@ -4,6 +4,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 
+#include <chartoon/live_source.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/player/endpoint.hpp>
 #include <chartoon/player/play_loop.hpp>
@@ -14,6 +15,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cmath>
 #include <cstdio>
@@ -115,7 +117,19 @@ Action addPlayCommand(CLI::App& app) {
                 auto options = player::playerOptionsFor(o->request, scene);
                 for (const auto& [id, at] : options.inputEndpoints) (void)player::parseEndpoint(at, 0);
                 if (!options.listenHost.empty()) (void)player::parseEndpoint(options.listenHost, 0);
-                if (!o->request.listen.empty() && !o->request.live.empty()) (void)player::parseEndpoint(o->request.listen, 0);
+                if (!o->request.live.empty()) {
+                    const LiveSourceType* type = registry().liveSourceFor(o->request.live);
+                    if (!type) {
+                        std::string known;
+                        for (const auto* t : registry().liveSourceTypes()) known += (known.empty() ? "" : ", ") + t->protocol;
+                        throw UserError("--live: no live source speaks protocol '" + o->request.live + "' (loaded: " + known + ")");
+                    }
+                    if (!o->request.listen.empty()) {
+                        const auto at = player::parseEndpoint(o->request.listen, 0);
+                        if (std::find(type->transports.begin(), type->transports.end(), at.transport) == type->transports.end())
+                            throw UserError("--listen: " + type->protocol + " does not run over " + at.transport);
+                    }
+                }
                 return options;
             } catch (const Error& e) {
                 throw UserError(e.message());

@@ -335,3 +335,25 @@ TEST_CASE("chartoon send into chartoon play --headless --record: the recorded mo
     REQUIRE(lag);
     CHECK(checked > 150);
 }
+
+TEST_CASE("play: a protocol, a listening address or an input the command line gets wrong exits 2, saying which") {
+    const std::string src = CHARTOON_SOURCE_DIR;
+    const std::string face = src + "/repertoire/faces/default.ctface", scene = src + "/repertoire/scenes/conversation.ctscene";
+    struct Case {
+        std::string args, says;
+    };
+    const std::vector<Case> cases = {
+        {"play " + face + " --live osc --headless --duration 0", "--live: no live source speaks protocol 'osc' (loaded: ascii, livelink, openseeface, vmc)"},
+        {"play " + face + " --live livelink --listen tcp://127.0.0.1:0 --headless --duration 0", "--listen: livelink does not run over tcp"},
+        {"play " + face + " --live ascii --listen udp://localhost:7000 --headless --duration 0", "not an IPv4 address"},
+        {"play " + face + " --live ascii --listen udp://127.0.0.1:70000 --headless --duration 0", "70000"},
+        {"play " + scene + " --input nobody=udp://127.0.0.1:0 --headless --duration 0", "nobody"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.args);
+        const auto r = test::runChartoon(c.args);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(c.says));
+        CHECK(r.err.find("listening for") == std::string::npos); // refused before anything listens
+    }
+}
