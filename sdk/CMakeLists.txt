@@ -24,6 +24,7 @@ add_library(chartoon-sdk SHARED
   src/plugin_loader.cpp
   src/part.cpp
   src/animation.cpp
+  src/animation_file.cpp
   src/movie_script.cpp
   src/operator.cpp
   src/importer.cpp

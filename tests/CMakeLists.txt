@@ -72,7 +72,8 @@ target_link_libraries(mapping-tests PRIVATE chartoon-mapping chartoon-player)
 
 chartoon_add_test_suite(animation-tests
   unit/animation_tests.cpp
-  unit/operator_tests.cpp)
+  unit/operator_tests.cpp
+  unit/score_tests.cpp)
 target_link_libraries(animation-tests PRIVATE chartoon-core)
 
 chartoon_add_test_suite(live-tests unit/live_protocol_tests.cpp unit/live_input_tests.cpp unit/scene_tests.cpp)

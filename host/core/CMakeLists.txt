@@ -12,7 +12,10 @@ add_library(chartoon-core STATIC
   src/part_library.cpp
   src/selection.cpp
   src/test_mode.cpp
-  src/animation_document.cpp)
+  src/animation_document.cpp
+  src/knot_commands.cpp
+  src/slice_commands.cpp
+  src/label_commands.cpp)
 target_include_directories(chartoon-core PUBLIC include)
 target_link_libraries(chartoon-core PUBLIC chartoon-sdk PRIVATE chartoon_warnings)
 target_compile_definitions(chartoon-core PRIVATE CHARTOON_SOURCE_REPERTOIRE="${PROJECT_SOURCE_DIR}/repertoire")

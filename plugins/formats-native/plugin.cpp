@@ -2,7 +2,7 @@
 // exporters like any other format's: .ctanim (knots per channel) and .ctmovie (frames at a rate).
 #include "native_exporters.hpp"
 
-#include <chartoon/animation.hpp>
+#include <chartoon/animation_file.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/plugin.hpp>
@@ -23,7 +23,9 @@ ImporterType animationImporter() {
     t.sniff = [](const std::filesystem::path&, std::string_view head) { return head.find("<chartoon-animation") != std::string_view::npos; };
     t.read = [](const std::filesystem::path& file, Diagnostics* warnings) {
         ImportedData d;
-        d.animation = loadAnimation(file, warnings);
+        AnimationFile f = loadAnimationFile(file, warnings);
+        d.animation = std::move(f.animation);
+        d.labels = std::move(f.labels); // the sound is the host's to find (animation_file.hpp)
         return d;
     };
     return t;

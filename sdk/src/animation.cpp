@@ -66,64 +66,6 @@ void Animation::valuesAt(double t, ParameterValues& out) const {
     }
 }
 
-Animation readAnimation(const XmlDocument& doc) {
-    XmlReader r(doc.file);
-    const XmlElement& root = doc.root;
-    r.expectRoot(root, "chartoon-animation", animationFormatVersion, "animation");
-    Animation a;
-    a.name = r.string(root, "name");
-    (void)root.attribute("duration"); // written for people reading the file: known, not needed
-    Diagnostics diag;
-    for (const auto& ce : root.children) {
-        try {
-            if (ce.name != "channel") r.fail(ce, "unknown element <" + ce.name + "> in <chartoon-animation>");
-            Channel c;
-            c.parameter = r.requireString(ce, "param");
-            if (c.parameter.empty()) r.fail(ce, "<channel> param is empty");
-            if (a.find(c.parameter)) r.fail(ce, "a second channel for '" + c.parameter + "'");
-            for (const auto& ke : ce.children) {
-                if (ke.name != "knot") r.fail(ke, "unknown element <" + ke.name + "> in <channel>");
-                Knot k{r.requireNumber(ke, "t"), r.requireNumber(ke, "v")};
-                if (k.time < 0) r.fail(ke, "knot time " + formatNumber(k.time) + " is before 0");
-                if (k.time > limits::duration)
-                    r.fail(ke, "knot time " + formatNumber(k.time) + " s is beyond the longest animation CharToon plays (" +
-                                   formatNumber(limits::duration) + " s)");
-                if (!c.knots.empty() && k.time < c.knots.back().time)
-                    r.fail(ke, "knot at " + formatNumber(k.time) + " s comes after one at " + formatNumber(c.knots.back().time) +
-                                   " s; knots must be in time order");
-                c.knots.push_back(k);
-            }
-            a.channels.push_back(std::move(c));
-        } catch (const Error& e) {
-            diag.add(e);
-        }
-    }
-    diag.throwIfAny();
-    return a;
-}
-
-Animation loadAnimation(const std::filesystem::path& file, Diagnostics* warnings) {
-    XmlDocument doc = readXmlFile(file);
-    Animation a = readAnimation(doc);
-    if (warnings) reportUnread(doc.root, doc.file, *warnings);
-    return a;
-}
-
-XmlElement animationToXml(const Animation& a) {
-    XmlElement root("chartoon-animation");
-    root.set("format", animationFormatVersion);
-    if (!a.name.empty()) root.set("name", a.name);
-    root.set("duration", a.duration()); // for people reading it; not read back
-    for (const auto& c : a.channels) {
-        XmlElement& ce = root.addChild("channel");
-        ce.set("param", c.parameter);
-        for (const auto& k : c.knots) ce.addChild("knot").set("t", k.time).set("v", k.value);
-    }
-    return root;
-}
-
-void saveAnimation(const Animation& a, const std::filesystem::path& file) { writeXmlFile(file, animationToXml(a)); }
-
 namespace {
 
 void rdp(const std::vector<Knot>& k, std::size_t first, std::size_t last, double tol, std::vector<char>& keep) {

@@ -65,7 +65,7 @@ TEST_CASE(".ctanim round trip is lossless, broken ones say where") {
         return std::string("accepted");
     };
     CHECK_THAT(bad("<chartoon-animation>\n</chartoon-animation>"), Catch::Contains("b.ctanim:1: <chartoon-animation> has no format version"));
-    CHECK_THAT(bad("<chartoon-animation format=\"2\"/>"), Catch::Contains("newer than this CharToon reads"));
+    CHECK_THAT(bad("<chartoon-animation format=\"3\"/>"), Catch::Contains("format version 3 is newer than this CharToon reads (2)"));
     CHECK_THAT(bad("<chartoon-animation format=\"1\">\n<channel param=\"a\">\n<knot t=\"1\" v=\"0\"/>\n<knot t=\"0.5\" v=\"0\"/>\n</channel>\n</chartoon-animation>"),
                Catch::Contains("b.ctanim:4: knot at 0.5 s comes after one at 1 s; knots must be in time order"));
     CHECK_THAT(bad("<chartoon-animation format=\"1\">\n<channel param=\"a\"><knot t=\"x\" v=\"0\"/></channel>\n</chartoon-animation>"),

@@ -54,6 +54,8 @@ public:
     friend bool operator==(const Animation&, const Animation&) = default;
 };
 
+// The format an animation without labels or sound is written in (animation_file.hpp has the
+// newer one, which these read too, keeping only the channels).
 constexpr int animationFormatVersion = 1;
 
 CHARTOON_API Animation readAnimation(const XmlDocument& doc);

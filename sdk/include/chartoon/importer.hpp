@@ -5,6 +5,7 @@
 
 #include <chartoon/animation.hpp>
 #include <chartoon/export.hpp>
+#include <chartoon/label_track.hpp>
 #include <chartoon/movie_script.hpp>
 
 #include <cstdint>
@@ -19,19 +20,6 @@
 namespace chartoon {
 
 class Diagnostics;
-
-// A text label over a time span (a phoneme, a word); a point label has start == end.
-struct CHARTOON_API Label {
-    double start = 0, end = 0; // seconds
-    std::string text;
-    friend bool operator==(const Label&, const Label&) = default;
-};
-
-struct CHARTOON_API LabelTrack {
-    std::string name; // "phonemes", "words", …
-    std::vector<Label> labels; // in time order
-    friend bool operator==(const LabelTrack&, const LabelTrack&) = default;
-};
 
 // What an importer makes of a file.
 struct CHARTOON_API ImportedData {

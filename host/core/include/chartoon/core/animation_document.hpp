@@ -1,10 +1,16 @@
-// An open animation with its undo history: every operator runs as one undoable step.
+// An open animation — its channels, label tracks and sound — with its undo history. Every
+// change is one undoable step that keeps only the channels it changed, so that a score of
+// dense tracked data (a knot per frame for ten minutes) does not copy itself per edit; the
+// steps of one gesture (a drag) merge into one (docs/animation-editor.md, "Undo").
 #pragma once
 
-#include <chartoon/animation.hpp>
+#include <chartoon/animation_file.hpp>
 #include <chartoon/operator.hpp>
 
+#include <cstdint>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,36 +18,61 @@ namespace chartoon::core {
 
 class AnimationDocument {
 public:
+    explicit AnimationDocument(AnimationFile content = {}, std::filesystem::path file = {});
     explicit AnimationDocument(Animation a, std::filesystem::path file = {});
     static AnimationDocument open(const std::filesystem::path& file);
 
-    const Animation& animation() const { return animation_; }
+    const AnimationFile& content() const { return content_; }
+    const Animation& animation() const { return content_.animation; }
+    const std::vector<LabelTrack>& labels() const { return content_.labels; }
+    const std::filesystem::path& audio() const { return content_.audio; }
     const std::filesystem::path& file() const { return file_; }
 
     // Runs the operator on the animation as one step ("Smooth 1–2 s"); on failure nothing
     // changes and chartoon::Error says why.
     void apply(const OperatorType& op, const OperatorCall& call);
-    // Any other change, as one step.
-    void replace(Animation a, std::string description);
+    // Any other change of the channels, as one step; steps with the same non-empty mergeKey
+    // merge until breakMerge() (a drag is one step). A change that changes nothing is no step.
+    void replace(Animation a, std::string description, std::string mergeKey = {});
+    // The label tracks, checked first (checkLabelTracks): refused unchanged when wrong.
+    void replaceLabels(std::vector<LabelTrack> labels, std::string description, std::string mergeKey = {});
+    void setAudio(std::filesystem::path audio); // empty: no sound
+    void breakMerge() { mergeOpen_ = false; }
 
     bool canUndo() const { return !undo_.empty(); }
     bool canRedo() const { return !redo_.empty(); }
     std::string undoDescription() const { return undo_.empty() ? std::string() : undo_.back().description; }
+    std::string redoDescription() const { return redo_.empty() ? std::string() : redo_.back().description; }
     bool undo();
     bool redo();
+    // Identifies the state the document is in (0 before any step): what autosave compares.
+    std::uint64_t serial() const { return serial_; }
     bool modified() const { return serial_ != savedSerial_; }
     void save();
     void saveAs(const std::filesystem::path& file);
 
 private:
-    struct Step {
-        std::string description;
-        Animation before, after;
-        std::uint64_t serial;
+    // What one step changed: the channels (by parameter; nullopt: not there), the channels'
+    // order, the name, the labels and the sound when they changed.
+    struct Side {
+        std::map<std::string, std::optional<Channel>> channels;
+        std::vector<std::string> order; // empty: unchanged
+        std::optional<std::string> name;
+        std::optional<std::vector<LabelTrack>> labels;
+        std::optional<std::filesystem::path> audio;
     };
-    Animation animation_;
+    struct Step {
+        std::string description, mergeKey;
+        Side before, after;
+        std::uint64_t serial = 0;
+    };
+    void push(Step s);
+    void restore(const Side& side);
+
+    AnimationFile content_;
     std::filesystem::path file_;
     std::vector<Step> undo_, redo_;
+    bool mergeOpen_ = false;
     std::uint64_t serial_ = 0, nextSerial_ = 1, savedSerial_ = 0;
 };
 
