@@ -90,7 +90,7 @@ chartoon_add_test_suite(plugin-tests unit/plugin_loading_tests.cpp)
 add_dependencies(plugin-tests chartoon-test-plugins)
 
 chartoon_add_test_suite(cli-tests unit/cli_tests.cpp unit/limits_tests.cpp)
-target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json chartoon-player)
 add_dependencies(cli-tests chartoon chartoon-test-plugins)
 
 # Every suite needs the first-party plugins built.

@@ -99,7 +99,11 @@ Action addOpCommand(CLI::App& app) {
         for (const std::string* out : {&a->output, &a->clip})
             if (!out->empty() && std::filesystem::path(*out).extension() != ".ctanim")
                 throw UserError("op writes animations (.ctanim), not '" + *out + "'; `chartoon sample` makes a movie script of one");
-        core::AnimationDocument doc(readAnimationOrMovie(a->anim), a->anim);
+        // A .ctanim's label tracks and sound stay with it: they follow the sound, not the knots.
+        AnimationFile content;
+        if (std::filesystem::path(a->anim).extension() == ".ctanim") content = loadAnimationFile(a->anim);
+        else content.animation = readAnimationOrMovie(a->anim);
+        core::AnimationDocument doc(std::move(content), a->anim);
         OperatorCall call;
         call.t0 = a->from.value_or(0);
         if (a->to) call.t1 = *a->to;
@@ -136,7 +140,7 @@ Action addOpCommand(CLI::App& app) {
             if (!doc.animation().find(ch) && !op->createsChannels)
                 std::cerr << "chartoon: warning: the animation has no channel '" << ch << "'\n";
         doc.apply(*op, call);
-        saveAnimation(doc.animation(), a->output);
+        saveAnimationFile(doc.content(), a->output);
         std::cout << doc.undoDescription() << ": wrote " << a->output << "\n";
         if (!a->clip.empty()) {
             saveAnimation(clip, a->clip);

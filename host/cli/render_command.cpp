@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "mapped_source.hpp"
 
+#include <chartoon/animation_file.hpp>
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/input_file.hpp>
@@ -102,6 +103,15 @@ int runAnimated(const RenderOptions& o) {
             throw UserError(err.what());
         }
     }
+    // An animation made to a sound (the Animation Editor keeps it in the .ctanim) is rendered
+    // with it into a file that takes one, unless --audio names another.
+    std::string audio = o.audio;
+    if (audio.empty() && std::filesystem::path(o.animation).extension() == ".ctanim" && type->takesAudio) {
+        const auto made = loadAnimationFile(o.animation).audio;
+        if (!made.empty() && std::filesystem::exists(made)) audio = made.string();
+        else if (!made.empty()) std::cerr << "chartoon: warning: " << o.animation << " was made to " << made.string() << ", which is not there; rendering without sound\n";
+    }
+    e.audio = audio;
     const double to = o.to.value_or(source->duration());
     if (to < o.from) throw UserError("--to (" + formatNumber(to) + " s) is before --from (" + formatNumber(o.from) + " s)");
     if (o.to && *o.to > source->duration() + 1e-9)
@@ -112,7 +122,7 @@ int runAnimated(const RenderOptions& o) {
               << formatNumber(e.fps) << " fps (" << formatNumber(std::round(static_cast<double>(s.frames) / e.fps * 100) / 100)
               << " s) in " << formatNumber(std::round(s.seconds * 100) / 100) << " s on " << s.threads << " thread"
               << (s.threads == 1 ? "" : "s") << " (" << formatNumber(std::round(static_cast<double>(s.frames) / std::max(s.seconds, 1e-9)))
-              << " frames/s)" << (o.audio.empty() ? "" : ", with sound from " + o.audio) << "\n";
+              << " frames/s)" << (audio.empty() ? "" : ", with sound from " + audio) << "\n";
     return 0;
 }
 

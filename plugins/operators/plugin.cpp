@@ -10,7 +10,7 @@
 
 static void registerPlugin(chartoon::Registry& r) {
     using namespace chartoon::operators;
-    for (auto make : {cutOperator, copyOperator, pasteOperator, shiftOperator, timeScaleOperator, flipTimeOperator,
+    for (auto make : {cutOperator, copyOperator, pasteOperator, shiftOperator, timeScaleOperator, flipTimeOperator, insertTimeOperator,
                       changeSpeedOperator, valueScaleOperator, flipValueOperator, exaggerateOperator, smoothOperator,
                       trembleOperator, sharpenOperator, simplifyOperator, combineOperator})
         r.addOperator(make());

@@ -24,6 +24,7 @@ OperatorType pasteOperator();
 OperatorType shiftOperator();
 OperatorType timeScaleOperator();
 OperatorType flipTimeOperator();
+OperatorType insertTimeOperator();
 OperatorType changeSpeedOperator();
 OperatorType valueScaleOperator();
 OperatorType flipValueOperator();

@@ -1,9 +1,11 @@
-// time-scale, flip-time and speed.
+// time-scale, flip-time, speed and insert-time.
 #include "slice_support.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace chartoon::operators {
 
@@ -60,6 +62,36 @@ OperatorType changeSpeedOperator() {
         for (auto& c : a.channels)
             if (call.selected(c.parameter))
                 for (auto& k : c.knots) k.time /= f;
+    };
+    return op;
+}
+
+} // namespace chartoon::operators
+
+namespace chartoon::operators {
+
+OperatorType insertTimeOperator() {
+    OperatorType op;
+    op.id = "insert-time";
+    op.displayName = "Insert time";
+    op.description = "Opens a gap at the slice's start: later knots move later and the channel holds its value across the gap.";
+    op.arguments = {{"length", "Length (s)", K::Number, "0", false, {}, "seconds to insert; 0: the slice's length", 0, limits::duration}};
+    op.run = [](Animation& a, const OperatorCall& call) {
+        const double t0 = call.t0;
+        double length = call.number("length");
+        if (length == 0) {
+            if (!std::isfinite(call.t1)) throw Error("give the length, or a slice whose length to insert");
+            length = call.t1 - t0;
+        }
+        if (length <= 0) return;
+        forSelected(a, call, [&](Channel& c) {
+            if (c.endTime() <= t0) return; // it holds from there on anyway
+            const double held = c.valueAt(t0, 0);
+            c.splitAt(t0);
+            for (auto& k : c.knots)
+                if (k.time > t0) k.time += length;
+            c.insert({t0 + length, held}); // every moved knot lies beyond it
+        });
     };
     return op;
 }

@@ -2,6 +2,8 @@
 #include "test_support.hpp"
 
 #include <chartoon/cairo_renderer.hpp>
+#include <chartoon/animation_file.hpp>
+#include <chartoon/player/video_probe.hpp>
 
 #include <chartoon/plugin.hpp>
 
@@ -477,4 +479,34 @@ TEST_CASE("cli: --format writes its format whatever the name, a map for another 
                                  q(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/maps/visemes-default.ctmap") + " --size 32x40 -o " + q(dir / "p_%03d.png"));
     REQUIRE(pgo.status == 0);
     CHECK_THAT(pgo.out, Catch::Contains("at 24 fps"));
+}
+
+TEST_CASE("render: an animation made to a sound is rendered with it, and op keeps its label tracks and sound") {
+    const fs::path wav = (fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo/example1.wav").lexically_normal();
+    REQUIRE(fs::exists(wav)); // CI always has ../shared
+    const fs::path dir = test::outputDir() / "made-to-sound";
+    fs::create_directories(dir);
+    AnimationFile f;
+    f.animation = loadAnimation(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim");
+    f.audio = wav;
+    f.labels.push_back({"words", {{0.5, 1, "hello"}}});
+    saveAnimationFile(f, dir / "spoken.ctanim");
+    const std::string face = std::string(CHARTOON_SOURCE_DIR) + "/repertoire/faces/default.ctface";
+    const auto r = test::runChartoon("render " + q(face) + " -a " + q(dir / "spoken.ctanim") + " --to 1 --size 160x120 -o " + q(dir / "spoken.mp4"));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("with sound from " + wav.string()));
+    CHECK(player::probeVideo(dir / "spoken.mp4").audioDuration > 0.5);
+    // Frames alone take no sound and say nothing of it.
+    const auto png = test::runChartoon("render " + q(face) + " -a " + q(dir / "spoken.ctanim") + " --to 0.2 --size 160x120 -o " + q(dir / "f_%02d.png"));
+    CHECK(png.status == 0);
+    CHECK(png.out.find("with sound") == std::string::npos);
+
+    const auto op = test::runChartoon("op smooth " + q(dir / "spoken.ctanim") + " -o " + q(dir / "sub-smoothed.ctanim"));
+    INFO(op.err);
+    REQUIRE(op.status == 0);
+    const AnimationFile back = loadAnimationFile(dir / "sub-smoothed.ctanim");
+    CHECK(back.audio == wav);
+    CHECK(back.labels == f.labels);
+    CHECK(back.animation != f.animation);
 }

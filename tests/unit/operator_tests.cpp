@@ -54,7 +54,7 @@ Profile profile() {
 
 TEST_CASE("the plugin registers every operator with its schema") {
     for (const char* id : {"cut", "copy", "paste", "time-scale", "value-scale", "flip-time", "flip-value", "smooth", "tremble",
-                           "sharpen", "speed", "exaggerate", "simplify", "combine", "shift"}) {
+                           "sharpen", "speed", "exaggerate", "simplify", "combine", "shift", "insert-time"}) {
         INFO(id);
         const OperatorType* op = test::plugins().operatorType(id);
         REQUIRE(op);
@@ -156,6 +156,20 @@ TEST_CASE("value scale and flip are about the neutral, exaggerate is clamped per
     Animation e = run("exaggerate", two(), 0, 10, {{"factor", "3"}}, {}, &p);
     CHECK(knots(e, "a")[1].value == 1); // 3 × 1 clamped to the max
     CHECK(knots(e, "b")[0].value == Approx(4)); // normalized 0.25 → 0.75 of the way up to 5
+}
+
+TEST_CASE("insert time opens a gap the channel holds across; later knots move later") {
+    // a at 1.5 s is 0.5 (between 1 and 2 s): held over the inserted second.
+    Animation a = run("insert-time", two(), 1.5, 2.5, {}, {"a"});
+    CHECK(knots(a, "a") == Knots{{0, 0}, {1, 1}, {1.5, 0.5}, {2.5, 0.5}, {3, 0}, {4, 1}});
+    CHECK(knots(a, "b") == Knots{{0, 2}, {4, 2}}); // not selected
+    // At a knot, with a length given: the knot stays, the rest moves by 2 s.
+    Animation b = run("insert-time", two(), 1, std::numeric_limits<double>::infinity(), {{"length", "2"}});
+    CHECK(knots(b, "a") == Knots{{0, 0}, {1, 1}, {3, 1}, {4, 0}, {5, 1}});
+    CHECK(knots(b, "b") == Knots{{0, 2}, {1, 2}, {3, 2}, {6, 2}});
+    // After a channel's end nothing changes: it holds anyway.
+    CHECK(knots(run("insert-time", two(), 3, 4, {}, {"a"}), "a") == knots(two(), "a"));
+    CHECK_THROWS_WITH(run("insert-time", two(), 1, std::numeric_limits<double>::infinity()), Catch::Contains("give the length"));
 }
 
 TEST_CASE("flip in time reverses the slice") {
