@@ -16,6 +16,8 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libswresample-dev libavutil-dev libavfilter-dev
   # the studio
   libwxgtk3.2-dev
+  # the score's text, the same glyphs on every machine (its golden picture depends on them)
+  fonts-dejavu-core
   # tests (the studio's under a virtual display)
   catch2 python3 xvfb xauth ffmpeg
 )

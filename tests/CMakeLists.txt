@@ -73,8 +73,9 @@ target_link_libraries(mapping-tests PRIVATE chartoon-mapping chartoon-player)
 chartoon_add_test_suite(animation-tests
   unit/animation_tests.cpp
   unit/operator_tests.cpp
-  unit/score_tests.cpp)
-target_link_libraries(animation-tests PRIVATE chartoon-core)
+  unit/score_tests.cpp
+  unit/score_view_tests.cpp)
+target_link_libraries(animation-tests PRIVATE chartoon-core chartoon-score-view)
 
 chartoon_add_test_suite(live-tests unit/live_protocol_tests.cpp unit/live_input_tests.cpp unit/scene_tests.cpp)
 target_link_libraries(live-tests PRIVATE chartoon-player ZLIB::ZLIB)
@@ -123,7 +124,7 @@ add_test(NAME plugin-tutorials
 set_tests_properties(plugin-tutorials PROPERTIES TIMEOUT 600)
 
 # The studio driven as a person would, in a real window on a virtual display.
-add_executable(studio-tests gui/studio_gui_tests.cpp)
+add_executable(studio-tests gui/studio_gui_main.cpp gui/studio_gui_tests.cpp gui/score_gui_tests.cpp)
 target_link_libraries(studio-tests PRIVATE chartoon-studio-ui chartoon-test-support Catch2::Catch2 chartoon_warnings)
 add_dependencies(studio-tests ${CHARTOON_FIRST_PARTY_PLUGINS})
 find_program(XVFB_RUN xvfb-run REQUIRED)

@@ -2,7 +2,6 @@
 // person would drive it: draw a polygon, give it a control point and a range, try it in
 // Test Mode, undo, save and reopen; open every repertoire face; compare the editor's drawing
 // with goldens.
-#define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
 #include "layers_panel.hpp"
@@ -11,6 +10,7 @@
 #include "palette_panel.hpp"
 #include "parameters_panel.hpp"
 #include "properties_panel.hpp"
+#include "studio_gui_support.hpp"
 #include "test_support.hpp"
 
 #include <chartoon/core/commands.hpp>
@@ -33,72 +33,9 @@
 
 using namespace chartoon;
 using namespace chartoon::studio;
+using namespace chartoon::studio::gui;
 namespace fs = std::filesystem;
 
-namespace {
-
-Registry* registry = nullptr;
-
-// Lets the window system and wx deliver what is pending.
-void settle(int ms = 60) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
-    do {
-        wxYield();
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    } while (std::chrono::steady_clock::now() < end);
-}
-
-struct Studio {
-    StudioState state;
-    MainFrame* frame;
-    explicit Studio(const fs::path& file, std::function<int(const std::string&, const std::string&, long)> ask = {},
-                    Registry* plugins = nullptr)
-        : state(plugins ? *plugins : *registry) {
-        state.ask = std::move(ask);
-        frame = new MainFrame(state, file);
-        frame->SetSize(1280, 800);
-        frame->Show();
-        frame->Raise();
-        settle(400);
-    }
-    ~Studio() {
-        state.document().history().clear(); // nothing to ask about on close
-        frame->Destroy();
-        settle(100);
-    }
-    // Screen position of a drawing point on the canvas.
-    wxPoint screen(Point p) { return frame->canvas()->ClientToScreen(frame->canvas()->toWindow(p)); }
-};
-
-void click(wxUIActionSimulator& sim, wxPoint at) {
-    sim.MouseMove(at);
-    settle(30);
-    sim.MouseClick();
-    settle(60);
-}
-
-void dragTo(wxUIActionSimulator& sim, wxPoint from, wxPoint to) {
-    sim.MouseMove(from);
-    settle(40);
-    sim.MouseDown();
-    settle(40);
-    for (int i = 1; i <= 8; ++i) {
-        sim.MouseMove(from + (to - from) * i / 8);
-        settle(20);
-    }
-    sim.MouseUp();
-    settle(80);
-}
-
-std::string saved(const Face& f) { return writeXmlText(faceToXml(f, CHARTOON_SOURCE_DIR)); }
-
-fs::path blankFace() {
-    auto file = test::outputDir() / "gui-blank.ctface";
-    test::writeFile(file, "<chartoon-face format=\"1\" width=\"400\" height=\"500\" background=\"#ffffff\"><parameters/><components/></chartoon-face>\n");
-    return file;
-}
-
-} // namespace
 
 TEST_CASE("studio: draw a polygon, give it a control point with a range, try it, undo, save and reopen") {
     Studio s(blankFace());
@@ -689,20 +626,3 @@ TEST_CASE("studio: two faces of one name in two folders keep two autosaves") {
     CHECK_THAT(first.filename().string(), Catch::StartsWith("face-"));
 }
 
-int main(int argc, char** argv) {
-    wxApp::SetInstance(new wxApp());
-    int wxArgc = 1;
-    char* wxArgv[] = {argv[0], nullptr};
-    if (!wxEntryStart(wxArgc, wxArgv)) {
-        std::fprintf(stderr, "studio-tests: no display (run under xvfb-run)\n");
-        return 1;
-    }
-    wxInitAllImageHandlers();
-    Registry r;
-    loadPlugins(r, defaultPluginDirectories());
-    registry = &r;
-    const int result = Catch::Session().run(argc, argv);
-    registry = nullptr;
-    wxEntryCleanup();
-    return result;
-}

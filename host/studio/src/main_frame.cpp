@@ -4,6 +4,7 @@
 #include "palette_panel.hpp"
 #include "parameters_panel.hpp"
 #include "properties_panel.hpp"
+#include "score_panel.hpp"
 
 #include <chartoon/core/commands.hpp>
 #include <chartoon/core/parts.hpp>
@@ -53,6 +54,13 @@ enum Id {
     IdTestMode,
     IdResetNeutral,
     IdPlugins,
+    IdAnimNew,
+    IdAnimOpen,
+    IdAnimSave,
+    IdAnimSaveAs,
+    IdAnimClose,
+    IdAnimUndo,
+    IdAnimRedo,
 };
 
 // Palette items dropped on the canvas are inserted where they land.
@@ -85,11 +93,13 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     properties_ = new PropertiesPanel(this, state_);
     layers_ = new LayersPanel(this, state_);
     palette_ = new PalettePanel(this, state_);
+    score_ = new ScorePanel(this, state_);
     aui_.AddPane(centre, wxAuiPaneInfo().Name("canvas").CenterPane());
     aui_.AddPane(palette_, wxAuiPaneInfo().Name("palette").Caption("Components").Left().BestSize(230, 400));
     aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(230, 300));
     aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters: at neutral (a slider starts Test Mode)").Right().BestSize(340, 400));
     aui_.AddPane(properties_, wxAuiPaneInfo().Name("properties").Caption("Properties").Right().BestSize(340, 300));
+    aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 330).MinSize(300, 160).Hide());
     aui_.Update();
     canvas_->SetDropTarget(new CanvasDrop(canvas_, palette_));
 
@@ -246,8 +256,16 @@ bool MainFrame::confirmDiscard() {
     return true;
 }
 
+void MainFrame::showScore() {
+    wxAuiPaneInfo& pane = aui_.GetPane("score");
+    if (!pane.IsShown()) {
+        pane.Show();
+        aui_.Update();
+    }
+}
+
 void MainFrame::onClose(wxCloseEvent& e) {
-    if (e.CanVeto() && !confirmDiscard()) {
+    if (e.CanVeto() && (!confirmDiscard() || !score_->confirmDiscardAll())) {
         e.Veto();
         return;
     }
@@ -319,6 +337,15 @@ void MainFrame::buildMenus() {
     tools->AppendSeparator();
     tools->AppendCheckItem(IdTestMode, "&Test Mode\tCtrl+T");
     tools->Append(IdResetNeutral, "&Reset to neutral\tCtrl+R");
+    auto* anim = new wxMenu;
+    anim->Append(IdAnimNew, "&New animation\tCtrl+Alt+N");
+    anim->Append(IdAnimOpen, wxString::FromUTF8("&Open animation…\tCtrl+Alt+O"));
+    anim->Append(IdAnimSave, "&Save animation\tCtrl+Alt+S");
+    anim->Append(IdAnimSaveAs, wxString::FromUTF8("Save animation &as…"));
+    anim->Append(IdAnimClose, "&Close animation");
+    anim->AppendSeparator();
+    anim->Append(IdAnimUndo, "&Undo in the score (Ctrl+Z there)");
+    anim->Append(IdAnimRedo, "&Redo in the score (Ctrl+Shift+Z there)");
     auto* help = new wxMenu;
     help->Append(IdPlugins, wxString::FromUTF8("&Plugins…"));
     auto* bar = new wxMenuBar;
@@ -326,6 +353,7 @@ void MainFrame::buildMenus() {
     bar->Append(edit, "&Edit");
     bar->Append(view, "&View");
     bar->Append(tools, "&Tools");
+    bar->Append(anim, "&Animation");
     bar->Append(help, "&Help");
     SetMenuBar(bar);
 
@@ -404,6 +432,29 @@ void MainFrame::buildMenus() {
     on(IdToolPolyline, [this] { canvas_->setTool(FaceCanvas::Tool::Polyline); });
     on(IdTestMode, [this, &s] { s.setTestMode(GetMenuBar()->IsChecked(IdTestMode)); });
     on(IdResetNeutral, [&s] { s.resetValues(); });
+    on(IdAnimNew, [this] {
+        showScore();
+        score_->newAnimation()->SetFocus();
+    });
+    on(IdAnimOpen, [this] {
+        wxFileDialog d(this, "Open animation", "", "", "Animations (*.ctanim)|*.ctanim|Anything CharToon imports|*", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+        if (d.ShowModal() != wxID_OK) return;
+        showScore();
+        if (auto* c = score_->openAnimation(d.GetPath().utf8_string())) c->SetFocus();
+    });
+    on(IdAnimSave, [this] { score_->save(score_->current()); });
+    on(IdAnimSaveAs, [this] {
+        if (!score_->current()) return;
+        wxFileDialog d(this, "Save animation as", "", "animation.ctanim", "CharToon animations (*.ctanim)|*.ctanim", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+        if (d.ShowModal() == wxID_OK) score_->saveAs(score_->current(), d.GetPath().utf8_string());
+    });
+    on(IdAnimClose, [this] { score_->close(score_->current()); });
+    on(IdAnimUndo, [this] {
+        if (auto* c = score_->current()) c->undo();
+    });
+    on(IdAnimRedo, [this] {
+        if (auto* c = score_->current()) c->redo();
+    });
     on(IdPlugins, [this, &s] {
         std::string text;
         for (const auto& p : s.registry().loadedPlugins()) {

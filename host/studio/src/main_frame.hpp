@@ -18,6 +18,7 @@ class ParametersPanel;
 class PropertiesPanel;
 class LayersPanel;
 class PalettePanel;
+class ScorePanel;
 
 class MainFrame : public wxFrame {
 public:
@@ -29,6 +30,8 @@ public:
     PropertiesPanel* properties() { return properties_; }
     PalettePanel* palette() { return palette_; }
     LayersPanel* layers() { return layers_; }
+    ScorePanel* score() { return score_; }
+    void showScore();
     wxString paneCaption(const wxString& pane) { return aui_.GetPane(pane).caption; }
     // Opens a face; problems are shown, the current document stays as it was.
     bool open(const std::filesystem::path& file);
@@ -56,6 +59,7 @@ private:
     PropertiesPanel* properties_;
     LayersPanel* layers_;
     PalettePanel* palette_;
+    ScorePanel* score_;
     wxInfoBar* info_;
     wxFileHistory history_;
     wxTimer autosave_;

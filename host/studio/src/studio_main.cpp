@@ -1,5 +1,7 @@
-// chartoon-studio [FILE]: the Face Editor; with no file it opens the default repertoire face.
+// chartoon-studio [FACE] [ANIMATION…]: the Face Editor with the face (with none, the default
+// repertoire face) and the Animation Editor with the animations, each in its tab.
 #include "main_frame.hpp"
+#include "score_panel.hpp"
 
 #include <chartoon/core/part_library.hpp>
 #include <chartoon/plugin_loader.hpp>
@@ -21,6 +23,10 @@ public:
                                               : chartoon::core::PartLibrary::bundledRepertoire() / "faces/default.ctface";
         auto* frame = new chartoon::studio::MainFrame(*state_, file);
         frame->Show();
+        for (int i = 2; i < argc; ++i) {
+            frame->showScore();
+            frame->score()->openAnimation(argv[i].utf8_string());
+        }
         if (!registry_.rejectedPlugins().empty()) {
             std::string why = "Some plugins were refused:";
             for (const auto& r : registry_.rejectedPlugins()) why += "\n" + r.file + ": " + r.reason;

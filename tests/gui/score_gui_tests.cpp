@@ -1,0 +1,196 @@
+// The Animation Editor's score in the studio, on the virtual display, driven by simulated mouse
+// and keys: knots added and dragged and read back from the saved file, a slice across two
+// staves run through an operator's generated dialog, a slice copied in one tab and pasted
+// mirrored into another, and the cursor posing the face in the Face Editor's canvas.
+#include "face_canvas.hpp"
+#include "score_panel.hpp"
+#include "studio_gui_support.hpp"
+
+#include <chartoon/animation_file.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <wx/dialog.h>
+#include <wx/textctrl.h>
+
+#include <cmath>
+
+using namespace chartoon;
+using namespace chartoon::studio;
+using namespace chartoon::studio::gui;
+
+namespace {
+
+const fs::path repertoire = fs::path(CHARTOON_SOURCE_DIR) / "repertoire";
+
+// Where (t, v) of a parameter's staff is on the screen.
+wxPoint onStaff(ScoreCanvas* c, const std::string& parameter, double t, double v) {
+    const score::ScoreLayout L = c->layout();
+    const score::Staff* s = L.staffOf(parameter);
+    REQUIRE(s != nullptr);
+    return c->ClientToScreen(wxPoint(static_cast<int>(std::lround(L.xAt(t))), static_cast<int>(std::lround(L.yAt(*s, v)))));
+}
+
+wxPoint onRuler(ScoreCanvas* c, double t) {
+    const score::ScoreLayout L = c->layout();
+    return c->ClientToScreen(wxPoint(static_cast<int>(std::lround(L.xAt(t))), L.ruler().y + 22));
+}
+
+// A score showing 0–3.7 s at 300 pixels a second (a frame is 12 pixels: a pointer a pixel or two
+// off still lands on the frame meant) with short staves, so that every group fits.
+ScoreCanvas* showScore(Studio& s, ScoreCanvas* c) {
+    REQUIRE(c != nullptr);
+    s.frame->showScore();
+    settle(300);
+    c->view().timeStart = 0;
+    c->view().pixelsPerSecond = 300;
+    c->view().valueZoom = 0.62;
+    c->Refresh();
+    settle(100);
+    return c;
+}
+
+const std::vector<Knot>& knots(ScoreCanvas* c, const std::string& p) {
+    const Channel* ch = c->document().animation().find(p);
+    REQUIRE(ch != nullptr);
+    return ch->knots;
+}
+
+} // namespace
+
+TEST_CASE("score: a click on a staff adds a knot, a drag moves it snapped to frames, one undo takes the drag back, the saved file reads back") {
+    Studio s(repertoire / "faces/default.ctface");
+    ScoreCanvas* c = showScore(s, s.frame->score()->newAnimation());
+    wxUIActionSimulator sim;
+    click(sim, onStaff(c, "brow.left.y", 1.0, 0.5));
+    REQUIRE(knots(c, "brow.left.y").size() == 1);
+    const Knot first = knots(c, "brow.left.y")[0];
+    CHECK(first.time == 1.0); // snapped to the nearest frame (25 fps)
+    CHECK(first.value == Approx(0.5).margin(0.08)); // within a pixel of the staff (2 units over ~18 px)
+    click(sim, onStaff(c, "brow.left.y", 2.0, -0.5));
+    REQUIRE(knots(c, "brow.left.y").size() == 2);
+    CHECK(c->document().undoDescription() == "Add a knot to brow.left.y at 2 s");
+
+    // Drag the first knot 0.6 s later (15 frames) and up, in several mouse moves.
+    dragTo(sim, onStaff(c, "brow.left.y", 1.0, first.value), onStaff(c, "brow.left.y", 1.6, 0.8));
+    REQUIRE(knots(c, "brow.left.y").size() == 2);
+    const Knot moved = knots(c, "brow.left.y")[0];
+    CHECK(moved.time == Approx(1.6).margin(1e-9)); // on a frame
+    CHECK(std::fabs(moved.time * 25 - std::round(moved.time * 25)) < 1e-9);
+    CHECK(moved.value == Approx(0.8).margin(0.08));
+    CHECK(c->document().undoDescription() == "Move a knot");
+    c->undo();
+    CHECK(knots(c, "brow.left.y")[0] == first); // every mouse move of the drag, undone at once
+    c->redo();
+    CHECK(knots(c, "brow.left.y")[0] == moved);
+
+    // Delete with the key, with the score focused.
+    c->SetFocus();
+    settle(50);
+    click(sim, onStaff(c, "brow.left.y", 2.0, -0.5)); // selects the second knot
+    sim.Char(WXK_DELETE);
+    settle(100);
+    CHECK(knots(c, "brow.left.y") == std::vector<Knot>{moved});
+
+    const fs::path out = test::outputDir() / "gui-score-knots.ctanim";
+    REQUIRE(s.frame->score()->saveAs(c, out));
+    CHECK_FALSE(c->document().modified());
+    CHECK(loadAnimationFile(out) == c->document().content());
+    CHECK(loadAnimation(out).find("brow.left.y")->knots == std::vector<Knot>{moved});
+}
+
+TEST_CASE("score: a slice dragged across two staves runs an operator from the dialog its schema makes") {
+    Studio s(repertoire / "faces/default.ctface");
+    ScoreCanvas* c = showScore(s, s.frame->score()->openAnimation(repertoire / "animations/default.ctanim"));
+    const Animation before = c->document().animation();
+    wxUIActionSimulator sim;
+    // A rubber band from 1.5 s low on the left brow's staff to 3.5 s low on the right brow's.
+    dragTo(sim, onStaff(c, "brow.left.y", 1.5, -0.9), onStaff(c, "brow.right.y", 3.5, -0.9));
+    REQUIRE(c->slice());
+    CHECK(c->slice()->first == Approx(1.5).margin(0.021));
+    CHECK(c->slice()->second == Approx(3.5).margin(0.021));
+    CHECK(c->sliceChannels() == std::vector<std::string>{"brow.left.y", "brow.right.y"});
+
+    // The dialog made from value-scale's schema: its factor field set to 0.5, then OK.
+    bool answered = false;
+    wxTheApp->CallAfter([&] {
+        settle(200);
+        auto* dialog = dynamic_cast<wxDialog*>(wxWindow::FindWindowByName("operator-value-scale"));
+        REQUIRE(dialog != nullptr);
+        auto* factor = dynamic_cast<wxTextCtrl*>(dialog->FindWindow("factor"));
+        REQUIRE(factor != nullptr);
+        factor->SetValue("0.5");
+        answered = true;
+        dialog->EndModal(wxID_OK);
+    });
+    c->runOperatorDialog("value-scale");
+    CHECK(answered);
+    CHECK(c->document().undoDescription().rfind("Value scale", 0) == 0);
+    // Inside the slice the brows go half as far from the neutral (0); outside and on other staves nothing changes.
+    const Animation& after = c->document().animation();
+    for (const char* p : {"brow.left.y", "brow.right.y"}) {
+        INFO(p);
+        CHECK(after.find(p)->valueAt(2.5, 0) == Approx(0.5 * before.find(p)->valueAt(2.5, 0)));
+        CHECK(after.find(p)->valueAt(1.0, 0) == before.find(p)->valueAt(1.0, 0));
+        CHECK(after.find(p)->valueAt(5.0, 0) == before.find(p)->valueAt(5.0, 0));
+    }
+    CHECK(*after.find("mouth.smile") == *before.find("mouth.smile"));
+}
+
+TEST_CASE("score: a slice copied in one tab pastes mirrored into another, with the keys") {
+    Studio s(repertoire / "faces/default.ctface");
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* a = showScore(s, panel->openAnimation(repertoire / "animations/default.ctanim"));
+    wxUIActionSimulator sim;
+    // The left brow's rise and fall, 1.5–3.5 s, on its staff alone.
+    dragTo(sim, onStaff(a, "brow.left.y", 1.5, -0.95), onStaff(a, "brow.left.y", 3.5, -0.5));
+    REQUIRE(a->sliceChannels() == std::vector<std::string>{"brow.left.y"});
+    sim.Char('c', wxMOD_CONTROL);
+    settle(100);
+    REQUIRE(panel->clip.find("brow.left.y") != nullptr);
+
+    ScoreCanvas* b = showScore(s, panel->newAnimation());
+    REQUIRE(panel->current() == b);
+    click(sim, onRuler(b, 0.6)); // the cursor, on frame 15: where the paste goes
+    CHECK(b->cursor() == Approx(0.6).margin(1e-12));
+    sim.Char('v', wxMOD_CONTROL | wxMOD_SHIFT);
+    settle(100);
+    INFO(b->lastError);
+    const Channel* right = b->document().animation().find("brow.right.y");
+    REQUIRE(right != nullptr);
+    CHECK(b->document().animation().find("brow.left.y") == nullptr);
+    // What was at t0 + x s on the left brow is at 0.6 + x s on the right one (t0: the slice's
+    // start, 1.5 s snapped to a frame).
+    const double t0 = a->slice()->first;
+    const Channel& left = *a->document().animation().find("brow.left.y");
+    for (double x : {0.0, 0.3, 0.6, 1.0, 1.4, 1.8}) CHECK(right->valueAt(b->cursor() + x, 0) == Approx(left.valueAt(t0 + x, 0)));
+    CHECK(a->document().canUndo() == false); // copying changed nothing there
+    b->undo();
+    CHECK(b->document().animation().find("brow.right.y") == nullptr);
+}
+
+TEST_CASE("score: moving the cursor poses the face in the Face Editor's canvas") {
+    Studio s(repertoire / "faces/default.ctface");
+    ScoreCanvas* c = showScore(s, s.frame->score()->openAnimation(repertoire / "animations/default.ctanim"));
+    wxUIActionSimulator sim;
+    click(sim, onRuler(c, 0.2));
+    const wxImage open = s.frame->canvas()->snapshot(300, 375);
+    // The eyes are shut at 1.08 s (default.ctanim); the cursor lands on the frame nearest the click.
+    click(sim, onRuler(c, 1.08));
+    CHECK(c->cursor() == Approx(1.08).margin(1e-9));
+    CHECK(s.state.testMode);
+    CHECK(s.state.testValues.at("eye.left.open") == Approx(0));
+    const wxImage shut = s.frame->canvas()->snapshot(300, 375);
+    long differing = 0;
+    for (int y = 0; y < 375; ++y)
+        for (int x = 0; x < 300; ++x)
+            if (open.GetRed(x, y) != shut.GetRed(x, y) || open.GetGreen(x, y) != shut.GetGreen(x, y)) ++differing;
+    CHECK(differing > 200); // the eyelids drew over the eyes
+    // The arrow keys step a frame.
+    c->SetFocus();
+    settle(50);
+    sim.Char(WXK_RIGHT);
+    settle(80);
+    CHECK(c->cursor() == Approx(1.12).margin(1e-9));
+    CHECK(s.state.testValues.at("eye.left.open") == Approx(c->document().animation().find("eye.left.open")->valueAt(1.12, 1)));
+}
