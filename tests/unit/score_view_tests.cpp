@@ -28,17 +28,96 @@ RasterCanvas draw(const ScoreLayout& L, const Animation& a, const std::vector<La
 
 } // namespace
 
-TEST_CASE("score view: the default face's animation drawn") {
+TEST_CASE("score view: times and values to pixels and back, staves grouped in the face's order") {
+    const Face face = loadFace(repertoire / "faces/default.ctface", test::plugins());
+    Animation a;
+    a.channels.push_back({"mouth.smile", {{0, 0}, {2, 1}}});
+    a.channels.push_back({"nose.length", {{1, 3}}}); // not a parameter of the face
+    ScoreView v;
+    v.timeStart = 1;
+    v.pixelsPerSecond = 50;
+    ScoreLayout L(a, &face.profile, {}, v, 800, 600);
+    // The staves begin right of the header column: x = 168 is 1 s, 50 pixels a second.
+    CHECK(L.xAt(1) == 168);
+    CHECK(L.xAt(3) == 268);
+    CHECK(L.timeAt(193) == 1.5);
+    // Groups in order of first appearance in the face: brows, eyes, mouth, cheeks; then the
+    // channel the face lacks, ranged over its knots (at least −1…1).
+    std::vector<std::string> groups;
+    for (const auto& g : L.groups()) groups.push_back(g.group);
+    CHECK(groups == std::vector<std::string>{"brows", "eyes", "mouth", "cheeks", "not in the face"});
+    REQUIRE(L.staffList().size() == face.profile.size() + 1);
+    const Staff& nose = L.staffList().back();
+    CHECK_FALSE(nose.inFace);
+    CHECK(nose.min == -1);
+    CHECK(nose.max == 3);
+    // Below the overview (18) and the ruler (30): the brows' bar (20), then 52-pixel staves,
+    // each plotted 7 pixels in from its top and bottom: max at y + 7, min at y + 45.
+    const Staff* brow = L.staffOf("brow.left.y");
+    REQUIRE(brow);
+    CHECK(brow->area.y == 18 + 30 + 20);
+    CHECK(L.yAt(*brow, 1) == 68 + 7);
+    CHECK(L.yAt(*brow, -1) == 68 + 45);
+    CHECK(L.yAt(*brow, 0) == 68 + 26);
+    CHECK(L.valueAt(*brow, 68 + 16.5) == 0.5);
+    // Collapsing a group takes its staves away; soloing shows one.
+    v.collapsedGroups = {"brows"};
+    CHECK(ScoreLayout(a, &face.profile, {}, v, 800, 600).staffOf("brow.left.y") == nullptr);
+    v.collapsedGroups.clear();
+    v.solo = "mouth.smile";
+    CHECK(ScoreLayout(a, &face.profile, {}, v, 800, 600).staffList().size() == 1);
+}
+
+TEST_CASE("score view: what is under the pointer: a knot, the later of two at one time, a label") {
+    Profile p;
+    p.add({"a", "", "g", -1, 0, 1, 0});
+    Animation an;
+    an.channels.push_back({"a", {{1, 0}, {2, 1}, {2, -1}}});
+    std::vector<LabelTrack> labels{{"words", {{0.5, 1.5, "hello"}, {3, 3, "beat"}}}};
+    ScoreView v;
+    v.pixelsPerSecond = 100;
+    ScoreLayout L(an, &p, labels, v, 800, 400);
+    // The label row comes first (26 pixels), then the group bar, then the staff.
+    REQUIRE(L.labelRows().size() == 1);
+    const int labelY = L.labelRows()[0].area.y + 10;
+    CHECK(L.labelAt(labels, static_cast<int>(L.xAt(1)), labelY) == core::LabelRef{0, 0});
+    CHECK(L.labelAt(labels, static_cast<int>(L.xAt(3)) + 3, labelY) == core::LabelRef{0, 1}); // a point label is a few pixels wide
+    CHECK_FALSE(L.labelAt(labels, static_cast<int>(L.xAt(2)), labelY));
+    const Staff& s = *L.staffOf("a");
+    const auto at = [&](double t, double val) { return L.knotAt(an, static_cast<int>(std::lround(L.xAt(t))), static_cast<int>(std::lround(L.yAt(s, val)))); };
+    CHECK(at(1, 0) == core::KnotRef{"a", 0});
+    CHECK(at(2, 1) == core::KnotRef{"a", 1});
+    CHECK(at(2, -1) == core::KnotRef{"a", 2});
+    CHECK_FALSE(at(1.5, 0.5)); // on the line, not on a knot
+}
+
+TEST_CASE("score view: the drawing of the default animation with a label track matches its golden") {
     const Face face = loadFace(repertoire / "faces/default.ctface", test::plugins());
     AnimationFile f = loadAnimationFile(repertoire / "animations/default.ctanim");
     f.labels.push_back({"words", {{0.3, 0.9, "hello"}, {1.1, 1.6, "there"}, {2, 2, "beat"}}});
     ScoreView v;
     v.pixelsPerSecond = 120;
-    ScoreLayout L(f.animation, &face.profile, f.labels, v, 1000, 700);
+    ScoreLayout L(f.animation, &face.profile, f.labels, v, 1000, 700, true);
+    Waveform w;
+    w.blockSeconds = 0.01;
+    for (int i = 0; i < 300; ++i) w.peaks.push_back(static_cast<float>(0.5 + 0.5 * std::sin(i * 0.05)) * (i % 40 < 25 ? 1.0f : 0.1f));
     ScoreMarks m;
     m.cursor = 1.25;
     m.slice = {{2, 3}};
     m.sliceChannels = {"brow.left.y", "brow.right.y"};
     m.knots = {{"mouth.smile", 1}};
-    draw(L, f.animation, f.labels, m).writePng(test::outputDir() / "score-default.png");
+    m.labels = {{0, 1}};
+    m.waveform = &w;
+    const RasterCanvas shot = draw(L, f.animation, f.labels, m);
+    const fs::path actual = test::outputDir() / "score-default.png", golden = fs::path(CHARTOON_GOLDEN_DIR) / "score-default.png";
+    shot.writePng(actual);
+    if (std::getenv("CHARTOON_UPDATE_GOLDENS")) {
+        shot.writePng(golden);
+        return;
+    }
+    REQUIRE(fs::exists(golden));
+    const auto d = test::compareImages(shot, RasterCanvas::readPng(golden), 3, test::outputDir() / "score-default-diff.png");
+    INFO("actual " << actual << ", the difference in " << test::outputDir() / "score-default-diff.png");
+    CHECK_FALSE(d.sizeMismatch);
+    CHECK(d.differing <= 20);
 }
