@@ -14,8 +14,9 @@ add_executable(chartoon
   animation_commands.cpp
   bench_command.cpp
   bench_live.cpp
+  bench_score.cpp
   play_command.cpp
   send_command.cpp)
-target_link_libraries(chartoon PRIVATE chartoon-player chartoon-mapping chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO chartoon_warnings)
+target_link_libraries(chartoon PRIVATE chartoon-player chartoon-mapping chartoon-score-view chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO chartoon_warnings)
 target_compile_definitions(chartoon PRIVATE CHARTOON_VERSION="${PROJECT_VERSION}")
 install(TARGETS chartoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

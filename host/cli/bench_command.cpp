@@ -1,5 +1,6 @@
 // chartoon bench: speed targets are measured here, never in timed tests.
 #include "bench_live.hpp"
+#include "bench_score.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 
@@ -302,7 +303,7 @@ Action addBenchCommand(CLI::App& app) {
         std::string faces;
         std::size_t frames = 300, exportFrames = 1500;
         std::string exportSize = "1280x720";
-        bool exportThreads = false, exportOnly = false, liveOnly = false;
+        bool exportThreads = false, exportOnly = false, liveOnly = false, scoreOnly = false;
         double liveSeconds = 5;
     };
     auto a = std::make_shared<Args>();
@@ -314,6 +315,7 @@ Action addBenchCommand(CLI::App& app) {
     cmd->add_flag("--export-one-thread", a->exportThreads, "Also export the MP4 on one thread, to see how it scales");
     cmd->add_flag("--export-only", a->exportOnly, "Only the export figures");
     cmd->add_flag("--live-only", a->liveOnly, "Only the live player's figures (latency, avatars)");
+    cmd->add_flag("--score-only", a->scoreOnly, "Only the Animation Editor's figures (score redraw, cursor drag)");
     cmd->add_option("--live-seconds", a->liveSeconds, "Seconds of each live player run (default 5)");
     return [a] {
         namespace fs = std::filesystem;
@@ -329,6 +331,10 @@ Action addBenchCommand(CLI::App& app) {
         }
         for (const auto& f : files) faces.push_back(loadFace(f, registry()));
         faces.push_back(syntheticFace());
+        if (a->scoreOnly) {
+            benchScore(faces.back(), std::cout);
+            return 0;
+        }
         std::cout << "machine: " << std::thread::hardware_concurrency() << " cores; frames 640x480\n\n"
                   << "| face | parameters | components | pose into a reused Pose (µs) | a fresh Pose (µs) | player frames/s | straight Cairo frames/s | player / Cairo |\n"
                   << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -349,6 +355,7 @@ Action addBenchCommand(CLI::App& app) {
                           "\neditor drag step, synthetic-100 (move command + pose + draw 1000x700): %.2f ms (%.0f steps/s; 60 fps needs <= 16.7 ms)\n",
                           dragMs, 1000 / dragMs);
             std::cout << line;
+            benchScore(faces.back(), std::cout);
         }
         // Export: the default face's animation looped to 60 s, where the time goes per frame on
         // one core, then whole exports on every core.
@@ -401,7 +408,8 @@ Action addBenchCommand(CLI::App& app) {
         }
         std::cout << "\ntargets: posing a 100-parameter face < 20 µs; player / Cairo ≤ 1.00 (a player frame no slower than the replay); "
                      "packet → pixels with 4 performers at 60 Hz: median < 8 ms, p99 < 16.7 ms; 4 avatars at 1280x720 at 60 fps; "
-                     "60 s of MP4 at 1280x720 in <= 6 s (10× real time); mapping 52 channels onto 100 parameters < 5 µs; an editor drag step ≤ 16.7 ms (60 fps) on a 100-component face\n";
+                     "60 s of MP4 at 1280x720 in <= 6 s (10× real time); mapping 52 channels onto 100 parameters < 5 µs; an editor drag step ≤ 16.7 ms (60 fps) on a 100-component face; "
+                     "the score of 100 channels x 10 min redrawn at 1600x900 < 8 ms; a cursor drag step to the posed face < 16 ms on the 100-parameter face\n";
         return 0;
     };
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <set>
 
@@ -95,7 +96,7 @@ void paintRuler(cairo_t* cr, const ScoreLayout& L) {
     cairo_stroke(cr);
     for (double k = std::ceil(t0 / step); k * step <= t1; ++k) {
         const double t = k * step;
-        std::string s = timeText(t, step) + " s";
+        std::string s = timeText(t, step) + (t >= 60 ? "" : " s");
         if (v.fps > 0 && step * v.fps >= 1 && std::fmod(t * v.fps, 1) < 1e-6) s += "  " + std::to_string(static_cast<long>(std::lround(t * v.fps)));
         text(cr, L.xAt(t) + 3, r.y + 13, s, ink, 10);
     }
@@ -171,6 +172,45 @@ void paintLabels(cairo_t* cr, const ScoreLayout& L, const std::vector<LabelTrack
     }
 }
 
+// Fills whole-pixel boxes, clipped to `clip`, in one solid colour. Into an image surface drawn
+// without a transform they are written straight into its pixels (thousands of one-pixel columns
+// cost Cairo's rasteriser milliseconds, the memory a fraction of one); otherwise through Cairo.
+template <class Spans>
+void fillSpans(cairo_t* cr, const Spans& spans, const Rect& clip, Rgb c) {
+    cairo_surface_t* target = cairo_get_target(cr);
+    cairo_matrix_t m;
+    cairo_get_matrix(cr, &m);
+    double dx = 0, dy = 0;
+    cairo_surface_get_device_offset(target, &dx, &dy);
+    const bool plain = m.xx == 1 && m.yy == 1 && m.xy == 0 && m.yx == 0 && m.x0 == 0 && m.y0 == 0 && dx == 0 && dy == 0;
+    const bool image = cairo_surface_get_type(target) == CAIRO_SURFACE_TYPE_IMAGE &&
+                       (cairo_image_surface_get_format(target) == CAIRO_FORMAT_ARGB32 || cairo_image_surface_get_format(target) == CAIRO_FORMAT_RGB24);
+    if (plain && image) {
+        cairo_surface_flush(target);
+        unsigned char* data = cairo_image_surface_get_data(target);
+        const int stride = cairo_image_surface_get_stride(target), w = cairo_image_surface_get_width(target), h = cairo_image_surface_get_height(target);
+        const int x0 = std::max(0, clip.x), x1 = std::min(w, clip.right()), y0 = std::max(0, clip.y), y1 = std::min(h, clip.bottom());
+        const std::uint32_t pixel = 0xff000000u | static_cast<std::uint32_t>(std::lround(c.r * 255)) << 16 |
+                                    static_cast<std::uint32_t>(std::lround(c.g * 255)) << 8 | static_cast<std::uint32_t>(std::lround(c.b * 255));
+        for (const auto& sp : spans) {
+            const int l = std::max(x0, sp.left), rr = std::min(x1, sp.right), t = std::max(y0, sp.top), b = std::min(y1, sp.bottom);
+            for (int y = t; y < b; ++y) {
+                auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+                for (int x = l; x < rr; ++x) row[x] = pixel;
+            }
+        }
+        cairo_surface_mark_dirty_rectangle(target, x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+        return;
+    }
+    cairo_save(cr);
+    cairo_rectangle(cr, clip.x, clip.y, clip.width, clip.height);
+    cairo_clip(cr);
+    colour(cr, c);
+    for (const auto& sp : spans) cairo_rectangle(cr, sp.left, sp.top, sp.right - sp.left, sp.bottom - sp.top);
+    cairo_fill(cr);
+    cairo_restore(cr);
+}
+
 // The channel's line over the staff: knot to knot, or per pixel column its lowest and highest
 // value where knots are denser than pixels.
 void paintChannel(cairo_t* cr, const ScoreLayout& L, const Staff& s, const Channel& c, const std::set<std::size_t>& chosen) {
@@ -192,28 +232,49 @@ void paintChannel(cairo_t* cr, const ScoreLayout& L, const Staff& s, const Chann
         cairo_move_to(cr, L.xAt(k[from].time), L.yAt(s, k[from].value));
     }
     const double visibleKnots = static_cast<double>(to - from);
-    if (visibleKnots > r.width) {
-        // Dense: each pixel column's range, joined.
+    if (visibleKnots * 3 > r.width) {
+        // Dense: each pixel column filled from its lowest to its highest value, counting where
+        // the line came in from, so the trace stays joined; columns without knots since the
+        // last are covered by the next one's span (a straight run).
+        struct Span {
+            int left, right, top, bottom; // pixels, right and bottom exclusive
+        };
+        std::vector<Span> spans;
+        spans.reserve(static_cast<std::size_t>(r.width) + 1);
+        double previous = L.yAt(s, k[from].value);
+        double previousCol = std::floor(L.xAt(k[from].time)) - 1;
         std::size_t i = from;
         while (i < to) {
             const double col = std::floor(L.xAt(k[i].time));
-            double lo = k[i].value, hi = k[i].value, enter = k[i].value, leave = k[i].value;
+            double lo = previous, hi = previous;
             while (i < to && std::floor(L.xAt(k[i].time)) == col) {
-                lo = std::min(lo, k[i].value);
-                hi = std::max(hi, k[i].value);
-                leave = k[i].value;
+                const double y = L.yAt(s, k[i].value);
+                lo = std::min(lo, y);
+                hi = std::max(hi, y);
+                previous = y;
                 ++i;
             }
-            cairo_line_to(cr, col + 0.5, L.yAt(s, enter));
-            cairo_line_to(cr, col + 0.5, L.yAt(s, lo));
-            cairo_line_to(cr, col + 0.5, L.yAt(s, hi));
-            cairo_line_to(cr, col + 0.5, L.yAt(s, leave));
+            const double left = std::min(col, previousCol + 1);
+            spans.push_back({static_cast<int>(left), static_cast<int>(col) + 1, static_cast<int>(std::floor(lo - 0.5)), static_cast<int>(std::ceil(hi + 0.5))});
+            previousCol = col;
         }
+        fillSpans(cr, spans, r, line);
+        // The held ends, as lines.
+        cairo_move_to(cr, r.x, L.yAt(s, k.front().value));
+        if (from == 0) cairo_line_to(cr, L.xAt(k.front().time), L.yAt(s, k.front().value));
+        cairo_new_sub_path(cr);
+        if (to == k.size()) {
+            cairo_move_to(cr, L.xAt(k.back().time), L.yAt(s, k.back().value));
+            cairo_line_to(cr, r.right(), L.yAt(s, k.back().value));
+        }
+        cairo_stroke(cr);
     } else {
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_BEVEL);
+        cairo_set_antialias(cr, CAIRO_ANTIALIAS_FAST);
         for (std::size_t i = from; i < to; ++i) cairo_line_to(cr, L.xAt(k[i].time), L.yAt(s, k[i].value));
+        if (to == k.size()) cairo_line_to(cr, r.right(), L.yAt(s, k.back().value));
+        cairo_stroke(cr);
     }
-    if (to == k.size()) cairo_line_to(cr, r.right(), L.yAt(s, k.back().value));
-    cairo_stroke(cr);
     // Knots, where there is room to see them; selected ones always.
     const bool roomy = visibleKnots * 5 < r.width;
     for (std::size_t i = from; i < to; ++i) {
@@ -262,11 +323,7 @@ void paintStaff(cairo_t* cr, const ScoreLayout& L, const Staff& s, std::size_t n
         std::set<std::size_t> chosenKnots;
         for (const auto& k : m.knots)
             if (k.parameter == s.parameter) chosenKnots.insert(k.index);
-        cairo_save(cr);
-        cairo_rectangle(cr, r.x, r.y, r.width, r.height);
-        cairo_clip(cr);
         paintChannel(cr, L, s, *c, chosenKnots);
-        cairo_restore(cr);
     }
     colour(cr, groupBar);
     cairo_set_line_width(cr, 1);
