@@ -14,6 +14,7 @@ add_library(chartoon-player STATIC
   src/scene_export.cpp
   src/audio_player.cpp
   src/playback_clock.cpp
+  src/sound_peaks.cpp
   src/play_request.cpp)
 pkg_check_modules(PORTAUDIO REQUIRED IMPORTED_TARGET portaudio-2.0)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

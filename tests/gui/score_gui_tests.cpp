@@ -194,3 +194,95 @@ TEST_CASE("score: moving the cursor poses the face in the Face Editor's canvas")
     CHECK(c->cursor() == Approx(1.12).margin(1e-9));
     CHECK(s.state.testValues.at("eye.left.open") == Approx(c->document().animation().find("eye.left.open")->valueAt(1.12, 1)));
 }
+
+TEST_CASE("score: playing a slice advances the cursor through it in real time, the face following") {
+    Studio s(repertoire / "faces/default.ctface");
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = showScore(s, panel->openAnimation(repertoire / "animations/default.ctanim"));
+    c->setSlice(0.8, 1.6, {}); // the first blink, 1–1.2 s
+    std::vector<double> seen;
+    c->onCursor = [&, previous = c->onCursor](double t) {
+        seen.push_back(t);
+        previous(t);
+    };
+    panel->play(true);
+    CHECK(panel->playing());
+    settle(500);
+    const double during = c->cursor();
+    settle(700); // past the slice's end: playing stops there
+    CHECK_FALSE(panel->playing());
+    REQUIRE(seen.size() >= 10); // many frames, not a jump
+    CHECK(seen.front() == Approx(0.8).margin(0.05));
+    CHECK(std::is_sorted(seen.begin(), seen.end()));
+    CHECK(during > 0.9);
+    CHECK(during < 1.6);
+    CHECK(c->cursor() == Approx(1.6).margin(1e-9));
+    CHECK(s.state.testValues.at("eye.left.open") == Approx(1)); // the blink is over at 1.6 s
+    // Looping at 2×: still going after twice the slice's length.
+    panel->setLoop(true);
+    panel->setRate(2);
+    panel->play(true);
+    settle(1000);
+    CHECK(panel->playing());
+    CHECK(c->cursor() >= 0.8);
+    CHECK(c->cursor() <= 1.6);
+    panel->pause();
+    CHECK_FALSE(panel->playing());
+}
+
+TEST_CASE("score: a Rhubarb file becomes a label track, a label is dragged and renamed, the sound's outline drawn") {
+    const fs::path realdata = CHARTOON_REALDATA_DIR;
+    REQUIRE(fs::exists(realdata)); // CI always has ../shared
+    Studio s(repertoire / "faces/default.ctface");
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = showScore(s, panel->newAnimation());
+    REQUIRE(panel->importLabels(realdata / "rhubarb-official-readme-examples/hi.tsv"));
+    REQUIRE(c->document().labels().size() == 1);
+    const auto shapes = c->document().labels()[0].labels;
+    REQUIRE(shapes.size() >= 3);
+    CHECK(shapes[1].text == "D"); // 0.05–0.27 s
+    REQUIRE(panel->setSound(realdata / "papagayo-pgo/example1.wav"));
+    settle(100);
+    REQUIRE(c->layout().wave().height > 0);
+    CHECK(c->lastError.empty());
+    // The wave's strip has the outline's colour in it somewhere.
+    const wxImage shot = c->snapshot();
+    const auto wave = c->layout().wave();
+    int inked = 0;
+    for (int x = wave.x; x < wave.right(); ++x)
+        for (int y = wave.y; y < wave.bottom(); ++y)
+            if (shot.GetBlue(x, y) > shot.GetRed(x, y) + 40) ++inked;
+    CHECK(inked > 100);
+
+    // Drag the label C (0.27–0.31 s, narrow at 300 px/s) by its middle 0.2 s later.
+    c->view().pixelsPerSecond = 600;
+    c->Refresh();
+    settle(100);
+    const auto L = c->layout();
+    const int rowY = L.labelRows()[0].area.y + L.labelRows()[0].area.height / 2;
+    const auto x = [&](double t) { return static_cast<int>(std::lround(c->layout().xAt(t))); };
+    wxUIActionSimulator sim;
+    dragTo(sim, c->ClientToScreen(wxPoint(x(0.16), rowY)), c->ClientToScreen(wxPoint(x(0.36), rowY)));
+    // D (0.05–0.27) moved as a whole: 0.24–0.48 is where 0.2 s later snaps (25 fps).
+    const auto& after = c->document().labels()[0].labels;
+    const auto d = std::find_if(after.begin(), after.end(), [](const Label& l) { return l.text == "D"; });
+    REQUIRE(d != after.end());
+    CHECK(d->start == Approx(0.24).margin(1e-9));
+    CHECK(d->end - d->start == Approx(0.22).margin(1e-9));
+    CHECK(c->document().undoDescription() == "Move label 'D'");
+    // Double-click renames it (the question answered here).
+    c->askText = [](const std::string&, const std::string& initial) -> std::optional<std::string> { return initial + "!"; };
+    sim.MouseMove(c->ClientToScreen(wxPoint(x(0.255), rowY))); // where D lies alone, before C (0.27 s)
+    settle(40);
+    sim.MouseDblClick();
+    settle(150);
+    CHECK(std::any_of(c->document().labels()[0].labels.begin(), c->document().labels()[0].labels.end(), [](const Label& l) { return l.text == "D!"; }));
+    // Saved with the animation, the labels and the sound come back.
+    const fs::path out = test::outputDir() / "gui-score-labels.ctanim";
+    REQUIRE(panel->saveAs(c, out));
+    const AnimationFile back = loadAnimationFile(out);
+    CHECK(back.labels == c->document().labels());
+    CHECK(back.audio == (realdata / "papagayo-pgo/example1.wav").lexically_normal());
+    CHECK_FALSE(panel->setSound(repertoire / "faces/default.ctface")); // not a sound: refused, nothing changed
+    CHECK(c->document().audio() == back.audio);
+}

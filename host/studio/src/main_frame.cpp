@@ -99,7 +99,7 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(230, 300));
     aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters: at neutral (a slider starts Test Mode)").Right().BestSize(340, 400));
     aui_.AddPane(properties_, wxAuiPaneInfo().Name("properties").Caption("Properties").Right().BestSize(340, 300));
-    aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 330).MinSize(300, 160).Hide());
+    aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 400).MinSize(300, 160).Hide());
     aui_.Update();
     canvas_->SetDropTarget(new CanvasDrop(canvas_, palette_));
 

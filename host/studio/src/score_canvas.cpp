@@ -3,6 +3,7 @@
 #include "operator_dialog.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/player/sound_peaks.hpp>
 #include <chartoon/registry.hpp>
 #include <chartoon/wx/raster_to_wx.hpp>
 #include <chartoon/xml.hpp>
@@ -63,6 +64,37 @@ void ScoreCanvas::selectKnots(std::vector<core::KnotRef> k) {
     Refresh();
 }
 
+void ScoreCanvas::selectLabels(std::vector<core::LabelRef> l) {
+    labels_ = std::move(l);
+    Refresh();
+}
+
+std::optional<std::string> ScoreCanvas::ask(const std::string& prompt, const std::string& initial) {
+    if (askText) return askText(prompt, initial);
+    wxTextEntryDialog d(this, wxString::FromUTF8(prompt), "Label", wxString::FromUTF8(initial));
+    if (d.ShowModal() != wxID_OK) return std::nullopt;
+    return d.GetValue().utf8_string();
+}
+
+const score::Waveform* ScoreCanvas::waveform() {
+    const auto& audio = doc_.audio();
+    if (audio != waveOf_) {
+        waveOf_ = audio;
+        wave_ = {};
+        if (!audio.empty()) {
+            try {
+                const auto p = player::readSoundPeaks(audio);
+                wave_.peaks = p.peaks;
+                wave_.blockSeconds = p.blockSeconds;
+            } catch (const Error& e) {
+                lastError = e.what();
+                if (onError) onError(lastError);
+            }
+        }
+    }
+    return wave_.peaks.empty() ? nullptr : &wave_;
+}
+
 void ScoreCanvas::setSlice(double t0, double t1, std::vector<std::string> channels) {
     if (t1 < t0) std::swap(t0, t1);
     slice_ = {{std::max(0.0, t0), std::max(0.0, t1)}};
@@ -90,6 +122,7 @@ void ScoreCanvas::changed() {
         const Channel* c = doc_.animation().find(r.parameter);
         return !c || r.index >= c->knots.size();
     });
+    std::erase_if(labels_, [&](const core::LabelRef& r) { return r.track >= doc_.labels().size() || r.index >= doc_.labels()[r.track].labels.size(); });
     if (onChange) onChange();
     if (onCursor) onCursor(cursor_);
     Refresh();
@@ -110,6 +143,13 @@ bool ScoreCanvas::run(const std::function<void()>& command) {
 }
 
 void ScoreCanvas::deleteSelection() {
+    if (!labels_.empty()) {
+        run([&] {
+            core::deleteLabels(doc_, labels_);
+            labels_.clear();
+        });
+        return;
+    }
     if (knots_.empty()) return;
     run([&] {
         core::deleteKnots(doc_, knots_);
@@ -120,6 +160,7 @@ void ScoreCanvas::deleteSelection() {
 void ScoreCanvas::undo() {
     if (doc_.undo()) {
         knots_.clear();
+        labels_.clear();
         changed();
     }
 }
@@ -127,6 +168,7 @@ void ScoreCanvas::undo() {
 void ScoreCanvas::redo() {
     if (doc_.redo()) {
         knots_.clear();
+        labels_.clear();
         changed();
     }
 }
@@ -206,6 +248,8 @@ void ScoreCanvas::render(wxImage& out, int w, int h) {
     m.sliceChannels = sliceChannels_;
     m.cursor = cursor_;
     m.rubberBand = band_;
+    m.labels = labels_;
+    m.waveform = waveform();
     score::paintScore(cr, L, doc_.animation(), doc_.labels(), m);
     cairo_destroy(cr);
     canvas.markDirty();
@@ -248,6 +292,44 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
             // Near the cursor's head: drag the cursor; elsewhere a click places it, a drag selects a slice.
             gesture_ = std::abs(L.xAt(cursor_) - p.x) <= 6 ? Gesture::Cursor : Gesture::RulerSlice;
             if (gesture_ == Gesture::Cursor) setCursor(cursor_);
+        } else if (const auto* row = L.labelRowAt(p.x, p.y); row && p.x >= L.staves().x) {
+            gesture_ = Gesture::None;
+            const auto hit = L.labelAt(doc_.labels(), p.x, p.y);
+            if (e.LeftDClick()) {
+                // A double click names a label, or makes one where there is none.
+                if (hit) {
+                    const Label l = doc_.labels()[hit->track].labels[hit->index];
+                    if (auto text = ask("Text of the label:", l.text))
+                        run([&] { labels_ = {core::setLabel(doc_, *hit, {l.start, l.end, *text})}; });
+                } else {
+                    const double t = core::snapTime(L.timeAt(p.x), view_.fps);
+                    if (auto text = ask("Text of the new label at " + formatNumber(t) + " s:", ""))
+                        run([&] { labels_ = {core::addLabel(doc_, row->track, {t, t + 0.25, *text})}; });
+                }
+                if (HasCapture()) ReleaseMouse();
+                return;
+            }
+            knots_.clear();
+            if (hit) {
+                const bool was = std::find(labels_.begin(), labels_.end(), *hit) != labels_.end();
+                if (e.ShiftDown()) {
+                    if (was) std::erase(labels_, *hit);
+                    else labels_.push_back(*hit);
+                } else {
+                    labels_ = {*hit};
+                    grabbedLabel_ = *hit;
+                    labelFrom_ = doc_.labels()[hit->track].labels[hit->index];
+                    // Near an end: retime that end; elsewhere the whole label moves.
+                    const double a = L.xAt(labelFrom_.start), b = L.xAt(labelFrom_.end);
+                    labelEdge_ = b - a > 10 && std::abs(p.x - b) <= 4 ? 1 : b - a > 10 && std::abs(p.x - a) <= 4 ? -1 : 0;
+                    gesture_ = Gesture::MoveLabel;
+                    ++dragSerial_;
+                    doc_.breakMerge();
+                }
+            } else if (!e.ShiftDown()) {
+                labels_.clear();
+            }
+            Refresh();
         } else if (const auto* g = L.groupAt(p.x, p.y)) {
             gesture_ = Gesture::None;
             if (view_.collapsedGroups.count(g->group)) view_.collapsedGroups.erase(g->group);
@@ -274,6 +356,7 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
                 gesture_ = Gesture::Pending;
                 if (!e.ShiftDown()) knots_.clear();
             }
+            labels_.clear();
             Refresh();
         } else {
             gesture_ = Gesture::None;
@@ -289,7 +372,23 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
             Refresh();
             break;
         }
-        case Gesture::Cursor: setCursor(core::snapTime(L.timeAt(p.x), view_.fps)); break;
+        case Gesture::Cursor:
+            setCursor(core::snapTime(L.timeAt(p.x), view_.fps));
+            if (onScrub) onScrub(cursor_);
+            break;
+        case Gesture::MoveLabel: {
+            if (!moved_) break;
+            const double dt = core::snapTime(labelFrom_.start + (p.x - pressAt_.x) / view_.pixelsPerSecond, view_.fps) - labelFrom_.start;
+            Label l = labelFrom_;
+            if (labelEdge_ <= 0) l.start = std::max(0.0, labelFrom_.start + dt);
+            if (labelEdge_ >= 0) l.end = labelEdge_ == 0 ? l.start + (labelFrom_.end - labelFrom_.start) : std::max(l.start, labelFrom_.end + dt);
+            if (labelEdge_ < 0) l.start = std::min(l.start, l.end);
+            run([&] {
+                grabbedLabel_ = core::setLabel(doc_, grabbedLabel_, l, "score-label-" + std::to_string(dragSerial_));
+                labels_ = {grabbedLabel_};
+            });
+            break;
+        }
         case Gesture::RulerSlice:
             if (moved_) setSlice(core::snapTime(L.timeAt(pressAt_.x), view_.fps), core::snapTime(L.timeAt(p.x), view_.fps), {});
             break;
@@ -379,7 +478,9 @@ void ScoreCanvas::key(wxKeyEvent& e) {
     const int k = e.GetKeyCode();
     const bool ctrl = e.ControlDown();
     const double frame = view_.fps > 0 ? 1 / view_.fps : 0.04;
-    if (ctrl && (k == 'Z' || k == 'z')) e.ShiftDown() ? redo() : undo();
+    if (!ctrl && k == WXK_SPACE) {
+        if (onPlayToggle) onPlayToggle();
+    } else if (ctrl && (k == 'Z' || k == 'z')) e.ShiftDown() ? redo() : undo();
     else if (ctrl && (k == 'Y' || k == 'y')) redo();
     else if (k == WXK_DELETE || k == WXK_BACK) deleteSelection();
     else if (k == WXK_LEFT) setCursor(core::snapTime(cursor_ - frame, view_.fps));
@@ -391,6 +492,7 @@ void ScoreCanvas::key(wxKeyEvent& e) {
     else if (!ctrl && (k == 'F' || k == 'f')) e.ShiftDown() ? fitSlice() : fitAll();
     else if (k == WXK_ESCAPE) {
         knots_.clear();
+        labels_.clear();
         clearSlice();
     } else if (ctrl && (k == 'C' || k == 'c') && slice_ && clip) {
         run([&] { *clip = core::copySlice(doc_, registry_, sliceTargets(), slice_->first, slice_->second); });

@@ -37,6 +37,14 @@ public:
     std::function<void(double)> onCursor;
     // Anything in the document changed (for the title, the menus, autosave).
     std::function<void()> onChange;
+    // Space pressed in the score; the cursor dragged in the ruler (a grain of sound to hear).
+    std::function<void()> onPlayToggle;
+    std::function<void(double)> onScrub;
+
+    const std::vector<core::LabelRef>& selectedLabels() const { return labels_; }
+    void selectLabels(std::vector<core::LabelRef> l);
+    // Asks for a line of text (a label's); tests answer it themselves. nullopt: cancelled.
+    std::function<std::optional<std::string>(const std::string& prompt, const std::string& initial)> askText;
 
     const std::vector<core::KnotRef>& selectedKnots() const { return knots_; }
     void selectKnots(std::vector<core::KnotRef> k);
@@ -77,6 +85,8 @@ private:
     void contextMenu(wxPoint at);
     void changed();
     const Parameter* parameter(const std::string& id) const;
+    std::optional<std::string> ask(const std::string& prompt, const std::string& initial);
+    const score::Waveform* waveform();
 
     const Registry& registry_;
     core::AnimationDocument doc_;
@@ -88,7 +98,7 @@ private:
     std::vector<std::string> sliceChannels_;
 
     // The gesture under way.
-    enum class Gesture { None, Cursor, RulerSlice, Overview, MoveKnots, Pending, Band };
+    enum class Gesture { None, Cursor, RulerSlice, Overview, MoveKnots, Pending, Band, MoveLabel };
     Gesture gesture_ = Gesture::None;
     wxPoint pressAt_;
     bool moved_ = false;
@@ -98,6 +108,13 @@ private:
     core::KnotRef grabbed_;
     std::optional<score::Rect> band_;
     int dragSerial_ = 0;
+    std::vector<core::LabelRef> labels_;
+    core::LabelRef grabbedLabel_;
+    Label labelFrom_;
+    int labelEdge_ = 0; // −1 its start, +1 its end, 0 the whole label
+    // The sound's outline, read when the animation's sound changes.
+    score::Waveform wave_;
+    std::filesystem::path waveOf_;
 };
 
 } // namespace chartoon::studio

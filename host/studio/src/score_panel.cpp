@@ -1,10 +1,20 @@
 #include "score_panel.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/movie_script.hpp>
+#include <chartoon/player/frame_export.hpp>
+#include <chartoon/player/sound_peaks.hpp>
+#include <chartoon/player/value_source.hpp>
 
+#include <wx/button.h>
+#include <wx/checkbox.h>
+#include <wx/choice.h>
 #include <wx/filedlg.h>
+#include <wx/menu.h>
 #include <wx/msgdlg.h>
+#include <wx/progdlg.h>
 #include <wx/sizer.h>
+#include <wx/textdlg.h>
 
 namespace chartoon::studio {
 
@@ -12,8 +22,15 @@ ScorePanel::ScorePanel(wxWindow* parent, StudioState& state) : wxPanel(parent, w
     SetName("score-panel");
     tabs_ = new wxAuiNotebook(this, wxID_ANY, wxDefaultPosition, wxDefaultSize, wxAUI_NB_TOP | wxAUI_NB_TAB_MOVE | wxAUI_NB_SCROLL_BUTTONS);
     auto* sizer = new wxBoxSizer(wxVERTICAL);
-    sizer->Add(tabs_, 1, wxEXPAND);
     SetSizer(sizer);
+    buildControls();
+    sizer->Add(tabs_, 1, wxEXPAND);
+    tick_.SetOwner(this);
+    grainEnd_.SetOwner(this);
+    Bind(wxEVT_TIMER, [this](wxTimerEvent& e) {
+        if (e.GetTimer().GetId() == tick_.GetId()) tick();
+        else if (playback_.clock && !tick_.IsRunning()) playback_.clock->pause(); // the grain ends
+    });
     tabs_->Bind(wxEVT_AUINOTEBOOK_PAGE_CLOSE, [this](wxAuiNotebookEvent& e) {
         e.Veto(); // closed here, after asking
         if (auto* c = canvas(static_cast<std::size_t>(e.GetSelection()))) close(c);
@@ -57,6 +74,8 @@ ScoreCanvas* ScorePanel::add(core::AnimationDocument doc) {
     };
     c->onChange = [this, c] { updateTab(c); };
     c->onError = [this](const std::string& m) { showError(m); };
+    c->onPlayToggle = [this] { playing() ? pause() : play(); };
+    c->onScrub = [this](double t) { grain(t); };
     tabs_->AddPage(c, "", true);
     updateTab(c);
     c->fitAll();
@@ -126,6 +145,10 @@ bool ScorePanel::saveAs(ScoreCanvas* c, const std::filesystem::path& file) {
 
 bool ScorePanel::close(ScoreCanvas* c) {
     if (!c) return false;
+    if (playback_.canvas == c) {
+        pause();
+        playback_ = {};
+    }
     if (c->document().modified()) {
         const auto& f = c->document().file();
         const std::string message = "The animation " + (f.empty() ? std::string("(untitled)") : f.filename().string()) + " has unsaved changes. Save them?";
@@ -150,6 +173,241 @@ bool ScorePanel::confirmDiscardAll() {
         if (answer == wxYES && !save(c)) return false;
     }
     return true;
+}
+
+} // namespace chartoon::studio
+
+namespace chartoon::studio {
+
+void ScorePanel::buildControls() {
+    auto* bar = new wxBoxSizer(wxHORIZONTAL);
+    auto button = [&](const char* name, const wxString& label, std::function<void()> f) {
+        auto* b = new wxButton(this, wxID_ANY, label, wxDefaultPosition, wxDefaultSize, wxBU_EXACTFIT);
+        b->SetName(name);
+        b->Bind(wxEVT_BUTTON, [f](wxCommandEvent&) { f(); });
+        bar->Add(b, 0, wxALIGN_CENTER_VERTICAL | wxRIGHT, 4);
+        return b;
+    };
+    playButton_ = button("play", wxString::FromUTF8("\u25B6 Play"), [this] { playing() ? pause() : play(); });
+    button("play-slice", "Play slice", [this] { play(true); });
+    loopBox_ = new wxCheckBox(this, wxID_ANY, "Loop");
+    loopBox_->SetName("loop");
+    loopBox_->Bind(wxEVT_CHECKBOX, [this](wxCommandEvent&) { setLoop(loopBox_->GetValue()); });
+    bar->Add(loopBox_, 0, wxALIGN_CENTER_VERTICAL | wxRIGHT, 8);
+    rateChoice_ = new wxChoice(this, wxID_ANY);
+    rateChoice_->SetName("rate");
+    for (const char* r : {"\u00BD\u00D7", "1\u00D7", "2\u00D7"}) rateChoice_->Append(wxString::FromUTF8(r));
+    rateChoice_->SetSelection(1);
+    rateChoice_->Bind(wxEVT_CHOICE, [this](wxCommandEvent&) { setRate(rateChoice_->GetSelection() == 0 ? 0.5 : rateChoice_->GetSelection() == 2 ? 2 : 1); });
+    bar->Add(rateChoice_, 0, wxALIGN_CENTER_VERTICAL | wxRIGHT, 16);
+    button("sound", wxString::FromUTF8("Sound\u2026"), [this] {
+        wxFileDialog d(this, "The animation's sound", "", "", "Sounds (*.wav;*.ogg;*.flac)|*.wav;*.ogg;*.flac|Any file|*", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+        if (d.ShowModal() == wxID_OK) setSound(d.GetPath().utf8_string());
+    });
+    button("labels", wxString::FromUTF8("Labels \u25BE"), [this] {
+        ScoreCanvas* c = current();
+        if (!c) return;
+        wxMenu m;
+        m.Append(1, wxString::FromUTF8("Import labels (Audacity, Rhubarb, Papagayo, \u2026)\u2026"));
+        m.Append(2, "New label track");
+        const bool any = !c->document().labels().empty();
+        m.Append(3, wxString::FromUTF8("Export a track as Audacity labels\u2026"))->Enable(any);
+        m.Append(4, wxString::FromUTF8("Rename a track\u2026"))->Enable(any);
+        m.Append(5, "Remove a track")->Enable(any);
+        const int chosen = GetPopupMenuSelectionFromUser(m);
+        // The track meant: the selected label's, else the first.
+        const std::size_t track = c->selectedLabels().empty() ? 0 : c->selectedLabels().front().track;
+        if (chosen == 1) {
+            wxFileDialog d(this, "Import labels", "", "", "Label and lip-sync files|*.txt;*.tsv;*.json;*.xml;*.pgo|Any file|*", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+            if (d.ShowModal() == wxID_OK) importLabels(d.GetPath().utf8_string());
+        } else if (chosen == 2) {
+            wxTextEntryDialog d(this, "Name of the new label track:", "Label track", "words");
+            if (d.ShowModal() == wxID_OK) c->run([&] { core::addLabelTrack(c->document(), d.GetValue().utf8_string()); });
+        } else if (chosen == 3) {
+            wxFileDialog d(this, "Export labels", "", c->document().labels()[track].name + ".txt", "Audacity labels (*.txt)|*.txt", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+            if (d.ShowModal() == wxID_OK) exportLabels(track, d.GetPath().utf8_string());
+        } else if (chosen == 4) {
+            wxTextEntryDialog d(this, "New name of the track:", "Label track", wxString::FromUTF8(c->document().labels()[track].name));
+            if (d.ShowModal() == wxID_OK) c->run([&] { core::renameLabelTrack(c->document(), track, d.GetValue().utf8_string()); });
+        } else if (chosen == 5) {
+            c->run([&] { core::removeLabelTrack(c->document(), track); });
+        }
+    });
+    button("export", wxString::FromUTF8("Export \u25BE"), [this] {
+        if (!current()) return;
+        wxMenu m;
+        m.Append(1, wxString::FromUTF8("Movie script\u2026"));
+        m.Append(2, wxString::FromUTF8("Video\u2026"));
+        const int chosen = GetPopupMenuSelectionFromUser(m);
+        if (chosen == 1) {
+            wxTextEntryDialog rate(this, "Frames per second:", "Movie script", "25");
+            if (rate.ShowModal() != wxID_OK) return;
+            double fps = 0;
+            if (!rate.GetValue().ToDouble(&fps) || fps <= 0) return showError("the rate is a number of frames a second, like 25");
+            wxFileDialog d(this, "Export a movie script", "", "animation.ctmovie", "Movie scripts (*.ctmovie)|*.ctmovie", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+            if (d.ShowModal() == wxID_OK) exportMovieScript(d.GetPath().utf8_string(), fps);
+        } else if (chosen == 2) {
+            wxFileDialog d(this, "Export a video", "", "animation.mp4", "Videos (*.mp4;*.webm)|*.mp4;*.webm|Any exporter's file|*", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+            if (d.ShowModal() == wxID_OK) exportVideo(d.GetPath().utf8_string(), 25);
+        }
+    });
+    GetSizer()->Add(bar, 0, wxEXPAND | wxALL, 3);
+}
+
+player::PlaybackClock& ScorePanel::clockFor(ScoreCanvas* c) {
+    const double duration = std::max(c->document().animation().duration(), 0.04);
+    if (playback_.canvas != c || playback_.audio != c->document().audio() || !playback_.clock ||
+        (playback_.clock->duration() != duration && !playback_.clock->hasSound())) {
+        if (playback_.clock) playback_.clock->pause();
+        playback_ = {};
+        playback_.canvas = c;
+        playback_.audio = c->document().audio();
+        std::unique_ptr<player::AudioPlayer> sound;
+        double length = duration;
+        if (!playback_.audio.empty()) {
+            std::string whyNot;
+            try {
+                sound = player::AudioPlayer::open(playback_.audio, &whyNot);
+                if (sound) length = std::max(length, sound->duration());
+                else showError(whyNot + "; playing silently, on the wall clock");
+            } catch (const Error& e) {
+                showError(e.what());
+            }
+        }
+        playback_.duration = length;
+        playback_.clock = std::make_unique<player::PlaybackClock>(length, std::move(sound));
+    }
+    playback_.clock->setLoop(loop_);
+    playback_.clock->setRate(rate_);
+    return *playback_.clock;
+}
+
+void ScorePanel::play(bool sliceOnly) {
+    ScoreCanvas* c = current();
+    if (!c) return;
+    player::PlaybackClock& clock = clockFor(c);
+    if (sliceOnly) {
+        const auto s = c->slice();
+        if (!s || s->second <= s->first) return showError("Play slice plays the slice: drag across the ruler or the staves first");
+        clock.setSpan(s->first, s->second);
+        clock.seek(s->first);
+    } else {
+        clock.setSpan(0, -1);
+        clock.seek(c->cursor() >= clock.duration() - 1e-9 ? 0 : c->cursor());
+    }
+    clock.play();
+    tick_.Start(15);
+    updateControls();
+}
+
+void ScorePanel::pause() {
+    tick_.Stop();
+    if (playback_.clock) playback_.clock->pause();
+    updateControls();
+}
+
+bool ScorePanel::playing() const { return tick_.IsRunning() && playback_.clock && playback_.clock->playing(); }
+
+void ScorePanel::setLoop(bool on) {
+    loop_ = on;
+    if (loopBox_) loopBox_->SetValue(on);
+    if (playback_.clock) playback_.clock->setLoop(on);
+}
+
+void ScorePanel::setRate(double rate) {
+    rate_ = rate;
+    if (rateChoice_) rateChoice_->SetSelection(rate == 0.5 ? 0 : rate == 2 ? 2 : 1);
+    if (playback_.clock) playback_.clock->setRate(rate);
+}
+
+bool ScorePanel::soundHeard() const { return playback_.clock && playback_.clock->hasSound() && rate_ == 1; }
+
+void ScorePanel::tick() {
+    if (!playback_.clock || !playback_.canvas) return pause();
+    const double t = playback_.clock->time();
+    playback_.canvas->setCursor(t);
+    if (!playback_.clock->playing()) pause();
+}
+
+void ScorePanel::grain(double t) {
+    ScoreCanvas* c = current();
+    if (!c || playing() || c->document().audio().empty()) return;
+    player::PlaybackClock& clock = clockFor(c);
+    if (!clock.hasSound()) return;
+    clock.setSpan(0, -1);
+    clock.seek(t);
+    clock.play();
+    grainEnd_.StartOnce(70);
+}
+
+void ScorePanel::updateControls() {
+    if (playButton_) playButton_->SetLabel(wxString::FromUTF8(playing() ? "\u275A\u275A Pause" : "\u25B6 Play"));
+}
+
+bool ScorePanel::setSound(const std::filesystem::path& file) {
+    ScoreCanvas* c = current();
+    if (!c) return false;
+    return c->run([&] {
+        if (!file.empty()) (void)player::readSoundPeaks(file); // a file that is no sound is refused, nothing changed
+        c->document().setAudio(file.empty() ? file : std::filesystem::absolute(file).lexically_normal());
+    });
+}
+
+bool ScorePanel::importLabels(const std::filesystem::path& file) {
+    ScoreCanvas* c = current();
+    if (!c) return false;
+    return c->run([&] { core::importLabels(c->document(), state_.registry(), file); });
+}
+
+bool ScorePanel::exportLabels(std::size_t track, const std::filesystem::path& file) {
+    ScoreCanvas* c = current();
+    if (!c || track >= c->document().labels().size()) return false;
+    try {
+        core::exportAudacityLabels(c->document().labels()[track], file);
+        return true;
+    } catch (const Error& e) {
+        showError(e.what());
+        return false;
+    }
+}
+
+bool ScorePanel::exportMovieScript(const std::filesystem::path& file, double fps) {
+    ScoreCanvas* c = current();
+    if (!c || !state_.hasDocument()) return false;
+    try {
+        saveMovieScript(sampleAnimation(c->document().animation(), &state_.document().face().profile, fps), file);
+        return true;
+    } catch (const Error& e) {
+        showError(e.what());
+        return false;
+    }
+}
+
+bool ScorePanel::exportVideo(const std::filesystem::path& file, double fps, bool quiet) {
+    ScoreCanvas* c = current();
+    if (!c || !state_.hasDocument()) return false;
+    const Face& face = state_.document().face();
+    player::AnimationSource source(c->document().animation());
+    player::ExportOptions o;
+    o.width = std::max(2, static_cast<int>(std::lround(face.width)) / 2 * 2);
+    o.height = std::max(2, static_cast<int>(std::lround(face.height)) / 2 * 2);
+    o.fps = fps;
+    o.background = face.background;
+    std::unique_ptr<wxProgressDialog> progress;
+    if (!quiet)
+        progress = std::make_unique<wxProgressDialog>("Export", wxString::FromUTF8("Writing " + file.filename().string()), 100, this,
+                                                      wxPD_APP_MODAL | wxPD_CAN_ABORT | wxPD_AUTO_HIDE | wxPD_ELAPSED_TIME | wxPD_REMAINING_TIME);
+    try {
+        const ExporterType& type = player::chooseExporter(state_.registry(), file, false);
+        if (type.takesAudio && !c->document().audio().empty()) o.audio = c->document().audio();
+        player::exportToFile(state_.registry(), face, source, o, file, [&](std::size_t done, std::size_t total) {
+            if (progress && !progress->Update(static_cast<int>(done * 100 / std::max<std::size_t>(1, total)))) throw Error("the export was cancelled");
+        }, &type);
+        return true;
+    } catch (const Error& e) {
+        showError(e.what());
+        return false;
+    }
 }
 
 } // namespace chartoon::studio

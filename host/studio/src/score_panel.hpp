@@ -6,10 +6,18 @@
 #include "score_canvas.hpp"
 #include "studio_state.hpp"
 
+#include <chartoon/player/playback_clock.hpp>
+
 #include <wx/aui/auibook.h>
 #include <wx/panel.h>
+#include <wx/timer.h>
 
 #include <filesystem>
+#include <memory>
+
+class wxButton;
+class wxCheckBox;
+class wxChoice;
 
 namespace chartoon::studio {
 
@@ -32,10 +40,34 @@ public:
     bool close(ScoreCanvas* c);
     bool confirmDiscardAll();
 
+    // Playing the current animation in real time in the Face Editor's canvas, the sound heard
+    // (the clock follows it), from the cursor or through the slice, looping or not, at ½×, 1× or 2×.
+    void play(bool sliceOnly = false);
+    void pause();
+    bool playing() const;
+    void setLoop(bool on);
+    void setRate(double rate); // 0.5, 1 or 2
+    // Whether the current sound plays (false: no output device; time is kept on the wall clock).
+    bool soundHeard() const;
+    // Plays a grain of the sound at t (scrubbing), when not playing.
+    void grain(double t);
+
+    // The current animation's sound (empty: none), label files in and out, exports.
+    bool setSound(const std::filesystem::path& file);
+    bool importLabels(const std::filesystem::path& file);
+    bool exportLabels(std::size_t track, const std::filesystem::path& file);
+    bool exportMovieScript(const std::filesystem::path& file, double fps);
+    // Through the exporters `chartoon render` uses, with the sound; a progress dialog unless quiet.
+    bool exportVideo(const std::filesystem::path& file, double fps, bool quiet = false);
+
     Animation clip; // what Copy and Cut put, for any tab to paste
     std::string lastError;
 
 private:
+    void buildControls();
+    void tick();
+    player::PlaybackClock& clockFor(ScoreCanvas* c);
+    void updateControls();
     ScoreCanvas* add(core::AnimationDocument doc);
     void updateTab(ScoreCanvas* c);
     void preview(double t);
@@ -43,6 +75,20 @@ private:
 
     StudioState& state_;
     wxAuiNotebook* tabs_;
+    wxButton* playButton_ = nullptr;
+    wxCheckBox* loopBox_ = nullptr;
+    wxChoice* rateChoice_ = nullptr;
+    // The clock of the animation being played (made again when another plays, or its sound changes).
+    struct Playback {
+        ScoreCanvas* canvas = nullptr;
+        std::filesystem::path audio;
+        double duration = 0;
+        std::unique_ptr<player::PlaybackClock> clock;
+    };
+    Playback playback_;
+    wxTimer tick_, grainEnd_;
+    bool loop_ = false;
+    double rate_ = 1;
 };
 
 } // namespace chartoon::studio
