@@ -9,6 +9,7 @@ add_library(chartoon-studio-ui STATIC
   src/layers_panel.cpp
   src/palette_panel.cpp
   src/master_dialog.cpp
+  src/autosave_path.cpp
   src/operator_dialog.cpp
   src/score_canvas.cpp
   src/score_panel.cpp

@@ -286,3 +286,38 @@ TEST_CASE("score: a Rhubarb file becomes a label track, a label is dragged and r
     CHECK_FALSE(panel->setSound(repertoire / "faces/default.ctface")); // not a sound: refused, nothing changed
     CHECK(c->document().audio() == back.audio);
 }
+
+TEST_CASE("score: an animation's edits outlive a crash: autosaved, offered when it is opened again, unsaved until saved") {
+    const fs::path file = test::outputDir() / "gui-recover.ctanim";
+    fs::copy_file(repertoire / "animations/default.ctanim", file, fs::copy_options::overwrite_existing);
+    fs::last_write_time(file, fs::file_time_type::clock::now() - std::chrono::hours(1));
+    fs::path copy;
+    {
+        Studio s(repertoire / "faces/default.ctface");
+        ScorePanel* panel = s.frame->score();
+        ScoreCanvas* c = showScore(s, panel->openAnimation(file));
+        REQUIRE(c->run([&] { core::addKnot(c->document(), c->profile(), "cheeks.blush", {0.5, 0.75}); }));
+        panel->autosaveNow();
+        copy = panel->autosaveFile(c);
+        REQUIRE(fs::exists(copy));
+        // The studio goes away without saving or asking, as in a crash.
+    }
+    std::vector<std::string> asked;
+    Studio s(repertoire / "faces/default.ctface", [&](const std::string& q, const std::string&, long) {
+        asked.push_back(q);
+        return wxYES;
+    });
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = showScore(s, panel->openAnimation(file));
+    REQUIRE(asked.size() == 1);
+    CHECK_THAT(asked[0], Catch::Contains("autosaved copy of gui-recover.ctanim is newer"));
+    REQUIRE(c->document().animation().find("cheeks.blush"));
+    const auto& blush = c->document().animation().find("cheeks.blush")->knots;
+    CHECK(std::find(blush.begin(), blush.end(), Knot{0.5, 0.75}) != blush.end());
+    CHECK(c->document().modified());
+    CHECK(c->document().file() == file);
+    REQUIRE(panel->save(c));
+    CHECK_FALSE(fs::exists(copy));
+    const auto saved = loadAnimation(file).find("cheeks.blush")->knots;
+    CHECK(std::find(saved.begin(), saved.end(), Knot{0.5, 0.75}) != saved.end());
+}

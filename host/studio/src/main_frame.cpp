@@ -1,5 +1,6 @@
 #include "main_frame.hpp"
 
+#include "autosave_path.hpp"
 #include "layers_panel.hpp"
 #include "palette_panel.hpp"
 #include "parameters_panel.hpp"
@@ -61,6 +62,7 @@ enum Id {
     IdAnimClose,
     IdAnimUndo,
     IdAnimRedo,
+    IdAnimRecent, // and the 8 after it
 };
 
 // Palette items dropped on the canvas are inserted where they land.
@@ -79,7 +81,8 @@ private:
 } // namespace
 
 MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
-    : wxFrame(nullptr, wxID_ANY, "CharToon Studio", wxDefaultPosition, wxSize(1280, 800)), state_(state), autosave_(this) {
+    : wxFrame(nullptr, wxID_ANY, "CharToon Studio", wxDefaultPosition, wxSize(1280, 800)), state_(state),
+      animationHistory_(9, IdAnimRecent), autosave_(this) {
     SetName("chartoon-studio");
     aui_.SetManagedWindow(this);
     auto* centre = new wxPanel(this);
@@ -133,6 +136,9 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     });
     buildMenus();
     history_.Load(*wxConfig::Get());
+    wxConfig::Get()->SetPath("/animations");
+    animationHistory_.Load(*wxConfig::Get());
+    wxConfig::Get()->SetPath("/");
     Bind(wxEVT_CLOSE_WINDOW, &MainFrame::onClose, this);
     Bind(wxEVT_TIMER, [this](wxTimerEvent&) { autosaveNow(); });
     autosave_.Start(30000);
@@ -141,6 +147,9 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
 
 MainFrame::~MainFrame() {
     history_.Save(*wxConfig::Get());
+    wxConfig::Get()->SetPath("/animations");
+    animationHistory_.Save(*wxConfig::Get());
+    wxConfig::Get()->SetPath("/");
     aui_.UnInit();
 }
 
@@ -149,20 +158,7 @@ void MainFrame::showError(const std::string& message) {
     info_->ShowMessage(wxString::FromUTF8(message), wxICON_WARNING);
 }
 
-std::filesystem::path MainFrame::autosaveFile() const {
-    std::filesystem::path dir;
-    if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) dir = std::filesystem::path(x) / "chartoon/autosave";
-    else if (const char* h = std::getenv("HOME")) dir = std::filesystem::path(h) / ".local/share/chartoon/autosave";
-    // Named after the file and where it is, so that two faces called face.ctface in two
-    // folders keep two autosaves (an untitled face's is this process's own).
-    const auto& f = state_.document().file();
-    if (f.empty()) return dir / ("untitled-" + std::to_string(::getpid()) + ".autosave.ctface");
-    std::uint64_t h = 1469598103934665603ull; // FNV-1a of the absolute path
-    for (unsigned char c : std::filesystem::absolute(f).lexically_normal().string()) h = (h ^ c) * 1099511628211ull;
-    char tag[17];
-    std::snprintf(tag, sizeof tag, "%016llx", static_cast<unsigned long long>(h));
-    return dir / (f.stem().string() + "-" + std::string(tag, 8) + ".autosave.ctface");
-}
+std::filesystem::path MainFrame::autosaveFile() const { return autosavePath(state_.document().file(), ".ctface"); }
 
 void MainFrame::autosaveNow() {
     if (!state_.hasDocument() || !state_.document().modified()) return;
@@ -340,6 +336,9 @@ void MainFrame::buildMenus() {
     auto* anim = new wxMenu;
     anim->Append(IdAnimNew, "&New animation\tCtrl+Alt+N");
     anim->Append(IdAnimOpen, wxString::FromUTF8("&Open animation…\tCtrl+Alt+O"));
+    auto* recentAnimations = new wxMenu;
+    anim->AppendSubMenu(recentAnimations, "Open &recent animation");
+    animationHistory_.UseMenu(recentAnimations);
     anim->Append(IdAnimSave, "&Save animation\tCtrl+Alt+S");
     anim->Append(IdAnimSaveAs, wxString::FromUTF8("Save animation &as…"));
     anim->Append(IdAnimClose, "&Close animation");
@@ -440,13 +439,22 @@ void MainFrame::buildMenus() {
         wxFileDialog d(this, "Open animation", "", "", "Animations (*.ctanim)|*.ctanim|Anything CharToon imports|*", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
         if (d.ShowModal() != wxID_OK) return;
         showScore();
-        if (auto* c = score_->openAnimation(d.GetPath().utf8_string())) c->SetFocus();
+        if (auto* c = score_->openAnimation(d.GetPath().utf8_string())) {
+            animationHistory_.AddFileToHistory(d.GetPath());
+            c->SetFocus();
+        }
     });
+    Bind(wxEVT_MENU, [this](wxCommandEvent& e) {
+        const wxString f = animationHistory_.GetHistoryFile(static_cast<size_t>(e.GetId() - IdAnimRecent));
+        showScore();
+        if (auto* c = score_->openAnimation(f.utf8_string())) c->SetFocus();
+        else animationHistory_.RemoveFileFromHistory(static_cast<size_t>(e.GetId() - IdAnimRecent));
+    }, IdAnimRecent, IdAnimRecent + 8);
     on(IdAnimSave, [this] { score_->save(score_->current()); });
     on(IdAnimSaveAs, [this] {
         if (!score_->current()) return;
         wxFileDialog d(this, "Save animation as", "", "animation.ctanim", "CharToon animations (*.ctanim)|*.ctanim", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
-        if (d.ShowModal() == wxID_OK) score_->saveAs(score_->current(), d.GetPath().utf8_string());
+        if (d.ShowModal() == wxID_OK && score_->saveAs(score_->current(), d.GetPath().utf8_string())) animationHistory_.AddFileToHistory(d.GetPath());
     });
     on(IdAnimClose, [this] { score_->close(score_->current()); });
     on(IdAnimUndo, [this] {

@@ -62,6 +62,7 @@ private:
     ScorePanel* score_;
     wxInfoBar* info_;
     wxFileHistory history_;
+    wxFileHistory animationHistory_;
     wxTimer autosave_;
     std::string clipboard_;
     std::string lastError_;

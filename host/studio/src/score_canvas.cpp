@@ -71,7 +71,7 @@ void ScoreCanvas::selectLabels(std::vector<core::LabelRef> l) {
 
 std::optional<std::string> ScoreCanvas::ask(const std::string& prompt, const std::string& initial) {
     if (askText) return askText(prompt, initial);
-    wxTextEntryDialog d(this, wxString::FromUTF8(prompt), "Label", wxString::FromUTF8(initial));
+    wxTextEntryDialog d(this, wxString::FromUTF8(prompt), "Animation Editor", wxString::FromUTF8(initial));
     if (d.ShowModal() != wxID_OK) return std::nullopt;
     return d.GetValue().utf8_string();
 }
@@ -536,7 +536,15 @@ void ScoreCanvas::contextMenu(wxPoint at) {
     add("Paste at " + formatNumber(pasteAt) + " s", [this, pasteAt] { run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {}); }); }, hasClip);
     add("Paste mirrored (left \u2194 right)", [this, pasteAt] { run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {false, true, ""}); }); }, hasClip);
     add("Paste, pushing later knots back", [this, pasteAt] { run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {true, false, ""}); }); }, hasClip);
+    add("Paste onto other channels\u2026", [this, pasteAt] {
+        // Another face's channels: each of the clip's given a target, itself to begin with.
+        std::string map;
+        for (const auto& ch : clip->channels) map += (map.empty() ? "" : ",") + ch.parameter + "=" + ch.parameter;
+        if (auto answer = ask("Paste each channel of the clip onto (source=target, …):", map))
+            run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {false, false, *answer}); });
+    }, hasClip);
     add("Delete knots", [this] { deleteSelection(); }, !knots_.empty());
+    add("Delete labels", [this] { deleteSelection(); }, !labels_.empty());
     menu.AppendSeparator();
     auto* ops = new wxMenu;
     for (const OperatorType* op : registry_.operatorTypes()) {

@@ -1,5 +1,7 @@
 #include "score_panel.hpp"
 
+#include "autosave_path.hpp"
+
 #include <chartoon/error.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/player/frame_export.hpp>
@@ -27,8 +29,11 @@ ScorePanel::ScorePanel(wxWindow* parent, StudioState& state) : wxPanel(parent, w
     sizer->Add(tabs_, 1, wxEXPAND);
     tick_.SetOwner(this);
     grainEnd_.SetOwner(this);
+    autosave_.SetOwner(this);
+    autosave_.Start(30000);
     Bind(wxEVT_TIMER, [this](wxTimerEvent& e) {
         if (e.GetTimer().GetId() == tick_.GetId()) tick();
+        else if (e.GetTimer().GetId() == autosave_.GetId()) autosaveNow();
         else if (playback_.clock && !tick_.IsRunning()) playback_.clock->pause(); // the grain ends
     });
     tabs_->Bind(wxEVT_AUINOTEBOOK_PAGE_CLOSE, [this](wxAuiNotebookEvent& e) {
@@ -110,7 +115,22 @@ ScoreCanvas* ScorePanel::newAnimation() {
 
 ScoreCanvas* ScorePanel::openAnimation(const std::filesystem::path& file) {
     try {
-        if (file.extension() == ".ctanim") return add(core::AnimationDocument::open(file));
+        if (file.extension() == ".ctanim") {
+            core::AnimationDocument doc = core::AnimationDocument::open(file);
+            // A newer autosaved copy means the last session ended without saving it.
+            std::error_code ec;
+            const auto copy = autosavePath(file, ".ctanim");
+            if (std::filesystem::exists(copy, ec) && std::filesystem::last_write_time(copy, ec) > std::filesystem::last_write_time(file, ec)) {
+                const std::string q = "An autosaved copy of " + file.filename().string() +
+                                      " is newer than the file: the last session may have ended without saving.\n\nRecover it?";
+                const int answer = state_.ask ? state_.ask(q, "Recover", wxYES_NO) : wxMessageBox(wxString::FromUTF8(q), "Recover", wxYES_NO | wxICON_QUESTION, this);
+                if (answer == wxYES) {
+                    doc = core::AnimationDocument(loadAnimationFile(copy), file);
+                    doc.markUnsaved(); // until saved: closing asks, the copy stays till then
+                }
+            }
+            return add(std::move(doc));
+        }
         // Anything else an importer reads opens as knots, saved as a new .ctanim.
         ImportedData d = state_.registry().importFile(file);
         AnimationFile f{d.toAnimation(), d.labels, {}};
@@ -133,12 +153,17 @@ bool ScorePanel::save(ScoreCanvas* c) {
 }
 
 bool ScorePanel::saveAs(ScoreCanvas* c, const std::filesystem::path& file) {
+    const auto previous = autosaveFile(c);
     try {
         c->document().saveAs(file);
     } catch (const Error& e) {
         showError(e.what());
         return false;
     }
+    std::error_code ec;
+    std::filesystem::remove(previous, ec);
+    std::filesystem::remove(autosaveFile(c), ec);
+    untitled_.erase(c);
     updateTab(c);
     return true;
 }
@@ -157,6 +182,9 @@ bool ScorePanel::close(ScoreCanvas* c) {
         if (answer == wxCANCEL) return false;
         if (answer == wxYES && !save(c)) return false;
     }
+    std::error_code ec;
+    std::filesystem::remove(autosaveFile(c), ec); // saved, or thrown away on purpose
+    untitled_.erase(c);
     tabs_->DeletePage(static_cast<std::size_t>(tabs_->GetPageIndex(c)));
     return true;
 }
@@ -171,6 +199,10 @@ bool ScorePanel::confirmDiscardAll() {
                                       : wxMessageBox(wxString::FromUTF8(message), "Unsaved changes", wxYES_NO | wxCANCEL | wxICON_WARNING, this);
         if (answer == wxCANCEL) return false;
         if (answer == wxYES && !save(c)) return false;
+        if (answer == wxNO) {
+            std::error_code ec;
+            std::filesystem::remove(autosaveFile(c), ec); // thrown away on purpose
+        }
     }
     return true;
 }
@@ -178,6 +210,27 @@ bool ScorePanel::confirmDiscardAll() {
 } // namespace chartoon::studio
 
 namespace chartoon::studio {
+
+std::filesystem::path ScorePanel::autosaveFile(ScoreCanvas* c) {
+    if (!c->document().file().empty()) return autosavePath(c->document().file(), ".ctanim");
+    auto [it, added] = untitled_.try_emplace(c, nextUntitled_);
+    if (added) ++nextUntitled_;
+    return autosavePath({}, ".ctanim", it->second);
+}
+
+void ScorePanel::autosaveNow() {
+    for (std::size_t i = 0; i < count(); ++i) {
+        ScoreCanvas* c = canvas(i);
+        if (!c->document().modified()) continue;
+        try {
+            const auto f = autosaveFile(c);
+            std::filesystem::create_directories(f.parent_path());
+            saveAnimationFile(c->document().content(), f);
+        } catch (const std::exception& e) {
+            lastError = std::string("autosave failed: ") + e.what();
+        }
+    }
+}
 
 void ScorePanel::buildControls() {
     auto* bar = new wxBoxSizer(wxHORIZONTAL);

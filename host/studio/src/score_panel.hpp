@@ -13,6 +13,7 @@
 #include <wx/timer.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 
 class wxButton;
@@ -60,6 +61,11 @@ public:
     // Through the exporters `chartoon render` uses, with the sound; a progress dialog unless quiet.
     bool exportVideo(const std::filesystem::path& file, double fps, bool quiet = false);
 
+    // Every 30 s each modified animation is copied beside the face's autosave; opening a file
+    // whose copy is newer offers to recover it.
+    std::filesystem::path autosaveFile(ScoreCanvas* c);
+    void autosaveNow();
+
     Animation clip; // what Copy and Cut put, for any tab to paste
     std::string lastError;
 
@@ -86,7 +92,9 @@ private:
         std::unique_ptr<player::PlaybackClock> clock;
     };
     Playback playback_;
-    wxTimer tick_, grainEnd_;
+    wxTimer tick_, grainEnd_, autosave_;
+    std::map<ScoreCanvas*, int> untitled_;
+    int nextUntitled_ = 1;
     bool loop_ = false;
     double rate_ = 1;
 };

@@ -48,6 +48,8 @@ public:
     // Identifies the state the document is in (0 before any step): what autosave compares.
     std::uint64_t serial() const { return serial_; }
     bool modified() const { return serial_ != savedSerial_; }
+    // Modified until saved, whatever its history says (a copy recovered from an autosave).
+    void markUnsaved() { savedSerial_ = ~std::uint64_t{0}; }
     void save();
     void saveAs(const std::filesystem::path& file);
 
