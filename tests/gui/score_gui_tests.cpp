@@ -31,6 +31,16 @@ wxPoint onStaff(ScoreCanvas* c, const std::string& parameter, double t, double v
     return c->ClientToScreen(wxPoint(static_cast<int>(std::lround(L.xAt(t))), static_cast<int>(std::lround(L.yAt(*s, v)))));
 }
 
+// Scrolls the score so that the parameter's staff is the first under the ruler.
+void reveal(ScoreCanvas* c, const std::string& parameter) {
+    const score::ScoreLayout L = c->layout();
+    const score::Staff* s = L.staffOf(parameter);
+    REQUIRE(s != nullptr);
+    c->view().scrollY += s->area.y - L.staves().y;
+    c->Refresh();
+    settle(60);
+}
+
 wxPoint onRuler(ScoreCanvas* c, double t) {
     const score::ScoreLayout L = c->layout();
     return c->ClientToScreen(wxPoint(static_cast<int>(std::lround(L.xAt(t))), L.ruler().y + 22));
@@ -320,4 +330,111 @@ TEST_CASE("score: an animation's edits outlive a crash: autosaved, offered when 
     CHECK_FALSE(fs::exists(copy));
     const auto saved = loadAnimation(file).find("cheeks.blush")->knots;
     CHECK(std::find(saved.begin(), saved.end(), Knot{0.5, 0.75}) != saved.end());
+}
+
+namespace {
+
+// The whole virtual display, when CHARTOON_SCREENSHOTS names a folder (for the docs).
+void screenshot(const std::string& name) {
+    const char* dir = std::getenv("CHARTOON_SCREENSHOTS");
+    const char* display = std::getenv("DISPLAY");
+    if (!dir || !display) return;
+    settle(300);
+    const std::string cmd = "ffmpeg -loglevel error -y -f x11grab -video_size 1400x900 -i " + std::string(display) + " -frames:v 1 '" +
+                            (fs::path(dir) / (name + ".png")).string() + "'";
+    CHECK(std::system(cmd.c_str()) == 0);
+}
+
+} // namespace
+
+TEST_CASE("score: the paper's example made in the studio — a blink, raised brows, a smile, a sentence's labels, the left brow copied mirrored, a slice sped up — plays, saves, and renders as it played") {
+    const fs::path realdata = CHARTOON_REALDATA_DIR;
+    REQUIRE(fs::exists(realdata)); // CI always has ../shared
+    Studio s(repertoire / "faces/default.ctface");
+    s.frame->SetSize(1400, 900);
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = showScore(s, panel->newAnimation());
+    wxUIActionSimulator sim;
+    // The blink and the left brow by clicks on their staves (snapped to frames), the rest typed exactly.
+    reveal(c, "eye.left.open");
+    for (const auto& [t, v] : std::vector<std::pair<double, double>>{{0, 1}, {1, 1}, {1.08, 0}, {1.2, 1}})
+        click(sim, onStaff(c, "eye.left.open", t, v));
+    c->view().scrollY = 0;
+    REQUIRE(knots(c, "eye.left.open").size() == 4);
+    CHECK(knots(c, "eye.left.open")[2].time == Approx(1.08).margin(1e-9));
+    REQUIRE(c->run([&] {
+        for (const auto& k : std::vector<Knot>{{0, 1}, {1, 1}, {1.08, 0}, {1.2, 1}}) core::addKnot(c->document(), c->profile(), "eye.right.open", k);
+        for (const auto& k : std::vector<Knot>{{0, 0}, {1.6, 0}, {1.9, 0.8}, {2.6, 0.8}, {3, 0}}) core::addKnot(c->document(), c->profile(), "brow.left.y", k);
+        for (const auto& k : std::vector<Knot>{{0, 0}, {0.5, 0}, {1.2, 0.7}, {3.2, 0.7}, {3.6, 0}}) core::addKnot(c->document(), c->profile(), "mouth.smile", k);
+    }));
+    // The spoken sentence: its sound and its words and phonemes.
+    REQUIRE(panel->setSound(realdata / "papagayo-pgo/example1.wav"));
+    REQUIRE(panel->importLabels(realdata / "papagayo-pgo/example1.pgo"));
+    CHECK(c->document().labels().size() >= 2);
+    // The left brow's motion copied, pasted mirrored onto the right brow at the same time.
+    c->setSlice(1.6, 3, {"brow.left.y"});
+    c->SetFocus();
+    settle(50);
+    sim.Char('c', wxMOD_CONTROL);
+    settle(60);
+    c->clearSlice();
+    c->setCursor(1.6);
+    sim.Char('v', wxMOD_CONTROL | wxMOD_SHIFT);
+    settle(100);
+    REQUIRE(c->document().animation().find("brow.right.y"));
+    for (double t : {1.7, 2.0, 2.8}) CHECK(c->document().animation().find("brow.right.y")->valueAt(t, 0) == Approx(c->document().animation().find("brow.left.y")->valueAt(t, 0)));
+    // The smile's rise, 0.5–1.2 s, sped up twice: the slice on every staff, time-scale by ½.
+    c->setSlice(0.5, 1.2, {"mouth.smile"});
+    REQUIRE(c->applyOperator("time-scale", {{"factor", "0.5"}}));
+    CHECK(c->document().animation().find("mouth.smile")->valueAt(0.85, 0) == Approx(0.7)); // up by 0.85 s now, not 1.2 s
+    c->fitAll();
+    c->view().valueZoom = 1;
+    c->setCursor(1.9);
+    screenshot("animation-editor-paper-example");
+    reveal(c, "brow.left.y");
+    c->selectKnots({{"brow.right.y", 2}});
+    screenshot("animation-editor-staves");
+    c->selectKnots({});
+    c->view().scrollY = 0;
+    c->view().valueZoom = 0.62;
+
+    // Played: the cursor runs and the face follows.
+    panel->play();
+    settle(800);
+    CHECK(c->cursor() > 0.5);
+    panel->pause();
+    const fs::path out = test::outputDir() / "gui-paper-example.ctanim";
+    REQUIRE(panel->saveAs(c, out));
+
+    // chartoon renders the saved file as the studio showed it: frames at 1.08 s (the blink),
+    // 1.9 s (the brows up) and 3.12 s (the smile going, 0.35 s earlier than made: sped up).
+    const fs::path frames = test::outputDir() / "gui-paper-frames";
+    fs::remove_all(frames);
+    fs::create_directories(frames);
+    const auto r = test::runChartoon("render '" + (repertoire / "faces/default.ctface").string() + "' -a '" + out.string() + "' --fps 25 -o '" +
+                                     (frames / "f_%03d.png").string() + "'");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    auto& o = s.frame->canvas()->overlay();
+    o.ranges = o.skeletons = o.pointKinds = false;
+    s.frame->canvas()->fit();
+    for (int frame : {27, 47, 78}) {
+        INFO("frame " << frame);
+        c->setCursor(frame / 25.0);
+        settle(60);
+        const wxImage shown = s.frame->canvas()->snapshot(420, 520).GetSubImage(wxRect(10, 10, 400, 500));
+        const fs::path shownFile = test::outputDir() / ("gui-paper-shown-" + std::to_string(frame) + ".png");
+        shown.SaveFile(wxString(shownFile.string()), wxBITMAP_TYPE_PNG);
+        char name[32];
+        std::snprintf(name, sizeof name, "f_%03d.png", frame);
+        const auto d = test::compareImages(RasterCanvas::readPng(shownFile), RasterCanvas::readPng(frames / name), 3,
+                                           test::outputDir() / ("gui-paper-diff-" + std::to_string(frame) + ".png"));
+        CHECK_FALSE(d.sizeMismatch);
+        CHECK(d.differing <= 50);
+    }
+    // And the video of it has the sentence's sound.
+    const auto video = test::runChartoon("render '" + (repertoire / "faces/default.ctface").string() + "' -a '" + out.string() + "' --size 200x250 -o '" +
+                                         (test::outputDir() / "gui-paper-example.mp4").string() + "'");
+    CHECK(video.status == 0);
+    CHECK_THAT(video.out, Catch::Contains("with sound from"));
 }

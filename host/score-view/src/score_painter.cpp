@@ -308,9 +308,11 @@ void paintStaff(cairo_t* cr, const ScoreLayout& L, const Staff& s, std::size_t n
     cairo_save(cr);
     cairo_rectangle(cr, 0, r.y, ScoreLayout::headerWidth - 4, r.height);
     cairo_clip(cr);
-    text(cr, 14, r.y + 16, s.label, s.inFace ? ink : cursorRed, 11, true);
-    if (s.label != s.parameter) text(cr, 14, r.y + 30, s.parameter, faint, 9);
-    text(cr, 14, r.y + r.height - 6, shortNumber(s.min) + " … " + shortNumber(s.neutral) + " … " + shortNumber(s.max), faint, 9);
+    // Short staves (zoomed out in value) keep what fits: the label, then the range, then the id.
+    text(cr, 14, r.y + std::min(16, r.height - 4), s.label, s.inFace ? ink : cursorRed, 11, true);
+    if (s.label != s.parameter && r.height >= 46) text(cr, 14, r.y + 30, s.parameter, faint, 9);
+    if (r.height >= 34)
+        text(cr, 14, r.y + r.height - 6, shortNumber(s.min) + " … " + shortNumber(s.neutral) + " … " + shortNumber(s.max), faint, 9);
     cairo_restore(cr);
     text(cr, ScoreLayout::headerWidth - 4 - textWidth(cr, shortNumber(s.max), 8), ymax + 8, shortNumber(s.max), faint, 8);
     text(cr, ScoreLayout::headerWidth - 4 - textWidth(cr, shortNumber(s.min), 8), ymin, shortNumber(s.min), faint, 8);

@@ -270,7 +270,10 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
     const wxPoint p = e.GetPosition();
     if (e.GetEventType() == wxEVT_MOUSEWHEEL) {
         const int steps = e.GetWheelRotation() / std::max(1, e.GetWheelDelta());
-        if (e.ControlDown()) zoomTime(std::pow(1.25, steps), p.x);
+        if (e.ControlDown() && e.ShiftDown()) {
+            view_.valueZoom = std::clamp(view_.valueZoom * std::pow(1.25, steps), 0.3, 8.0);
+            Refresh();
+        } else if (e.ControlDown()) zoomTime(std::pow(1.25, steps), p.x);
         else if (e.ShiftDown()) {
             view_.timeStart = std::max(0.0, view_.timeStart - steps * 60 / view_.pixelsPerSecond);
             Refresh();
@@ -490,6 +493,16 @@ void ScoreCanvas::key(wxKeyEvent& e) {
     else if (!ctrl && (k == '+' || k == '=' || k == WXK_NUMPAD_ADD)) zoomTime(1.5, layout().xAt(cursor_));
     else if (!ctrl && (k == '-' || k == WXK_NUMPAD_SUBTRACT)) zoomTime(1 / 1.5, layout().xAt(cursor_));
     else if (!ctrl && (k == 'F' || k == 'f')) e.ShiftDown() ? fitSlice() : fitAll();
+    else if (ctrl && (k == WXK_UP || k == WXK_DOWN)) {
+        // Taller or shorter staves: the values' zoom.
+        view_.valueZoom = std::clamp(view_.valueZoom * (k == WXK_UP ? 1.25 : 0.8), 0.3, 8.0);
+        Refresh();
+    } else if (k == WXK_PAGEUP || k == WXK_PAGEDOWN || k == WXK_UP || k == WXK_DOWN) {
+        const ScoreLayout L = layout();
+        const int by = k == WXK_PAGEUP ? -L.staves().height + 40 : k == WXK_PAGEDOWN ? L.staves().height - 40 : k == WXK_UP ? -40 : 40;
+        view_.scrollY = std::clamp(view_.scrollY + by, 0, std::max(0, L.contentHeight() - L.staves().height));
+        Refresh();
+    }
     else if (k == WXK_ESCAPE) {
         knots_.clear();
         labels_.clear();
