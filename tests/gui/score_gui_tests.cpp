@@ -7,6 +7,7 @@
 #include "studio_gui_support.hpp"
 
 #include <chartoon/animation_file.hpp>
+#include <chartoon/movie_script.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -432,9 +433,43 @@ TEST_CASE("score: the paper's example made in the studio — a blink, raised bro
         CHECK_FALSE(d.sizeMismatch);
         CHECK(d.differing <= 50);
     }
-    // And the video of it has the sentence's sound.
+    // The Export menu's two: a movie script at 10 fps, a video with the sound (quietly: no progress dialog in a test).
+    const fs::path script = test::outputDir() / "gui-paper-example.ctmovie", video10 = test::outputDir() / "gui-paper-export.mp4";
+    REQUIRE(panel->exportMovieScript(script, 10));
+    const MovieScript ms = readMovieScript(test::readFile(script), script.string());
+    CHECK(ms.fps == 10);
+    CHECK(ms.frames() == 1 + static_cast<std::size_t>(std::floor(c->document().animation().duration() * 10 + 1e-9)));
+    // Frame 11 is 1.1 s, in the blink: the animation's value there, whatever the clicks made it.
+    CHECK(ms.rows[11][static_cast<std::size_t>(ms.column("eye.left.open"))] == Approx(c->document().animation().find("eye.left.open")->valueAt(1.1, 1)));
+    CHECK(ms.rows[11][static_cast<std::size_t>(ms.column("eye.left.open"))] < 0.5);
+    REQUIRE(panel->exportVideo(video10, 25, true));
+    CHECK(fs::file_size(video10) > 1000);
+    // And the video chartoon renders of it has the sentence's sound.
     const auto video = test::runChartoon("render '" + (repertoire / "faces/default.ctface").string() + "' -a '" + out.string() + "' --size 200x250 -o '" +
                                          (test::outputDir() / "gui-paper-example.mp4").string() + "'");
     CHECK(video.status == 0);
     CHECK_THAT(video.out, Catch::Contains("with sound from"));
+}
+
+TEST_CASE("score: closing an animation with unsaved changes asks; No throws them away, Cancel keeps the tab") {
+    std::vector<std::string> asked;
+    int answer = wxCANCEL;
+    Studio s(repertoire / "faces/default.ctface", [&](const std::string& q, const std::string&, long) {
+        asked.push_back(q);
+        return answer;
+    });
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = showScore(s, panel->newAnimation());
+    REQUIRE(c->run([&] { core::addKnot(c->document(), c->profile(), "mouth.open", {1, 0.5}); }));
+    CHECK_FALSE(panel->close(c));
+    CHECK(panel->count() == 1);
+    REQUIRE(asked.size() == 1);
+    CHECK_THAT(asked[0], Catch::Contains("has unsaved changes"));
+    answer = wxNO;
+    CHECK(panel->close(c));
+    CHECK(panel->count() == 0);
+    // An unchanged one closes without asking.
+    panel->openAnimation(repertoire / "animations/default.ctanim");
+    CHECK(panel->close(panel->current()));
+    CHECK(asked.size() == 2);
 }
