@@ -31,7 +31,7 @@ Action addChannelsCommand(CLI::App& app) {
         for (const auto& n : names) std::cout << " " << n;
         std::cout << "\n";
         for (const auto& t : d.labels) {
-            std::cout << "  label track '" << t.name << "': " << t.labels.size() << " labels";
+            std::cout << "  label track '" << t.name << "': " << t.labels.size() << (t.labels.size() == 1 ? " label" : " labels");
             for (std::size_t i = 0; i < t.labels.size() && i < 8; ++i)
                 std::cout << (i ? ", " : " — ") << t.labels[i].text << " " << formatNumber(std::round(t.labels[i].start * 1000) / 1000) << "–"
                           << formatNumber(std::round(t.labels[i].end * 1000) / 1000);

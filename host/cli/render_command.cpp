@@ -3,6 +3,7 @@
 #include "mapped_source.hpp"
 
 #include <chartoon/animation_file.hpp>
+#include <chartoon/player/sound_peaks.hpp>
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/input_file.hpp>
@@ -112,9 +113,20 @@ int runAnimated(const RenderOptions& o) {
         else if (!made.empty()) std::cerr << "chartoon: warning: " << o.animation << " was made to " << made.string() << ", which is not there; rendering without sound\n";
     }
     e.audio = audio;
-    const double to = o.to.value_or(source->duration());
+    // With a sound, the video lasts as long as the animation or the sound, whichever is longer
+    // (an animation made to a sentence may end before the sentence does).
+    double length = source->duration();
+    if (!audio.empty()) {
+        try {
+            length = std::max(length, player::soundDuration(audio));
+        } catch (const Error& err) {
+            throw UserError(err.what());
+        }
+        if (!o.to) e.to = length;
+    }
+    const double to = o.to.value_or(length);
     if (to < o.from) throw UserError("--to (" + formatNumber(to) + " s) is before --from (" + formatNumber(o.from) + " s)");
-    if (o.to && *o.to > source->duration() + 1e-9)
+    if (o.to && *o.to > length + 1e-9)
         std::cerr << "chartoon: warning: --to " << formatNumber(*o.to) << " s is past the end of " << o.animation << " ("
                   << formatNumber(std::round(source->duration() * 1000) / 1000) << " s): its last frame holds from there\n";
     player::ExportSummary s = player::exportToFile(registry(), face, *source, e, o.output, showProgress, type);

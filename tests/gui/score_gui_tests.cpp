@@ -77,7 +77,11 @@ TEST_CASE("score: a click on a staff adds a knot, a drag moves it snapped to fra
     REQUIRE(knots(c, "brow.left.y").size() == 1);
     const Knot first = knots(c, "brow.left.y")[0];
     CHECK(first.time == 1.0); // snapped to the nearest frame (25 fps)
-    CHECK(first.value == Approx(0.5).margin(0.08)); // within a pixel of the staff (2 units over ~18 px)
+    // Within two pixels of where it was clicked (the pointer may land a pixel off), in round numbers.
+    const score::Staff* staff = c->layout().staffOf("brow.left.y");
+    const double pixel = 2.0 / (staff->area.height - 14);
+    CHECK(first.value == Approx(0.5).margin(2 * pixel));
+    CHECK(std::fabs(first.value * 10 - std::round(first.value * 10)) < 1e-9); // a pixel here is 0.1 or more: tenths
     click(sim, onStaff(c, "brow.left.y", 2.0, -0.5));
     REQUIRE(knots(c, "brow.left.y").size() == 2);
     CHECK(c->document().undoDescription() == "Add a knot to brow.left.y at 2 s");
@@ -88,7 +92,7 @@ TEST_CASE("score: a click on a staff adds a knot, a drag moves it snapped to fra
     const Knot moved = knots(c, "brow.left.y")[0];
     CHECK(moved.time == Approx(1.6).margin(1e-9)); // on a frame
     CHECK(std::fabs(moved.time * 25 - std::round(moved.time * 25)) < 1e-9);
-    CHECK(moved.value == Approx(0.8).margin(0.08));
+    CHECK(moved.value == Approx(0.8).margin(2 * pixel));
     CHECK(c->document().undoDescription() == "Move a knot");
     c->undo();
     CHECK(knots(c, "brow.left.y")[0] == first); // every mouse move of the drag, undone at once
@@ -296,6 +300,14 @@ TEST_CASE("score: a Rhubarb file becomes a label track, a label is dragged and r
     CHECK(back.audio == (realdata / "papagayo-pgo/example1.wav").lexically_normal());
     CHECK_FALSE(panel->setSound(repertoire / "faces/default.ctface")); // not a sound: refused, nothing changed
     CHECK(c->document().audio() == back.audio);
+
+    // No knot after 0.47 s, yet playing goes on to the sentence's end (2.9 s).
+    c->setCursor(2.3);
+    panel->setRate(2);
+    panel->play();
+    settle(250);
+    CHECK(c->cursor() > 2.4);
+    panel->pause();
 }
 
 TEST_CASE("score: an animation's edits outlive a crash: autosaved, offered when it is opened again, unsaved until saved") {

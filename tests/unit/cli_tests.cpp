@@ -497,6 +497,17 @@ TEST_CASE("render: an animation made to a sound is rendered with it, and op keep
     REQUIRE(r.status == 0);
     CHECK_THAT(r.out, Catch::Contains("with sound from " + wav.string()));
     CHECK(player::probeVideo(dir / "spoken.mp4").audioDuration > 0.5);
+    // An animation that stops moving before its sentence ends still lasts as long as the sentence.
+    AnimationFile brief;
+    brief.animation.channels.push_back({"mouth.open", {{0, 0}, {0.5, 1}, {1, 0}}});
+    brief.audio = wav;
+    saveAnimationFile(brief, dir / "brief.ctanim");
+    const auto b = test::runChartoon("render " + q(face) + " -a " + q(dir / "brief.ctanim") + " --size 160x120 -o " + q(dir / "brief.mp4"));
+    REQUIRE(b.status == 0);
+    CHECK(b.err.find("past the end") == std::string::npos);
+    const auto info = player::probeVideo(dir / "brief.mp4");
+    CHECK(info.duration > 2.5); // example1.wav is about 2.9 s
+    CHECK(info.audioDuration == Approx(info.duration).margin(0.1));
     // Frames alone take no sound and say nothing of it.
     const auto png = test::runChartoon("render " + q(face) + " -a " + q(dir / "spoken.ctanim") + " --to 0.2 --size 160x120 -o " + q(dir / "f_%02d.png"));
     CHECK(png.status == 0);

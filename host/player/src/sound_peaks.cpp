@@ -33,4 +33,13 @@ SoundPeaks readSoundPeaks(const std::filesystem::path& file, double blockSeconds
     return out;
 }
 
+double soundDuration(const std::filesystem::path& file) {
+    SF_INFO info{};
+    SNDFILE* sf = sf_open(file.c_str(), SFM_READ, &info);
+    if (!sf) throw Error(std::string("cannot read the sound: ") + sf_strerror(nullptr), file.string());
+    sf_close(sf);
+    if (info.samplerate <= 0 || info.frames < 0) throw Error("the sound says no rate or length", file.string());
+    return static_cast<double>(info.frames) / info.samplerate;
+}
+
 } // namespace chartoon::player

@@ -102,14 +102,25 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(230, 300));
     aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters: at neutral (a slider starts Test Mode)").Right().BestSize(340, 400));
     aui_.AddPane(properties_, wxAuiPaneInfo().Name("properties").Caption("Properties").Right().BestSize(340, 300));
-    aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 400).MinSize(300, 160).Hide());
+    aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 420).MinSize(300, 260).Hide());
+    // The panes as the user left them last time (the score's height among them).
+    wxString perspective;
+    if (wxConfig::Get()->Read("/layout/perspective", &perspective) && !perspective.empty()) aui_.LoadPerspective(perspective, false);
     aui_.Update();
     canvas_->SetDropTarget(new CanvasDrop(canvas_, palette_));
 
     CreateStatusBar(3);
-    const int widths[] = {160, -1, 160};
+    const int widths[] = {300, -1, 160};
     GetStatusBar()->SetStatusWidths(3, widths);
     canvas_->onPointer = [this](Point p) { SetStatusText(wxString::Format("x %.1f  y %.1f", p.x, p.y), 0); };
+    score_->onPointer = [this](const std::string& t) { SetStatusText(wxString::FromUTF8(t), 0); };
+    score_->onStatus = [this](const std::string& m) {
+        info_->Dismiss(); // an earlier problem is not this one's
+        SetStatusText(wxString::FromUTF8(m), 1);
+    };
+    score_->onDocumentChange = [this] { updateMenus(); };
+    // An edit that worked: a problem shown before is past.
+    score_->onEdit = [this] { info_->Dismiss(); };
     state_.onError = [this](const std::string& m) { showError(m); };
     state_.listen([this](int) {
         updateTitle();
@@ -147,6 +158,7 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
 
 MainFrame::~MainFrame() {
     history_.Save(*wxConfig::Get());
+    wxConfig::Get()->Write("/layout/perspective", aui_.SavePerspective());
     wxConfig::Get()->SetPath("/animations");
     animationHistory_.Save(*wxConfig::Get());
     wxConfig::Get()->SetPath("/");
@@ -286,6 +298,13 @@ void MainFrame::updateMenus() {
     bar->Enable(wxID_UNDO, h.canUndo());
     bar->Enable(wxID_REDO, h.canRedo());
     bar->Check(IdTestMode, state_.testMode);
+    // The score's undo names its step, as the face's does.
+    ScoreCanvas* c = score_ ? score_->current() : nullptr;
+    const bool canUndo = c && c->document().canUndo(), canRedo = c && c->document().canRedo();
+    bar->SetLabel(IdAnimUndo, wxString::FromUTF8(canUndo ? "&Undo " + c->document().undoDescription() + " (Ctrl+Z in the score)" : std::string("&Undo in the score")));
+    bar->SetLabel(IdAnimRedo, wxString::FromUTF8(canRedo ? "&Redo " + c->document().redoDescription() + " (Ctrl+Shift+Z in the score)" : std::string("&Redo in the score")));
+    bar->Enable(IdAnimUndo, canUndo);
+    bar->Enable(IdAnimRedo, canRedo);
 }
 
 void MainFrame::buildMenus() {

@@ -59,7 +59,7 @@ private:
     PropertiesPanel* properties_;
     LayersPanel* layers_;
     PalettePanel* palette_;
-    ScorePanel* score_;
+    ScorePanel* score_ = nullptr;
     wxInfoBar* info_;
     wxFileHistory history_;
     wxFileHistory animationHistory_;

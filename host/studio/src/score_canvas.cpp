@@ -53,6 +53,35 @@ ScoreLayout ScoreCanvas::layout() const {
 
 const Parameter* ScoreCanvas::parameter(const std::string& id) const { return profile_ ? profile_->find(id) : nullptr; }
 
+double ScoreCanvas::valueUnder(const ScoreLayout& L, const score::Staff& s, double y) const {
+    // A few pixels on a tall staff, fewer on a short one.
+    const double reach = std::clamp((s.area.height - 14) / 12.0, 1.0, 3.0);
+    for (double special : {s.neutral, s.min, s.max})
+        if (std::abs(L.yAt(s, special) - y) <= reach) return special;
+    double v = std::clamp(L.valueAt(s, y), s.min, s.max);
+    const Parameter* p = parameter(s.parameter);
+    if (p && p->step > 0) return core::snapValue(p, v);
+    // No more digits than a pixel tells apart: 2 units over 38 pixels is 0.01s, not 0.6842105….
+    const double perPixel = (s.max - s.min) / std::max(1, s.area.height - 14);
+    const double unit = std::pow(10.0, std::floor(std::log10(std::max(perPixel, 1e-12))));
+    return std::clamp(std::round(v / unit) * unit, s.min, s.max);
+}
+
+void ScoreCanvas::tellPointer(const ScoreLayout& L, wxPoint p) {
+    if (!onPointer) return;
+    if (p.x < L.staves().x) return onPointer("");
+    const double t = std::max(0.0, L.timeAt(p.x));
+    std::string text = formatNumber(std::round(t * 1000) / 1000) + " s";
+    if (view_.fps > 0) text += " (frame " + std::to_string(static_cast<long>(std::lround(t * view_.fps))) + ")";
+    if (const auto* s = L.staffAt(p.x, p.y)) text += "  " + s->parameter + " " + formatNumber(valueUnder(L, *s, p.y));
+    if (knots_.size() == 1 && gesture_ == Gesture::MoveKnots) {
+        const auto& r = knots_.front();
+        if (const Channel* c = doc_.animation().find(r.parameter); c && r.index < c->knots.size())
+            text = "knot of " + r.parameter + ": " + formatNumber(c->knots[r.index].time) + " s, " + formatNumber(c->knots[r.index].value);
+    }
+    onPointer(text);
+}
+
 void ScoreCanvas::setCursor(double t) {
     cursor_ = std::max(0.0, t);
     if (onCursor) onCursor(cursor_);
@@ -324,7 +353,7 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
                     labelFrom_ = doc_.labels()[hit->track].labels[hit->index];
                     // Near an end: retime that end; elsewhere the whole label moves.
                     const double a = L.xAt(labelFrom_.start), b = L.xAt(labelFrom_.end);
-                    labelEdge_ = b - a > 10 && std::abs(p.x - b) <= 4 ? 1 : b - a > 10 && std::abs(p.x - a) <= 4 ? -1 : 0;
+                    labelEdge_ = b - a > 10 && std::abs(p.x - b) <= 3 ? 1 : b - a > 10 && std::abs(p.x - a) <= 3 ? -1 : 0;
                     gesture_ = Gesture::MoveLabel;
                     ++dragSerial_;
                     doc_.breakMerge();
@@ -366,6 +395,19 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
         }
         return;
     }
+    if (e.Moving() || e.Dragging()) tellPointer(L, p);
+    if (e.Moving()) {
+        // Over a label's end it retimes: say so with the pointer.
+        wxStockCursor shape = wxCURSOR_ARROW;
+        if (const auto hit = L.labelAt(doc_.labels(), p.x, p.y)) {
+            const Label& l = doc_.labels()[hit->track].labels[hit->index];
+            const double a = L.xAt(l.start), b = L.xAt(l.end);
+            shape = b - a > 10 && (std::abs(p.x - a) <= 3 || std::abs(p.x - b) <= 3) ? wxCURSOR_SIZEWE : wxCURSOR_HAND;
+        } else if (L.knotAt(doc_.animation(), p.x, p.y)) {
+            shape = wxCURSOR_HAND;
+        }
+        SetCursor(wxCursor(shape));
+    }
     if (e.Dragging() && gesture_ != Gesture::None) {
         if (std::abs(p.x - pressAt_.x) + std::abs(p.y - pressAt_.y) > 3) moved_ = true;
         switch (gesture_) {
@@ -405,7 +447,7 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
                 if (dragRefs_[i] == grabbed_) g = i;
             const Knot from = dragFrom_[g];
             double t = core::snapTime(from.time + (p.x - pressAt_.x) / view_.pixelsPerSecond, view_.fps);
-            double v = core::snapValue(parameter(grabbed_.parameter), L.valueAt(*staff, L.yAt(*staff, from.value) + (p.y - pressAt_.y)));
+            double v = valueUnder(L, *staff, L.yAt(*staff, from.value) + (p.y - pressAt_.y));
             if (e.ShiftDown()) { // one axis: the one moved more
                 if (std::abs(p.x - pressAt_.x) >= std::abs(p.y - pressAt_.y)) v = from.value;
                 else t = from.time;
@@ -452,7 +494,7 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
             // A click on a staff adds a knot there, snapped to a frame and the granularity.
             if (const auto* s = L.staffOf(pressStaff_)) {
                 const double t = core::snapTime(L.timeAt(p.x), view_.fps);
-                const double v = core::snapValue(parameter(s->parameter), std::clamp(L.valueAt(*s, p.y), s->min, s->max));
+                const double v = valueUnder(L, *s, p.y);
                 run([&] { knots_ = {core::addKnot(doc_, profile_, s->parameter, {t, v})}; });
             }
         } else if (g == Gesture::Band && band_) {

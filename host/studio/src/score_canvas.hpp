@@ -40,6 +40,8 @@ public:
     // Space pressed in the score; the cursor dragged in the ruler (a grain of sound to hear).
     std::function<void()> onPlayToggle;
     std::function<void(double)> onScrub;
+    // What is under the pointer, or being dragged: time, frame, staff and value (the status bar).
+    std::function<void(const std::string&)> onPointer;
 
     const std::vector<core::LabelRef>& selectedLabels() const { return labels_; }
     void selectLabels(std::vector<core::LabelRef> l);
@@ -85,6 +87,10 @@ private:
     void contextMenu(wxPoint at);
     void changed();
     const Parameter* parameter(const std::string& id) const;
+    // The value a pointer at y means on the staff: within a few pixels of the min, neutral or
+    // max it is that; else snapped to the granularity and rounded to what a pixel tells apart.
+    double valueUnder(const score::ScoreLayout& L, const score::Staff& s, double y) const;
+    void tellPointer(const score::ScoreLayout& L, wxPoint p);
     std::optional<std::string> ask(const std::string& prompt, const std::string& initial);
     const score::Waveform* waveform();
 

@@ -16,6 +16,7 @@
 #include <wx/msgdlg.h>
 #include <wx/progdlg.h>
 #include <wx/sizer.h>
+#include <wx/stattext.h>
 #include <wx/textdlg.h>
 
 namespace chartoon::studio {
@@ -42,6 +43,8 @@ ScorePanel::ScorePanel(wxWindow* parent, StudioState& state) : wxPanel(parent, w
     });
     tabs_->Bind(wxEVT_AUINOTEBOOK_PAGE_CHANGED, [this](wxAuiNotebookEvent&) {
         if (auto* c = current()) preview(c->cursor());
+        if (onDocumentChange) onDocumentChange();
+        updateControls();
     });
     // The face's profile gives the staves; another face (or an edit of this one) changes it.
     state_.listen([this](int changes) {
@@ -77,17 +80,25 @@ ScoreCanvas* ScorePanel::add(core::AnimationDocument doc) {
     c->onCursor = [this, c](double t) {
         if (c == current()) preview(t);
     };
-    c->onChange = [this, c] { updateTab(c); };
+    c->onChange = [this, c] {
+        updateTab(c);
+        if (onEdit) onEdit();
+    };
     c->onError = [this](const std::string& m) { showError(m); };
     c->onPlayToggle = [this] { playing() ? pause() : play(); };
     c->onScrub = [this](double t) { grain(t); };
     tabs_->AddPage(c, "", true);
+    c->onPointer = [this](const std::string& t) {
+        if (onPointer) onPointer(t);
+    };
     updateTab(c);
+    updateControls();
     c->fitAll();
     return c;
 }
 
 void ScorePanel::updateTab(ScoreCanvas* c) {
+    if (onDocumentChange) onDocumentChange();
     const int i = tabs_->GetPageIndex(c);
     if (i < 0) return;
     const auto& f = c->document().file();
@@ -165,6 +176,7 @@ bool ScorePanel::saveAs(ScoreCanvas* c, const std::filesystem::path& file) {
     std::filesystem::remove(autosaveFile(c), ec);
     untitled_.erase(c);
     updateTab(c);
+    if (onStatus) onStatus("saved " + file.string());
     return true;
 }
 
@@ -186,6 +198,8 @@ bool ScorePanel::close(ScoreCanvas* c) {
     std::filesystem::remove(autosaveFile(c), ec); // saved, or thrown away on purpose
     untitled_.erase(c);
     tabs_->DeletePage(static_cast<std::size_t>(tabs_->GetPageIndex(c)));
+    updateControls();
+    if (onDocumentChange) onDocumentChange();
     return true;
 }
 
@@ -237,7 +251,12 @@ void ScorePanel::buildControls() {
     auto button = [&](const char* name, const wxString& label, std::function<void()> f) {
         auto* b = new wxButton(this, wxID_ANY, label, wxDefaultPosition, wxDefaultSize, wxBU_EXACTFIT);
         b->SetName(name);
-        b->Bind(wxEVT_BUTTON, [f](wxCommandEvent&) { f(); });
+        // Then the keys go to the score again (F, Space, Ctrl+Z there).
+        b->Bind(wxEVT_BUTTON, [this, f](wxCommandEvent&) {
+            f();
+            if (auto* c = current()) c->SetFocus();
+        });
+        controls_.push_back(b);
         bar->Add(b, 0, wxALIGN_CENTER_VERTICAL | wxRIGHT, 4);
         return b;
     };
@@ -245,13 +264,21 @@ void ScorePanel::buildControls() {
     button("play-slice", "Play slice", [this] { play(true); });
     loopBox_ = new wxCheckBox(this, wxID_ANY, "Loop");
     loopBox_->SetName("loop");
-    loopBox_->Bind(wxEVT_CHECKBOX, [this](wxCommandEvent&) { setLoop(loopBox_->GetValue()); });
+    loopBox_->Bind(wxEVT_CHECKBOX, [this](wxCommandEvent&) {
+        setLoop(loopBox_->GetValue());
+        if (auto* c = current()) c->SetFocus();
+    });
+    controls_.push_back(loopBox_);
     bar->Add(loopBox_, 0, wxALIGN_CENTER_VERTICAL | wxRIGHT, 8);
     rateChoice_ = new wxChoice(this, wxID_ANY);
     rateChoice_->SetName("rate");
     for (const char* r : {"\u00BD\u00D7", "1\u00D7", "2\u00D7"}) rateChoice_->Append(wxString::FromUTF8(r));
     rateChoice_->SetSelection(1);
-    rateChoice_->Bind(wxEVT_CHOICE, [this](wxCommandEvent&) { setRate(rateChoice_->GetSelection() == 0 ? 0.5 : rateChoice_->GetSelection() == 2 ? 2 : 1); });
+    rateChoice_->Bind(wxEVT_CHOICE, [this](wxCommandEvent&) {
+        setRate(rateChoice_->GetSelection() == 0 ? 0.5 : rateChoice_->GetSelection() == 2 ? 2 : 1);
+        if (auto* c = current()) c->SetFocus();
+    });
+    controls_.push_back(rateChoice_);
     bar->Add(rateChoice_, 0, wxALIGN_CENTER_VERTICAL | wxRIGHT, 16);
     button("sound", wxString::FromUTF8("Sound\u2026"), [this] {
         wxFileDialog d(this, "The animation's sound", "", "", "Sounds (*.wav;*.ogg;*.flac)|*.wav;*.ogg;*.flac|Any file|*", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
@@ -297,32 +324,59 @@ void ScorePanel::buildControls() {
             if (rate.ShowModal() != wxID_OK) return;
             double fps = 0;
             if (!rate.GetValue().ToDouble(&fps) || fps <= 0) return showError("the rate is a number of frames a second, like 25");
-            wxFileDialog d(this, "Export a movie script", "", "animation.ctmovie", "Movie scripts (*.ctmovie)|*.ctmovie", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+            const auto& f = current()->document().file();
+            wxFileDialog d(this, "Export a movie script", f.empty() ? wxString() : wxString::FromUTF8(f.parent_path().string()),
+                           wxString::FromUTF8((f.empty() ? std::string("animation") : f.stem().string()) + ".ctmovie"), "Movie scripts (*.ctmovie)|*.ctmovie", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
             if (d.ShowModal() == wxID_OK) exportMovieScript(d.GetPath().utf8_string(), fps);
         } else if (chosen == 2) {
-            wxFileDialog d(this, "Export a video", "", "animation.mp4", "Videos (*.mp4;*.webm)|*.mp4;*.webm|Any exporter's file|*", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
+            const auto& f = current()->document().file();
+            wxFileDialog d(this, "Export a video", f.empty() ? wxString() : wxString::FromUTF8(f.parent_path().string()),
+                           wxString::FromUTF8((f.empty() ? std::string("animation") : f.stem().string()) + ".mp4"),
+                           "Videos (*.mp4;*.webm;*.gif)|*.mp4;*.webm;*.gif|Any exporter's file (frame_%04d.png, …)|*", wxFD_SAVE | wxFD_OVERWRITE_PROMPT);
             if (d.ShowModal() == wxID_OK) exportVideo(d.GetPath().utf8_string(), 25);
         }
     });
+    hint_ = new wxStaticText(this, wxID_ANY, wxString::FromUTF8("No animation open: Animation \u2192 New animation (Ctrl+Alt+N) or Open animation\u2026"));
+    bar->Add(hint_, 0, wxALIGN_CENTER_VERTICAL | wxLEFT, 16);
+    // Wide enough for either of its labels.
+    playButton_->SetMinSize(wxSize(std::max(playButton_->GetTextExtent(wxString::FromUTF8("\u275A\u275A Pause")).x,
+                                            playButton_->GetTextExtent(wxString::FromUTF8("\u25B6 Play")).x) + 24, -1));
     GetSizer()->Add(bar, 0, wxEXPAND | wxALL, 3);
+    updateControls();
+}
+
+// How long an animation plays and exports: to its last knot, or to the end of its sound when
+// that is later (an animation made to a sentence may stop moving before the sentence ends), as
+// `chartoon render` does; playing also runs to the last label.
+double ScorePanel::lengthOf(ScoreCanvas* c, bool withLabels) const {
+    double length = c->document().animation().duration();
+    if (!c->document().audio().empty()) {
+        try {
+            length = std::max(length, player::soundDuration(c->document().audio()));
+        } catch (const Error&) {
+            // Said when the sound was set or drawn; the knots alone give the length.
+        }
+    }
+    if (withLabels)
+        for (const auto& t : c->document().labels())
+            for (const auto& l : t.labels) length = std::max(length, l.end);
+    return std::max(length, 0.04);
 }
 
 player::PlaybackClock& ScorePanel::clockFor(ScoreCanvas* c) {
-    const double duration = std::max(c->document().animation().duration(), 0.04);
-    if (playback_.canvas != c || playback_.audio != c->document().audio() || !playback_.clock ||
-        (playback_.clock->duration() != duration && !playback_.clock->hasSound())) {
+    const double duration = lengthOf(c, true);
+    if (playback_.canvas != c || playback_.audio != c->document().audio() || !playback_.clock || playback_.clock->duration() != duration) {
         if (playback_.clock) playback_.clock->pause();
         playback_ = {};
         playback_.canvas = c;
         playback_.audio = c->document().audio();
         std::unique_ptr<player::AudioPlayer> sound;
-        double length = duration;
+        const double length = duration;
         if (!playback_.audio.empty()) {
             std::string whyNot;
             try {
                 sound = player::AudioPlayer::open(playback_.audio, &whyNot);
-                if (sound) length = std::max(length, sound->duration());
-                else showError(whyNot + "; playing silently, on the wall clock");
+                if (!sound) showError(whyNot + "; playing silently, on the wall clock");
             } catch (const Error& e) {
                 showError(e.what());
             }
@@ -395,21 +449,37 @@ void ScorePanel::grain(double t) {
 
 void ScorePanel::updateControls() {
     if (playButton_) playButton_->SetLabel(wxString::FromUTF8(playing() ? "\u275A\u275A Pause" : "\u25B6 Play"));
+    // Nothing to play, sound or label without an animation: say how to make one.
+    const bool any = count() > 0;
+    for (auto* w : controls_) w->Enable(any);
+    if (hint_ && hint_->IsShown() == any) {
+        hint_->Show(!any);
+        Layout();
+    }
 }
 
 bool ScorePanel::setSound(const std::filesystem::path& file) {
     ScoreCanvas* c = current();
     if (!c) return false;
-    return c->run([&] {
-        if (!file.empty()) (void)player::readSoundPeaks(file); // a file that is no sound is refused, nothing changed
-        c->document().setAudio(file.empty() ? file : std::filesystem::absolute(file).lexically_normal());
-    });
+    if (!c->run([&] {
+            if (!file.empty()) (void)player::readSoundPeaks(file); // a file that is no sound is refused, nothing changed
+            c->document().setAudio(file.empty() ? file : std::filesystem::absolute(file).lexically_normal());
+        }))
+        return false;
+    if (onStatus) onStatus(file.empty() ? std::string("the animation has no sound now") : "sound: " + file.filename().string());
+    return true;
 }
 
 bool ScorePanel::importLabels(const std::filesystem::path& file) {
     ScoreCanvas* c = current();
     if (!c) return false;
-    return c->run([&] { core::importLabels(c->document(), state_.registry(), file); });
+    std::size_t n = 0;
+    if (!c->run([&] { n = core::importLabels(c->document(), state_.registry(), file); })) return false;
+    // The new rows are the score's first: show them.
+    c->view().scrollY = 0;
+    c->Refresh();
+    if (onStatus) onStatus("imported " + std::to_string(n) + (n == 1 ? " label track" : " label tracks") + " from " + file.filename().string());
+    return true;
 }
 
 bool ScorePanel::exportLabels(std::size_t track, const std::filesystem::path& file) {
@@ -417,6 +487,7 @@ bool ScorePanel::exportLabels(std::size_t track, const std::filesystem::path& fi
     if (!c || track >= c->document().labels().size()) return false;
     try {
         core::exportAudacityLabels(c->document().labels()[track], file);
+        if (onStatus) onStatus("wrote the label track '" + c->document().labels()[track].name + "' to " + file.string());
         return true;
     } catch (const Error& e) {
         showError(e.what());
@@ -428,7 +499,8 @@ bool ScorePanel::exportMovieScript(const std::filesystem::path& file, double fps
     ScoreCanvas* c = current();
     if (!c || !state_.hasDocument()) return false;
     try {
-        saveMovieScript(sampleAnimation(c->document().animation(), &state_.document().face().profile, fps), file);
+        saveMovieScript(sampleAnimation(c->document().animation(), &state_.document().face().profile, fps, 0, lengthOf(c, false)), file);
+        if (onStatus) onStatus("wrote the movie script " + file.string());
         return true;
     } catch (const Error& e) {
         showError(e.what());
@@ -445,6 +517,7 @@ bool ScorePanel::exportVideo(const std::filesystem::path& file, double fps, bool
     o.width = std::max(2, static_cast<int>(std::lround(face.width)) / 2 * 2);
     o.height = std::max(2, static_cast<int>(std::lround(face.height)) / 2 * 2);
     o.fps = fps;
+    o.to = lengthOf(c, false);
     o.background = face.background;
     std::unique_ptr<wxProgressDialog> progress;
     if (!quiet)
@@ -456,6 +529,7 @@ bool ScorePanel::exportVideo(const std::filesystem::path& file, double fps, bool
         player::exportToFile(state_.registry(), face, source, o, file, [&](std::size_t done, std::size_t total) {
             if (progress && !progress->Update(static_cast<int>(done * 100 / std::max<std::size_t>(1, total)))) throw Error("the export was cancelled");
         }, &type);
+        if (onStatus) onStatus("wrote the video " + file.string() + (o.audio.empty() ? "" : ", with the sound"));
         return true;
     } catch (const Error& e) {
         showError(e.what());

@@ -15,10 +15,12 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <vector>
 
 class wxButton;
 class wxCheckBox;
 class wxChoice;
+class wxStaticText;
 
 namespace chartoon::studio {
 
@@ -69,7 +71,15 @@ public:
     Animation clip; // what Copy and Cut put, for any tab to paste
     std::string lastError;
 
+    // Said of what went well (the studio's status bar); problems go to StudioState::onError.
+    std::function<void(const std::string&)> onStatus;
+    // Something in an animation changed, or another tab was chosen (the menus' undo names it).
+    std::function<void()> onDocumentChange;
+    std::function<void(const std::string&)> onPointer;
+    std::function<void()> onEdit; // an edit in a score worked
+
 private:
+    double lengthOf(ScoreCanvas* c, bool withLabels) const;
     void buildControls();
     void tick();
     player::PlaybackClock& clockFor(ScoreCanvas* c);
@@ -84,6 +94,8 @@ private:
     wxButton* playButton_ = nullptr;
     wxCheckBox* loopBox_ = nullptr;
     wxChoice* rateChoice_ = nullptr;
+    wxStaticText* hint_ = nullptr;
+    std::vector<wxWindow*> controls_; // disabled while no animation is open
     // The clock of the animation being played (made again when another plays, or its sound changes).
     struct Playback {
         ScoreCanvas* canvas = nullptr;

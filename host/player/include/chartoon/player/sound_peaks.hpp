@@ -15,5 +15,7 @@ struct SoundPeaks {
 
 // Throws chartoon::Error naming the file when it cannot be read (or is over four hours).
 SoundPeaks readSoundPeaks(const std::filesystem::path& file, double blockSeconds = 0.005);
+// Its length in seconds, from its header (the same errors).
+double soundDuration(const std::filesystem::path& file);
 
 } // namespace chartoon::player
