@@ -160,14 +160,15 @@ Row measure(const Face& face, std::size_t frames) {
     FramePainter painter(face, 640, 480, face.background);
     RasterCanvas canvas(640, 480);
     Pose frame;
-    t0 = Clock::now();
-    for (std::size_t i = 0; i < frames; ++i) {
-        sweep(face, i, v);
-        poseInto(face, v, frame, false, true);
-        painter.paint(frame, canvas);
-    }
-    const double player = since(t0);
-    r.playerFps = static_cast<double>(frames) / player;
+    auto playerRun = [&] {
+        const auto start = Clock::now();
+        for (std::size_t i = 0; i < frames; ++i) {
+            sweep(face, i, v);
+            poseInto(face, v, frame, false, true);
+            painter.paint(frame, canvas);
+        }
+        return since(start);
+    };
     // Straight Cairo from pre-posed paths over the same cached background.
     std::vector<Pose> posed;
     for (std::size_t i = 0; i < frames; ++i) {
@@ -178,20 +179,38 @@ Row measure(const Face& face, std::size_t frames) {
     // The replay starts from the background layers alone and issues every foreground path.
     RasterCanvas layersOnly(640, 480);
     renderPose(pose(face, ParameterValues(face.profile), true, false), layersOnly, m, face.background, LayerSelection::Background);
-    t0 = Clock::now();
-    for (const auto& p : posed) {
-        canvas.copyFrom(layersOnly);
-        cairo_t* cr = cairo_create(canvas.surface());
-        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-        cairo_matrix_t cm{m.a, m.b, m.c, m.d, m.e, m.f};
-        cairo_transform(cr, &cm);
-        replay(cr, p);
-        cairo_destroy(cr);
-        cairo_surface_flush(canvas.surface());
+    auto replayRun = [&] {
+        const auto start = Clock::now();
+        for (const auto& p : posed) {
+            canvas.copyFrom(layersOnly);
+            cairo_t* cr = cairo_create(canvas.surface());
+            cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+            cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+            cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+            cairo_matrix_t cm{m.a, m.b, m.c, m.d, m.e, m.f};
+            cairo_transform(cr, &cm);
+            replay(cr, p);
+            cairo_destroy(cr);
+            cairo_surface_flush(canvas.surface());
+        }
+        return since(start);
+    };
+    // Taken in turns, five rounds each, the medians compared: whichever ran first would
+    // otherwise pay for the caches and the clock speed the other finds ready.
+    std::vector<double> playerTimes, replayTimes;
+    for (int round = 0; round < 5; ++round) {
+        if (round % 2) {
+            replayTimes.push_back(replayRun());
+            playerTimes.push_back(playerRun());
+        } else {
+            playerTimes.push_back(playerRun());
+            replayTimes.push_back(replayRun());
+        }
     }
-    r.replayFps = static_cast<double>(frames) / since(t0);
+    std::sort(playerTimes.begin(), playerTimes.end());
+    std::sort(replayTimes.begin(), replayTimes.end());
+    r.playerFps = static_cast<double>(frames) / playerTimes[2];
+    r.replayFps = static_cast<double>(frames) / replayTimes[2];
     return r;
 }
 
