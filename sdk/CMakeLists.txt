@@ -25,6 +25,7 @@ add_library(chartoon-sdk SHARED
   src/part.cpp
   src/animation.cpp
   src/animation_file.cpp
+  src/expression.cpp
   src/movie_script.cpp
   src/operator.cpp
   src/importer.cpp

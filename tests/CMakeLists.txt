@@ -74,7 +74,8 @@ chartoon_add_test_suite(animation-tests
   unit/animation_tests.cpp
   unit/operator_tests.cpp
   unit/score_tests.cpp
-  unit/score_view_tests.cpp)
+  unit/score_view_tests.cpp
+  unit/expression_tests.cpp)
 target_link_libraries(animation-tests PRIVATE chartoon-core chartoon-score-view)
 
 chartoon_add_test_suite(live-tests unit/live_protocol_tests.cpp unit/live_input_tests.cpp unit/scene_tests.cpp)

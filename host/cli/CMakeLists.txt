@@ -1,4 +1,4 @@
-# The `chartoon` command: render (images, videos), pose, profile, validate, plugins, formats, channels, map, insert, library, sample, op, ops, bench, play (the Face Player, headless) and send (files as live packets).
+# The `chartoon` command: render (images, videos), pose, profile, validate, plugins, formats, channels, map, insert, library, sample, op, ops, bench, play (the Face Player, headless), send (files as live packets), express and expressions (expressions played on a face).
 add_executable(chartoon
   main.cpp
   cli_support.cpp
@@ -16,7 +16,8 @@ add_executable(chartoon
   bench_live.cpp
   bench_score.cpp
   play_command.cpp
-  send_command.cpp)
+  send_command.cpp
+  express_command.cpp)
 target_link_libraries(chartoon PRIVATE chartoon-player chartoon-mapping chartoon-score-view chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO chartoon_warnings)
 target_compile_definitions(chartoon PRIVATE CHARTOON_VERSION="${PROJECT_VERSION}")
 install(TARGETS chartoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -26,6 +26,8 @@ Action addOpCommand(CLI::App& app);
 Action addBenchCommand(CLI::App& app);
 Action addPlayCommand(CLI::App& app);
 Action addSendCommand(CLI::App& app);
+Action addExpressCommand(CLI::App& app);
+Action addExpressionsCommand(CLI::App& app);
 
 // The command line, for `play` to hand on to the player window.
 extern int playArgc;

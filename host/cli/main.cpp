@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
     add(addBenchCommand);
     add(addPlayCommand);
     add(addSendCommand);
+    add(addExpressCommand);
+    add(addExpressionsCommand);
     playArgc = argc;
     playArgv = argv;
 

@@ -6,6 +6,8 @@
 #include <chartoon/mapping/map_file.hpp>
 
 #include <chartoon/animation.hpp>
+#include <chartoon/animation_file.hpp>
+#include <chartoon/expression.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
 #include <chartoon/input_file.hpp>
@@ -41,7 +43,7 @@ Action addValidateCommand(CLI::App& app) {
     auto files = std::make_shared<std::vector<std::string>>();
     CLI::App* cmd = app.add_subcommand(
         "validate",
-        "Check CharToon files (.ctface, .ctprofile, .ctpart, .ctmap, .ctscene) and every file an importer reads (.ctanim, .ctmovie, … "
+        "Check CharToon files (.ctface, .ctprofile, .ctpart, .ctmap, .ctscene, .ctexpr, .cttimeline) and every file an importer reads (.ctanim, .ctmovie, … "
         "`chartoon formats`); prints file:line: message for each problem and each warning, exit 1 if any problem");
     cmd->add_option("FILE", *files, "Files to check")->required();
     return [files] {
@@ -59,6 +61,22 @@ Action addValidateCommand(CLI::App& app) {
                 else if (ext == ".ctmap") validateMap(p, warnings);
                 // A scene, then everything it names: its faces, maps, files and protocols.
                 else if (ext == ".ctscene") player::ScenePlayer(registry(), player::loadScene(p, &warnings), {}, &warnings);
+                else if (ext == ".ctexpr") loadExpression(p, &warnings);
+                else if (ext == ".cttimeline") {
+                    // And every expression it names.
+                    for (const auto& e : loadTimeline(p, &warnings).entries) {
+                        try {
+                            loadExpression(e.file, &warnings);
+                        } catch (const Error& err) {
+                            throw Error(std::string("the expression of this entry cannot be read: ") + err.what(), p.string(), e.line);
+                        }
+                    }
+                } else if (ext == ".ctanim") {
+                    registry().importFile(p, &warnings);
+                    // A sound it was made to that is not there is said; the animation still plays.
+                    if (const auto audio = loadAnimationFile(p).audio; !audio.empty() && !std::filesystem::exists(audio))
+                        warnings.warn(Error("its sound " + audio.string() + " is not there", p.string()));
+                }
                 else registry().importFile(p, &warnings); // one lookup for every format of values over time
             } catch (const Error& e) {
                 std::cerr << e.what() << "\n";

@@ -1,12 +1,12 @@
 # chartoon-fuzz, a mutation fuzzer for every file reader, and one short CTest run per reader (label "fuzz"; docs/fuzzing.md).
 add_executable(chartoon-fuzz fuzz_readers.cpp)
-target_link_libraries(chartoon-fuzz PRIVATE chartoon-sdk chartoon-mapping chartoon-player chartoon-test-support chartoon_warnings)
+target_link_libraries(chartoon-fuzz PRIVATE chartoon-sdk chartoon-core chartoon-mapping chartoon-player chartoon-test-support chartoon_warnings)
 # Faces and parts need the component types of the first-party plugins.
 add_dependencies(chartoon-fuzz chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image
   chartoon-point-skeleton chartoon-edge-skeleton chartoon-composite chartoon-operators chartoon-formats-native chartoon-formats-trackers chartoon-formats-lipsync chartoon-formats-live2d chartoon-formats-images chartoon-formats-video chartoon-formats-lottie
   chartoon-live-ascii chartoon-live-trackers chartoon-live-vmc)
 
-foreach(reader face part profile animation movie xml import map live)
+foreach(reader face part profile animation movie xml import map live expression)
   add_test(NAME fuzz-${reader}
     COMMAND chartoon-fuzz ${reader}
       --corpus ${PROJECT_SOURCE_DIR}/repertoire ${PROJECT_SOURCE_DIR}/tests/data

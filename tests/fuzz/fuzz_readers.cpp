@@ -13,6 +13,9 @@
 #include "test_support.hpp"
 
 #include <chartoon/animation.hpp>
+#include <chartoon/animation_file.hpp>
+#include <chartoon/core/express.hpp>
+#include <chartoon/expression.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face.hpp>
 #include <chartoon/face_io.hpp>
@@ -104,7 +107,7 @@ private:
 // ---------------------------------------------------------------------------------------
 // Readers.
 
-enum class Reader { Face, Part, Profile, Animation, Movie, Xml, Import, Map, Live };
+enum class Reader { Face, Part, Profile, Animation, Movie, Xml, Import, Map, Live, Expression };
 
 struct ReaderInfo {
     Reader reader;
@@ -112,7 +115,7 @@ struct ReaderInfo {
     std::string_view extension; // of the saved inputs; seeds: see seedExtensions()
 };
 
-constexpr std::array<ReaderInfo, 9> readers{{
+constexpr std::array<ReaderInfo, 10> readers{{
     {Reader::Face, "face", ".ctface"},
     {Reader::Part, "part", ".ctpart"},
     {Reader::Profile, "profile", ".ctprofile"},
@@ -122,6 +125,7 @@ constexpr std::array<ReaderInfo, 9> readers{{
     {Reader::Import, "import", ".csv"}, // the importers of other tools' files (a tracker's CSV)
     {Reader::Map, "map", ".ctmap"},     // source → face maps, bound and evaluated
     {Reader::Live, "live", ".packet"},  // live packets, through every protocol's decoder into a face
+    {Reader::Expression, "expression", ".ctexpr"}, // expressions and their timelines
 }};
 
 std::vector<std::string> seedExtensions(Reader r) {
@@ -135,6 +139,7 @@ std::vector<std::string> seedExtensions(Reader r) {
     case Reader::Import: return {".csv", ".tsv", ".json", ".pbtxt", ".fap", ".pgo", ".txt"}; // and .xml: Rhubarb's, see seeds()
     case Reader::Map: return {".ctmap"};
     case Reader::Live: return {".packet"};
+    case Reader::Expression: return {".ctexpr", ".cttimeline"};
     }
     return {};
 }
@@ -223,11 +228,34 @@ Outcome execute(Reader reader, const std::string& input, const fs::path& base, R
         break;
     }
     case Reader::Animation: {
-        Animation a = readAnimation(readXmlText(input, "fuzz.ctanim"));
+        // With its label tracks and sound (format 2).
+        AnimationFile a = readAnimationFile(readXmlText(input, "fuzz.ctanim"));
         gPhase = "write back";
-        std::string text = writeXmlText(animationToXml(a));
+        std::string text = writeXmlText(animationFileToXml(a, "fuzz.ctanim"));
         gPhase = "read back";
-        readAnimation(readXmlText(text, "fuzz-back.ctanim"));
+        if (!(readAnimationFile(readXmlText(text, "fuzz.ctanim")) == a)) throw std::logic_error("an animation read back differs");
+        break;
+    }
+    case Reader::Expression: {
+        const XmlDocument doc = readXmlText(input, "fuzz.ctexpr");
+        if (doc.root.name == "chartoon-timeline") {
+            ExpressionTimeline t = readTimeline(doc);
+            gPhase = "write back";
+            std::string text = writeXmlText(timelineToXml(t, "fuzz.cttimeline"));
+            gPhase = "read back";
+            if (!(readTimeline(readXmlText(text, "fuzz.cttimeline")) == t)) throw std::logic_error("a timeline read back differs");
+        } else {
+            Expression x = readExpression(doc);
+            gPhase = "write back";
+            std::string text = writeXmlText(expressionToXml(x));
+            gPhase = "read back";
+            if (!(readExpression(readXmlText(text, "fuzz.ctexpr")) == x)) throw std::logic_error("an expression read back differs");
+            // And played on a profile of its own targets, under no prefix.
+            gPhase = "express";
+            Profile p;
+            for (const auto& t : x.targets) p.add({t.parameter, "", "", -1, 0, 1, 0});
+            (void)core::express({{&x, 0.5, 1, -1, "", ""}}, p, {});
+        }
         break;
     }
     case Reader::Import: {
@@ -1034,7 +1062,7 @@ struct Options {
     if (!problem.empty()) std::cerr << "chartoon-fuzz: " << problem << "\n";
     std::cerr << "usage: chartoon-fuzz READER --corpus DIR... [--seconds S] [--runs N] [--seed K] [--crashes DIR]\n"
                  "                     [--timeout S] [--memory MIB] [--replay FILE...] [--verbose]\n"
-                 "  READER: face, part, profile, animation, movie, xml or import\n"
+                 "  READER: face, part, profile, animation, movie, xml, import, map, live or expression\n"
                  "  --seconds S   stop after S seconds (default 60 unless --runs is given)\n"
                  "  --runs N      stop after N executions\n"
                  "  --seed K      the random seed (default 1); a seed and a corpus give the same inputs\n"

@@ -521,3 +521,47 @@ TEST_CASE("render: an animation made to a sound is rendered with it, and op keep
     CHECK(back.labels == f.labels);
     CHECK(back.animation != f.animation);
 }
+
+TEST_CASE("express and expressions: a timeline becomes an animation chartoon renders; what fits a face is listed") {
+    const std::string src = CHARTOON_SOURCE_DIR;
+    const std::string round = q(src + "/repertoire/faces/round.ctface"), def = q(src + "/repertoire/faces/default.ctface");
+    const fs::path out = test::outputDir() / "greeting.ctanim";
+    const auto r = test::runChartoon("express " + round + " " + q(src + "/repertoire/expressions/timelines/greeting.cttimeline") + " -o " + q(out));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("6 channels, 3.02 s"));
+    const Animation a = loadAnimation(out);
+    CHECK(a.find("right.eye.open")->valueAt(2.8, 1) == 0);
+    CHECK(test::runChartoon("render " + round + " -a " + q(out) + " --to 1 --size 100x100 -o " + q(test::outputDir() / "greeting_%02d.png")).status == 0);
+    // One expression at a time, varied: two seeds, two smiles.
+    const std::string smile = q(src + "/repertoire/expressions/mouth/smile.ctexpr");
+    CHECK(test::runChartoon("express " + round + " " + smile + " --at 0.5 --intensity 0.5 --vary 1 -o " + q(test::outputDir() / "s1.ctanim")).status == 0);
+    CHECK(test::runChartoon("express " + round + " " + smile + " --at 0.5 --intensity 0.5 --vary 2 -o " + q(test::outputDir() / "s2.ctanim")).status == 0);
+    CHECK_FALSE(loadAnimation(test::outputDir() / "s1.ctanim") == loadAnimation(test::outputDir() / "s2.ctanim"));
+    // Mistakes on the command line, and an expression that fits nothing.
+    CHECK(test::runChartoon("express " + round + " " + smile + " -o " + q(test::outputDir() / "x.ctmovie")).status == 2);
+    CHECK(test::runChartoon("express " + round + " " + q(src + "/repertoire/expressions/timelines/greeting.cttimeline") + " --at 2 -o " + q(out)).status == 2);
+    const auto none = test::runChartoon("express " + def + " " + q(src + "/repertoire/expressions/eye/blink.ctexpr") + " -o " + q(test::outputDir() / "n.ctanim"));
+    CHECK(none.status == 1);
+    CHECK_THAT(none.err, Catch::Contains("'blink' fits no part of the face"));
+
+    const auto list = test::runChartoon("expressions " + round);
+    CHECK(list.status == 0);
+    CHECK_THAT(list.out, Catch::Contains("eye/blink.ctexpr  blink (eye)  overwrite, 0.2 s  fits left., right."));
+    CHECK_THAT(list.out, Catch::Contains("mouth/smile.ctexpr  smile (mouth)  add, 2.1 s  fits as it is"));
+    const auto lacking = test::runChartoon("expressions " + def + " --all");
+    CHECK_THAT(lacking.out, Catch::Contains("eye/blink.ctexpr  blink  does not fit: the face has no eye.open under any prefix"));
+
+    // validate reads expressions and timelines (and every expression a timeline names), and
+    // says of an animation's sound that is not there.
+    const auto ok = test::runChartoon("validate " + q(src + "/repertoire/expressions/timelines/greeting.cttimeline") + " " + smile);
+    CHECK(ok.status == 0);
+    const fs::path bad = test::outputDir() / "bad.cttimeline";
+    test::writeFile(bad, "<chartoon-timeline format=\"1\">\n<expression file=\"nowhere.ctexpr\"/>\n</chartoon-timeline>\n");
+    const auto broken = test::runChartoon("validate " + q(bad));
+    CHECK(broken.status == 1);
+    CHECK_THAT(broken.err, Catch::Contains("bad.cttimeline:2: the expression of this entry cannot be read"));
+    const auto spoken = test::runChartoon("validate " + q(src + "/tests/data/animations/spoken.ctanim"));
+    CHECK(spoken.status == 0);
+    CHECK_THAT(spoken.err, Catch::Contains("no-such-sound.wav is not there"));
+}

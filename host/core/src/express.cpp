@@ -1,0 +1,182 @@
+#include <chartoon/core/express.hpp>
+
+#include <chartoon/error.hpp>
+#include <chartoon/xml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+
+namespace chartoon::core {
+
+namespace {
+
+// One expression placed on one part of the face, its variation drawn.
+struct Instance {
+    ExpressionBlend blend;
+    double start, weight, intensity;
+    ExpressionEnvelope envelope;
+    std::size_t order; // start order, for overwrites
+    std::map<std::size_t, double> targets; // parameter index → value (add, overwrite) or factor (multiply)
+    double at(double t) const { return envelope.at(t - start) * intensity * weight; }
+    double end() const { return start + envelope.length(); }
+};
+
+// Uniform in [−1, 1] from the 53 high bits, so that a seed gives the same draws everywhere
+// (std's distributions are not specified bit for bit).
+struct Draws {
+    std::mt19937_64 engine;
+    double next() { return static_cast<double>(engine() >> 11) * 0x1p-53 * 2 - 1; }
+};
+
+double valueAt(const std::vector<const Instance*>& on, std::size_t parameter, double neutral, double t) {
+    double v = neutral;
+    for (const Instance* i : on)
+        if (i->blend == ExpressionBlend::Add) v += i->at(t) * (i->targets.at(parameter) - neutral);
+    for (const Instance* i : on)
+        if (i->blend == ExpressionBlend::Multiply) v = neutral + (v - neutral) * (1 + i->at(t) * (i->targets.at(parameter) - 1));
+    for (const Instance* i : on)
+        if (i->blend == ExpressionBlend::Overwrite) v += i->at(t) * (i->targets.at(parameter) - v);
+    return v;
+}
+
+} // namespace
+
+std::vector<std::string> fittingPrefixes(const Expression& x, const Profile& profile) {
+    std::vector<std::string> out;
+    if (x.targets.empty()) return out;
+    const std::string& first = x.targets.front().parameter;
+    for (const auto& p : profile.parameters()) {
+        if (p.id.size() < first.size() || p.id.compare(p.id.size() - first.size(), first.size(), first) != 0) continue;
+        const std::string prefix = p.id.substr(0, p.id.size() - first.size());
+        // A prefix is whole words: "left." fits "eye.open", "xeye.open" is another parameter.
+        if (!prefix.empty() && prefix.back() != '.') continue;
+        const bool all = std::all_of(x.targets.begin(), x.targets.end(), [&](const ExpressionTarget& t) { return profile.find(prefix + t.parameter); });
+        if (all && std::find(out.begin(), out.end(), prefix) == out.end()) out.push_back(prefix);
+    }
+    return out;
+}
+
+Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile, const ExpressOptions& options, Diagnostics* warnings) {
+    auto warn = [&](const std::string& where, const std::string& what) {
+        if (warnings) warnings->warn(Error(where.empty() ? what : where + ": " + what));
+    };
+    std::vector<Instance> instances;
+    for (std::size_t u = 0; u < uses.size(); ++u) {
+        const ExpressionUse& use = uses[u];
+        const Expression& x = *use.expression;
+        std::vector<std::string> prefixes = fittingPrefixes(x, profile);
+        if (!use.prefix.empty()) {
+            if (std::find(prefixes.begin(), prefixes.end(), use.prefix) == prefixes.end()) {
+                warn(use.where, "'" + x.name + "' does not fit the face under the prefix '" + use.prefix + "'; left out");
+                continue;
+            }
+            prefixes = {use.prefix};
+        }
+        if (prefixes.empty()) {
+            std::string missing;
+            for (const auto& t : x.targets)
+                if (!profile.find(t.parameter)) missing += (missing.empty() ? "" : ", ") + t.parameter;
+            warn(use.where, "'" + x.name + "' fits no part of the face (it has no " + missing + ", under any prefix); left out");
+            continue;
+        }
+        for (std::size_t k = 0; k < prefixes.size(); ++k) {
+            Draws d{std::mt19937_64(options.varySeed.value_or(0) * 0x9E3779B97F4A7C15ull + u * 1000003 + k)};
+            auto vary = [&](double fraction) { return options.varySeed ? 1 + fraction * d.next() : 1.0; };
+            Instance in;
+            in.blend = x.blend;
+            in.start = use.start;
+            in.weight = x.weight;
+            in.order = instances.size();
+            in.intensity = std::clamp(use.intensity * vary(x.vary.intensity), 0.0, 1.0);
+            in.envelope = x.envelope;
+            if (use.hold >= 0) in.envelope.apex = use.hold;
+            in.envelope.onset *= vary(x.vary.timing);
+            in.envelope.apex *= vary(x.vary.timing);
+            in.envelope.offset *= vary(x.vary.timing);
+            for (const auto& t : x.targets) {
+                const std::size_t p = *profile.indexOf(prefixes[k] + t.parameter);
+                const double neutral = profile[p].neutral, scale = vary(x.vary.value);
+                in.targets[p] = x.blend == ExpressionBlend::Multiply ? 1 + (t.value - 1) * scale : neutral + (t.value - neutral) * scale;
+            }
+            instances.push_back(std::move(in));
+        }
+    }
+
+    Animation out;
+    out.name = options.name;
+    for (std::size_t p = 0; p < profile.size(); ++p) {
+        std::vector<const Instance*> on;
+        for (const auto& i : instances)
+            if (i.targets.count(p)) on.push_back(&i);
+        if (on.empty()) continue;
+        const Parameter& par = profile[p];
+        // The curve is linear between the envelopes' corners; where an overlap multiplies or
+        // pulls, it is sampled finely between them.
+        std::vector<double> times;
+        for (const Instance* i : on)
+            for (double t : {i->start, i->start + i->envelope.onset, i->start + i->envelope.onset + i->envelope.apex, i->end()}) times.push_back(t);
+        for (const Instance* i : on) {
+            if (i->blend == ExpressionBlend::Add) continue;
+            for (const Instance* j : on) {
+                if (j == i || j->end() <= i->start || j->start >= i->end()) continue;
+                const double a = std::max(i->start, j->start), b = std::min(i->end(), j->end());
+                // At most a million samples an overlap, however long the expressions hold.
+                const double step = std::max(1 / options.sampleRate, (b - a) / 1e6);
+                for (double t = a; t < b; t += step) times.push_back(t);
+            }
+        }
+        std::sort(times.begin(), times.end());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
+        std::vector<Knot> raw;
+        for (double t : times) raw.push_back({t, valueAt(on, p, par.neutral, t)});
+        // Clamped to the range, with a knot where a segment crosses an end of it.
+        Channel c{par.id, {}};
+        for (std::size_t i = 0; i < raw.size(); ++i) {
+            if (i > 0) {
+                const Knot a = raw[i - 1], b = raw[i];
+                std::vector<Knot> crossings;
+                for (double bound : {par.min, par.max})
+                    if ((a.value - bound) * (b.value - bound) < 0)
+                        crossings.push_back({a.time + (bound - a.value) / (b.value - a.value) * (b.time - a.time), bound});
+                std::sort(crossings.begin(), crossings.end(), [](const Knot& x, const Knot& y) { return x.time < y.time; });
+                c.knots.insert(c.knots.end(), crossings.begin(), crossings.end());
+            }
+            c.knots.push_back({raw[i].time, par.clamp(raw[i].value)});
+        }
+        // Float noise off: an envelope's corner computed as (start + onset) − start is onset
+        // give or take a bit, which would write 8.9e-16 for a shut eye.
+        for (auto& k : c.knots) {
+            k.time = std::round(k.time * 1e9) / 1e9;
+            k.value = par.clamp(std::round(k.value * 1e12) / 1e12);
+        }
+        c.knots = simplifyKnots(c.knots, 1e-9);
+        out.channels.push_back(std::move(c));
+    }
+    return out;
+}
+
+Animation expressTimeline(const ExpressionTimeline& timeline, const std::string& timelineFile, const Profile& profile,
+                          const ExpressOptions& options, Diagnostics* warnings) {
+    std::map<std::filesystem::path, std::unique_ptr<Expression>> read;
+    std::vector<ExpressionUse> uses;
+    for (const auto& e : timeline.entries) {
+        auto& slot = read[e.file];
+        const std::string where = timelineFile + ":" + std::to_string(e.line);
+        if (!slot) {
+            try {
+                slot = std::make_unique<Expression>(loadExpression(e.file, warnings));
+            } catch (const Error& err) {
+                throw Error(std::string("the expression of this entry cannot be read: ") + err.what(), timelineFile, e.line);
+            }
+        }
+        uses.push_back({slot.get(), e.start, e.intensity, e.hold, e.prefix, where});
+    }
+    ExpressOptions o = options;
+    if (o.name.empty()) o.name = timeline.name;
+    return express(uses, profile, o, warnings);
+}
+
+} // namespace chartoon::core
