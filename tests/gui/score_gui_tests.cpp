@@ -485,3 +485,23 @@ TEST_CASE("score: closing an animation with unsaved changes asks; No throws them
     CHECK(panel->close(panel->current()));
     CHECK(asked.size() == 2);
 }
+
+TEST_CASE("score: an expression inserted at the cursor plays on every part of the face it fits, one undo taking it back") {
+    Studio s(repertoire / "faces/round.ctface");
+    ScoreCanvas* c = showScore(s, s.frame->score()->newAnimation());
+    c->setCursor(1);
+    REQUIRE(c->insertExpression(repertoire / "expressions/eye/blink.ctexpr"));
+    CHECK(c->document().undoDescription() == "Insert expression 'blink' at 1 s");
+    for (const char* eye : {"left.eye.open", "right.eye.open"}) {
+        INFO(eye);
+        REQUIRE(c->document().animation().find(eye));
+        CHECK(c->document().animation().find(eye)->valueAt(1.07, 1) == Approx(0));
+    }
+    c->setCursor(1.08);
+    CHECK(s.state.testValues.at("left.eye.open") == Approx(0)); // the face shows it at once
+    c->undo();
+    CHECK(c->document().animation().channels.empty());
+    CHECK_FALSE(c->insertExpression(repertoire / "faces/round.ctface")); // not an expression: said, nothing changed
+    CHECK_FALSE(c->lastError.empty());
+    CHECK_FALSE(c->document().canUndo());
+}

@@ -3,6 +3,7 @@
 // against knots worked out by hand.
 #include "test_support.hpp"
 
+#include <chartoon/animation_file.hpp>
 #include <chartoon/core/express.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/expression.hpp>
@@ -216,4 +217,34 @@ TEST_CASE("expressions: a timeline plays on the round face, both eyes blinking, 
     ExpressionTimeline broken;
     broken.entries.push_back({repertoire / "expressions/none.ctexpr", 0, 1, -1, "", 3});
     CHECK_THROWS_WITH(expressTimeline(broken, "b.cttimeline", round.profile, {}), Catch::Contains("b.cttimeline:3: the expression of this entry cannot be read"));
+}
+
+TEST_CASE("expressions: inserted at the score's cursor, an expression adds to what the channels do, as one undoable step") {
+    Profile p = profile();
+    AnimationFile f;
+    f.animation.channels.push_back({"a", {{0, 0}, {2, 0.4}, {4, 0}}});
+    AnimationDocument doc(std::move(f));
+    const std::string before = writeXmlText(animationFileToXml(doc.content(), "x.ctanim"));
+    const Expression up = expression(ExpressionBlend::Add, {{"a", 0.5, 0}}, {1, 1, 1}); // 1 s up, 1 held, 1 down
+    const auto changed = insertExpression(doc, p, up, 1, 1);
+    CHECK(changed == std::vector<std::string>{"a"});
+    CHECK(doc.undoDescription() == "Insert expression 'x' at 1 s");
+    // At 2 s: 0.4 there plus the full 0.5 = 0.9; at 3 s: 0.2 + 0.5 = 0.7; after 4 s as before.
+    const Channel& a = *doc.animation().find("a");
+    CHECK(a.valueAt(2, 0) == Approx(0.9));
+    CHECK(a.valueAt(3, 0) == Approx(0.7));
+    CHECK(a.valueAt(1.5, 0) == Approx(0.3 + 0.25));
+    CHECK(a.valueAt(4.5, 0) == 0);
+    // Clamped: a second one on top reaches past 1 at 2 s.
+    insertExpression(doc, p, up, 1, 1);
+    CHECK(doc.animation().find("a")->valueAt(2, 0) == 1);
+    doc.undo();
+    doc.undo();
+    CHECK(writeXmlText(animationFileToXml(doc.content(), "x.ctanim")) == before);
+    // A parameter without a channel gets the expression's own; one that fits nothing is refused.
+    const Expression eye = expression(ExpressionBlend::Overwrite, {{"b", 0, 0}}, {0.1, 0, 0.1});
+    insertExpression(doc, p, eye, 0.5);
+    CHECK(doc.animation().find("b")->knots == Knots{{0.5, 1}, {0.6, 0}, {0.7, 1}});
+    const Expression none = expression(ExpressionBlend::Add, {{"c", 1, 0}});
+    CHECK_THROWS_WITH(insertExpression(doc, p, none, 0), Catch::Contains("fits no part of the face"));
 }

@@ -158,6 +158,48 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
     return out;
 }
 
+std::vector<std::string> insertExpression(AnimationDocument& doc, const Profile& profile, const Expression& x, double at, double intensity,
+                                          const std::string& prefix) {
+    if (!(at >= 0) || !(intensity >= 0 && intensity <= 1)) throw Error("an expression goes at 0 s or later, at an intensity from 0 to 1");
+    Diagnostics warnings;
+    const Animation made = express({{&x, at, intensity, -1, prefix, ""}}, profile, {}, &warnings);
+    if (made.channels.empty())
+        throw Error(warnings.warnings().empty() ? "'" + x.name + "' changes nothing" : std::string(warnings.warnings().front().what()));
+    Animation next = doc.animation();
+    std::vector<std::string> changed;
+    for (const auto& m : made.channels) {
+        const Parameter& par = *profile.find(m.parameter);
+        Channel* c = next.find(m.parameter);
+        if (!c || c->knots.empty()) {
+            next.channel(m.parameter).knots = m.knots;
+        } else {
+            // Both curves are linear between their knots: their sum is exact at the union of the
+            // knot times (a step in either stays a step).
+            std::vector<double> times;
+            for (const auto& k : c->knots) times.push_back(k.time);
+            for (const auto& k : m.knots) times.push_back(k.time);
+            std::sort(times.begin(), times.end());
+            times.erase(std::unique(times.begin(), times.end()), times.end());
+            auto before = [](const Channel& ch, double t, double neutral) {
+                auto it = std::lower_bound(ch.knots.begin(), ch.knots.end(), t, [](const Knot& k, double u) { return k.time < u; });
+                return it != ch.knots.end() && it->time == t ? it->value : ch.valueAt(t, neutral);
+            };
+            std::vector<Knot> sum;
+            for (double t : times) {
+                const double a = par.clamp(before(*c, t, par.neutral) + before(m, t, par.neutral) - par.neutral);
+                const double b = par.clamp(c->valueAt(t, par.neutral) + m.valueAt(t, par.neutral) - par.neutral);
+                sum.push_back({t, a});
+                if (b != a) sum.push_back({t, b});
+            }
+            c->knots = simplifyKnots(sum, 1e-9);
+        }
+        changed.push_back(m.parameter);
+    }
+    doc.breakMerge();
+    doc.replace(std::move(next), "Insert expression '" + x.name + "' at " + formatNumber(at) + " s");
+    return changed;
+}
+
 Animation expressTimeline(const ExpressionTimeline& timeline, const std::string& timelineFile, const Profile& profile,
                           const ExpressOptions& options, Diagnostics* warnings) {
     std::map<std::filesystem::path, std::unique_ptr<Expression>> read;

@@ -2,13 +2,17 @@
 
 #include "operator_dialog.hpp"
 
+#include <chartoon/core/express.hpp>
+#include <chartoon/core/part_library.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/expression.hpp>
 #include <chartoon/player/sound_peaks.hpp>
 #include <chartoon/registry.hpp>
 #include <chartoon/wx/raster_to_wx.hpp>
 #include <chartoon/xml.hpp>
 
 #include <wx/dcbuffer.h>
+#include <wx/filedlg.h>
 #include <wx/menu.h>
 #include <wx/numdlg.h>
 #include <wx/textdlg.h>
@@ -258,6 +262,14 @@ void ScoreCanvas::runOperatorDialog(const std::string& id) {
     if (askArguments) args = askArguments(*op);
     else args = askOperatorArguments(this, *op);
     if (args) applyOperator(id, std::move(*args));
+}
+
+bool ScoreCanvas::insertExpression(const std::filesystem::path& file) {
+    return run([&] {
+        if (!profile_) throw Error("an expression is played on a face: open one in the Face Editor first");
+        const Expression x = loadExpression(file);
+        core::insertExpression(doc_, *profile_, x, cursor_);
+    });
 }
 
 wxImage ScoreCanvas::snapshot() {
@@ -598,6 +610,11 @@ void ScoreCanvas::contextMenu(wxPoint at) {
         if (auto answer = ask("Paste each channel of the clip onto (source=target, …):", map))
             run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {false, false, *answer}); });
     }, hasClip);
+    add("Insert an expression at " + formatNumber(cursor_) + " s\u2026", [this] {
+        wxFileDialog d(this, "Insert an expression", wxString::FromUTF8((core::PartLibrary::bundledRepertoire() / "expressions").string()), "",
+                       "Expressions (*.ctexpr)|*.ctexpr", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+        if (d.ShowModal() == wxID_OK) insertExpression(d.GetPath().utf8_string());
+    });
     add("Delete knots", [this] { deleteSelection(); }, !knots_.empty());
     add("Delete labels", [this] { deleteSelection(); }, !labels_.empty());
     menu.AppendSeparator();

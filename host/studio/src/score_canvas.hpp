@@ -67,6 +67,8 @@ public:
     bool applyOperator(const std::string& id, std::map<std::string, std::string> args);
     // Asks for the operator's arguments in a dialog made from its schema, then runs it.
     void runOperatorDialog(const std::string& id);
+    // Inserts the expression in the file at the cursor, on every part of the face it fits, as one step.
+    bool insertExpression(const std::filesystem::path& file);
     // The slice's channels (every staff's when none are chosen).
     std::vector<std::string> sliceTargets() const;
 

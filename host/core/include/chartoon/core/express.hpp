@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chartoon/animation.hpp>
+#include <chartoon/core/animation_document.hpp>
 #include <chartoon/expression.hpp>
 #include <chartoon/parameter.hpp>
 
@@ -46,5 +47,12 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
 // the entry's line when an expression cannot be read.
 Animation expressTimeline(const ExpressionTimeline& timeline, const std::string& timelineFile, const Profile& profile,
                           const ExpressOptions& options, Diagnostics* warnings = nullptr);
+
+// The Animation Editor's "insert an expression at the cursor", as one undoable step: on each
+// parameter it drives, the expression's deviation from the neutral is added to what the
+// channel already does, clamped to the range. Returns the channels it changed; refused (nothing
+// changed) when it fits no part of the face.
+std::vector<std::string> insertExpression(AnimationDocument& doc, const Profile& profile, const Expression& x, double at,
+                                          double intensity = 1, const std::string& prefix = {});
 
 } // namespace chartoon::core
