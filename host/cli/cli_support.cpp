@@ -59,7 +59,7 @@ Profile loadProfileOf(const std::string& file) {
     const std::string ext = std::filesystem::path(file).extension().string();
     if (ext == ".ctprofile") return loadProfile(file);
     if (ext == ".ctface") return loadFaceWarning(file).profile;
-    throw UserError("--face takes a .ctface or a .ctprofile, not '" + file + "'");
+    throw UserError("the face is a .ctface or a .ctprofile, not '" + file + "'");
 }
 
 void addSetOption(CLI::App& cmd, std::vector<std::string>& sets) {

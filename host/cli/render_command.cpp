@@ -65,6 +65,8 @@ void checkTimes(const RenderOptions& o) {
 
 int runAnimated(const RenderOptions& o) {
     checkTimes(o);
+    if (const auto ext = std::filesystem::path(o.animation).extension(); ext == ".cttimeline" || ext == ".ctexpr")
+        throw UserError("expressions become an animation first: `chartoon express " + o.face + " " + o.animation + " -o OUT.ctanim`, then render OUT.ctanim");
     Face face = loadFaceWarning(o.face);
     std::vector<std::string> warnings;
     std::unique_ptr<player::ValueSource> source;

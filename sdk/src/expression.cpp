@@ -83,6 +83,7 @@ Expression readExpression(const XmlDocument& doc) {
         }
     }
     if (x.targets.empty() && diag.errors().empty()) diag.add(r.error(root, "an expression needs at least one <target>"));
+    if (x.envelope.length() <= 0 && diag.errors().empty()) diag.add(r.error(root, "its envelope lasts 0 s: the expression would change nothing"));
     diag.throwIfAny();
     return x;
 }

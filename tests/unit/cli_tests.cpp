@@ -545,12 +545,23 @@ TEST_CASE("express and expressions: a timeline becomes an animation chartoon ren
     CHECK(none.status == 1);
     CHECK_THAT(none.err, Catch::Contains("'blink' fits no part of the face"));
 
+    // Options checked one by one, and saying which.
+    const auto seed = test::runChartoon("express " + round + " " + smile + " --vary 99999999999999999999 -o " + q(test::outputDir() / "v.ctanim"));
+    CHECK(seed.status == 2);
+    CHECK_THAT(seed.err, Catch::Contains("--vary takes a whole number from 0 to 18446744073709551615"));
+    CHECK_THAT(test::runChartoon("express " + round + " " + smile + " --hold -1 -o " + q(test::outputDir() / "v.ctanim")).err, Catch::Contains("--hold is 0 s or more"));
+    CHECK_THAT(test::runChartoon("express " + round + " " + smile + " --intensity 2 -o " + q(test::outputDir() / "v.ctanim")).err, Catch::Contains("--intensity is from 0 to 1"));
+    const auto render = test::runChartoon("render " + round + " -a " + q(src + "/repertoire/expressions/timelines/greeting.cttimeline") + " -o " + q(test::outputDir() / "g.mp4"));
+    CHECK(render.status == 2);
+    CHECK_THAT(render.err, Catch::Contains("expressions become an animation first: `chartoon express"));
+    CHECK_THAT(test::runChartoon("expressions " + round + " " + smile).out, Catch::Contains("smile (mouth)"));
+
     const auto list = test::runChartoon("expressions " + round);
     CHECK(list.status == 0);
     CHECK_THAT(list.out, Catch::Contains("eye/blink.ctexpr  blink (eye)  overwrite, 0.2 s  fits left., right."));
     CHECK_THAT(list.out, Catch::Contains("mouth/smile.ctexpr  smile (mouth)  add, 2.1 s  fits as it is"));
     const auto lacking = test::runChartoon("expressions " + def + " --all");
-    CHECK_THAT(lacking.out, Catch::Contains("eye/blink.ctexpr  blink  does not fit: the face has no eye.open under any prefix"));
+    CHECK_THAT(lacking.out, Catch::Contains("eye/blink.ctexpr  blink (eye)  overwrite, 0.2 s  does not fit: it has no eye.open under any prefix"));
 
     // validate reads expressions and timelines (and every expression a timeline names), and
     // says of an animation's sound that is not there.

@@ -248,3 +248,47 @@ TEST_CASE("expressions: inserted at the score's cursor, an expression adds to wh
     const Expression none = expression(ExpressionBlend::Add, {{"c", 1, 0}});
     CHECK_THROWS_WITH(insertExpression(doc, p, none, 0), Catch::Contains("fits no part of the face"));
 }
+
+TEST_CASE("expressions: a phase of no time is a jump; an envelope of no time is refused") {
+    const Profile p = profile();
+    const Expression snap = expression(ExpressionBlend::Add, {{"a", 0.8, 0}}, {0, 0.5, 0});
+    CHECK(knots(express({{&snap, 1, 1, -1, "", ""}}, p, {}), "a") == Knots{{1, 0}, {1, 0.8}, {1.5, 0.8}, {1.5, 0}});
+    // Over another, the jump stays a jump.
+    const Expression base = expression(ExpressionBlend::Add, {{"a", 0.1, 0}}, {0, 3, 0});
+    const Animation both = express({{&base, 0, 1, -1, "", ""}, {&snap, 1, 1, -1, "", ""}}, p, {});
+    CHECK(both.find("a")->valueAt(0.99, 0) == Approx(0.1));
+    CHECK(both.find("a")->valueAt(1, 0) == Approx(0.9));
+    CHECK(both.find("a")->valueAt(1.51, 0) == Approx(0.1));
+    CHECK_THAT(errorOf("<chartoon-expression format=\"1\">\n<envelope onset=\"0\" apex=\"0\" offset=\"0\"/>\n<target param=\"a\" value=\"1\"/>\n</chartoon-expression>"),
+               Catch::Contains("x.ctexpr:1: its envelope lasts 0 s"));
+}
+
+TEST_CASE("expressions: what does not fit says why, both eyes of one varied blink stay together, a hold asked for is kept") {
+    const Face round = loadFace(repertoire / "faces/round.ctface", test::plugins());
+    Expression surprise = expression(ExpressionBlend::Add, {{"mouth.open", 1, 0}, {"brow.arch", 1, 0}});
+    Diagnostics w;
+    (void)express({{&surprise, 0, 1, -1, "", "t:1"}}, round.profile, {}, &w);
+    REQUIRE(w.warnings().size() == 1);
+    CHECK_THAT(w.warnings()[0].what(), Catch::Contains("no one prefix holds all its targets: mouth.open as it is; brow.arch left., right.; an expression is for one feature"));
+    Expression blink = loadExpression(repertoire / "expressions/eye/blink.ctexpr");
+    blink.vary = {0.3, 0.5, 0.2};
+    ExpressOptions o;
+    o.varySeed = 3;
+    const Animation a = express({{&blink, 1, 1, 0.2, "", ""}}, round.profile, o);
+    CHECK(a.find("left.eye.open")->knots == a.find("right.eye.open")->knots);
+    // The hold of 0.2 s is kept: shut (at full intensity or less) across the whole of it.
+    const auto& k = a.find("left.eye.open")->knots;
+    REQUIRE(k.size() == 4);
+    CHECK(k[2].time - k[1].time == Approx(0.2));
+    // Every unreadable entry of a timeline is said at once.
+    ExpressionTimeline broken;
+    broken.entries.push_back({repertoire / "expressions/none.ctexpr", 0, 1, -1, "", 3});
+    broken.entries.push_back({repertoire / "faces/round.ctface", 0, 1, -1, "", 4});
+    try {
+        expressTimeline(broken, "b.cttimeline", round.profile, {});
+        FAIL("accepted");
+    } catch (const Error& e) {
+        CHECK_THAT(e.what(), Catch::Contains("b.cttimeline:3:"));
+        CHECK_THAT(e.what(), Catch::Contains("b.cttimeline:4:"));
+    }
+}

@@ -283,7 +283,7 @@ TEST_CASE("validate takes animations and movie scripts, and the animation tools 
     CHECK(op.status == 0);
     auto wrong = test::runChartoon("sample " + q(anim) + " --face " + q(anim) + " -o " + q(movie));
     CHECK(wrong.status == 2);
-    CHECK_THAT(wrong.err, Catch::Contains("--face takes a .ctface or a .ctprofile"));
+    CHECK_THAT(wrong.err, Catch::Contains("the face is a .ctface or a .ctprofile"));
 }
 
 TEST_CASE("limits: nesting hidden behind comments, processing instructions or declarations is still counted") {

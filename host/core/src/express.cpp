@@ -14,13 +14,24 @@ namespace chartoon::core {
 namespace {
 
 // One expression placed on one part of the face, its variation drawn.
+// The envelope just before t (side < 0) or from t on (side > 0): where a phase lasts no time
+// the two differ, and the channel jumps there.
+double envelopeSide(const ExpressionEnvelope& e, double t, int side) {
+    const double rise = e.onset, top = e.onset + e.apex, end = e.length();
+    if (side < 0 ? t <= 0 : t < 0) return 0;
+    if (side < 0 ? t <= rise : t < rise) return t / rise; // rise > 0 here
+    if (side < 0 ? t <= top : t < top) return 1;
+    if (side < 0 ? t <= end : t < end) return 1 - (t - top) / e.offset; // offset > 0 here
+    return 0;
+}
+
 struct Instance {
     ExpressionBlend blend;
     double start, weight, intensity;
     ExpressionEnvelope envelope;
     std::size_t order; // start order, for overwrites
     std::map<std::size_t, double> targets; // parameter index → value (add, overwrite) or factor (multiply)
-    double at(double t) const { return envelope.at(t - start) * intensity * weight; }
+    double at(double t, int side = 1) const { return envelopeSide(envelope, t - start, side) * intensity * weight; }
     double end() const { return start + envelope.length(); }
 };
 
@@ -31,14 +42,35 @@ struct Draws {
     double next() { return static_cast<double>(engine() >> 11) * 0x1p-53 * 2 - 1; }
 };
 
-double valueAt(const std::vector<const Instance*>& on, std::size_t parameter, double neutral, double t) {
+} // namespace
+
+// An expression is one feature's: a surprise of mouth and brows is two.
+std::string whyNoFit(const Expression& x, const Profile& profile) {
+    std::string missing, where;
+    for (const auto& t : x.targets) {
+        std::string under;
+        for (const auto& p : profile.parameters())
+            if (p.id.size() >= t.parameter.size() && p.id.compare(p.id.size() - t.parameter.size(), t.parameter.size(), t.parameter) == 0) {
+                const std::string prefix = p.id.substr(0, p.id.size() - t.parameter.size());
+                if (prefix.empty() || prefix.back() == '.') under += (under.empty() ? "" : ", ") + (prefix.empty() ? std::string("as it is") : prefix);
+            }
+        if (under.empty()) missing += (missing.empty() ? "" : ", ") + t.parameter;
+        else where += (where.empty() ? "" : "; ") + t.parameter + " " + under;
+    }
+    if (!missing.empty()) return "it has no " + missing + " under any prefix";
+    return "no one prefix holds all its targets: " + where + "; an expression is for one feature";
+}
+
+namespace {
+
+double valueAt(const std::vector<const Instance*>& on, std::size_t parameter, double neutral, double t, int side = 1) {
     double v = neutral;
     for (const Instance* i : on)
-        if (i->blend == ExpressionBlend::Add) v += i->at(t) * (i->targets.at(parameter) - neutral);
+        if (i->blend == ExpressionBlend::Add) v += i->at(t, side) * (i->targets.at(parameter) - neutral);
     for (const Instance* i : on)
-        if (i->blend == ExpressionBlend::Multiply) v = neutral + (v - neutral) * (1 + i->at(t) * (i->targets.at(parameter) - 1));
+        if (i->blend == ExpressionBlend::Multiply) v = neutral + (v - neutral) * (1 + i->at(t, side) * (i->targets.at(parameter) - 1));
     for (const Instance* i : on)
-        if (i->blend == ExpressionBlend::Overwrite) v += i->at(t) * (i->targets.at(parameter) - v);
+        if (i->blend == ExpressionBlend::Overwrite) v += i->at(t, side) * (i->targets.at(parameter) - v);
     return v;
 }
 
@@ -70,20 +102,21 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
         std::vector<std::string> prefixes = fittingPrefixes(x, profile);
         if (!use.prefix.empty()) {
             if (std::find(prefixes.begin(), prefixes.end(), use.prefix) == prefixes.end()) {
-                warn(use.where, "'" + x.name + "' does not fit the face under the prefix '" + use.prefix + "'; left out");
+                std::string under;
+                for (const auto& p : prefixes) under += (under.empty() ? "" : ", ") + (p.empty() ? std::string("as it is") : "'" + p + "'");
+                warn(use.where, "'" + x.name + "' does not fit the face under the prefix '" + use.prefix + "'" +
+                                    (under.empty() ? std::string(" (nor under any other)") : " (it fits " + under + ")") + "; left out");
                 continue;
             }
             prefixes = {use.prefix};
         }
         if (prefixes.empty()) {
-            std::string missing;
-            for (const auto& t : x.targets)
-                if (!profile.find(t.parameter)) missing += (missing.empty() ? "" : ", ") + t.parameter;
-            warn(use.where, "'" + x.name + "' fits no part of the face (it has no " + missing + ", under any prefix); left out");
+            warn(use.where, "'" + x.name + "' fits no part of the face (" + whyNoFit(x, profile) + "); left out");
             continue;
         }
         for (std::size_t k = 0; k < prefixes.size(); ++k) {
-            Draws d{std::mt19937_64(options.varySeed.value_or(0) * 0x9E3779B97F4A7C15ull + u * 1000003 + k)};
+            // One draw per use: both eyes of one blink blink together.
+            Draws d{std::mt19937_64(options.varySeed.value_or(0) * 0x9E3779B97F4A7C15ull + u * 1000003)};
             auto vary = [&](double fraction) { return options.varySeed ? 1 + fraction * d.next() : 1.0; };
             Instance in;
             in.blend = x.blend;
@@ -94,7 +127,8 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
             in.envelope = x.envelope;
             if (use.hold >= 0) in.envelope.apex = use.hold;
             in.envelope.onset *= vary(x.vary.timing);
-            in.envelope.apex *= vary(x.vary.timing);
+            const double apexScale = vary(x.vary.timing);
+            if (use.hold < 0) in.envelope.apex *= apexScale; // a hold asked for is kept
             in.envelope.offset *= vary(x.vary.timing);
             for (const auto& t : x.targets) {
                 const std::size_t p = *profile.indexOf(prefixes[k] + t.parameter);
@@ -131,11 +165,15 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
         std::sort(times.begin(), times.end());
         times.erase(std::unique(times.begin(), times.end()), times.end());
         std::vector<Knot> raw;
-        for (double t : times) raw.push_back({t, valueAt(on, p, par.neutral, t)});
+        for (double t : times) {
+            const double below = valueAt(on, p, par.neutral, t, -1), above = valueAt(on, p, par.neutral, t, 1);
+            raw.push_back({t, below});
+            if (above != below) raw.push_back({t, above}); // a phase of no time: a jump
+        }
         // Clamped to the range, with a knot where a segment crosses an end of it.
         Channel c{par.id, {}};
         for (std::size_t i = 0; i < raw.size(); ++i) {
-            if (i > 0) {
+            if (i > 0 && raw[i].time > raw[i - 1].time) {
                 const Knot a = raw[i - 1], b = raw[i];
                 std::vector<Knot> crossings;
                 for (double bound : {par.min, par.max})
@@ -152,6 +190,8 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
             k.time = std::round(k.time * 1e9) / 1e9;
             k.value = par.clamp(std::round(k.value * 1e12) / 1e12);
         }
+        // A sample that landed on a corner is the same knot twice: once.
+        c.knots.erase(std::unique(c.knots.begin(), c.knots.end()), c.knots.end());
         c.knots = simplifyKnots(c.knots, 1e-9);
         out.channels.push_back(std::move(c));
     }
@@ -204,6 +244,7 @@ Animation expressTimeline(const ExpressionTimeline& timeline, const std::string&
                           const ExpressOptions& options, Diagnostics* warnings) {
     std::map<std::filesystem::path, std::unique_ptr<Expression>> read;
     std::vector<ExpressionUse> uses;
+    Diagnostics problems; // every entry that cannot be read, at once
     for (const auto& e : timeline.entries) {
         auto& slot = read[e.file];
         const std::string where = timelineFile + ":" + std::to_string(e.line);
@@ -211,11 +252,14 @@ Animation expressTimeline(const ExpressionTimeline& timeline, const std::string&
             try {
                 slot = std::make_unique<Expression>(loadExpression(e.file, warnings));
             } catch (const Error& err) {
-                throw Error(std::string("the expression of this entry cannot be read: ") + err.what(), timelineFile, e.line);
+                problems.add(Error(std::string("the expression of this entry cannot be read: ") + err.what(), timelineFile, e.line));
+                read.erase(e.file);
+                continue;
             }
         }
         uses.push_back({slot.get(), e.start, e.intensity, e.hold, e.prefix, where});
     }
+    problems.throwIfAny();
     ExpressOptions o = options;
     if (o.name.empty()) o.name = timeline.name;
     return express(uses, profile, o, warnings);

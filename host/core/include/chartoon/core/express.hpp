@@ -20,6 +20,10 @@ namespace chartoon::core {
 // inserted twice), in the profile's order.
 std::vector<std::string> fittingPrefixes(const Expression& x, const Profile& profile);
 
+// Why an expression fits no part of the profile, for messages: the targets it lacks under any
+// prefix, or that no one prefix holds them all.
+std::string whyNoFit(const Expression& x, const Profile& profile);
+
 struct ExpressionUse {
     const Expression* expression = nullptr;
     double start = 0;
