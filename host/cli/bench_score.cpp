@@ -1,6 +1,7 @@
 #include "bench_score.hpp"
 
 #include <chartoon/cairo_renderer.hpp>
+#include <chartoon/core/score_commands.hpp>
 #include <chartoon/pose.hpp>
 #include <chartoon/renderer.hpp>
 #include <chartoon/score/score_layout.hpp>
@@ -66,6 +67,19 @@ void benchScore(const Face& face, std::ostream& out) {
             times.push_back(ms(t0));
         }
         std::snprintf(line, sizeof line, "| %s | %.2f |\n", z.name, median(times));
+        out << line;
+    }
+    // One step of dragging a knot in that score: the move command (merged into one undo step).
+    {
+        core::AnimationDocument doc(Animation{a});
+        std::vector<double> times;
+        std::vector<core::KnotRef> knot{{a.channels.front().parameter, 9000}};
+        for (int i = 0; i < 60; ++i) {
+            const auto t0 = Clock::now();
+            knot = core::moveKnots(doc, &face.profile, knot, 0, i % 2 ? 0.01 : -0.01, "bench");
+            times.push_back(ms(t0));
+        }
+        std::snprintf(line, sizeof line, "knot drag step in that score (the move command, one channel of 18,000 knots): %.3f ms; median of 60\n", median(times));
         out << line;
     }
     // One step of dragging the cursor: the values at the new time, the face posed and drawn at

@@ -73,6 +73,32 @@ void AnimationDocument::replace(Animation a, std::string description, std::strin
     push(std::move(s));
 }
 
+void AnimationDocument::replaceChannels(std::vector<Channel> channels, std::string description, std::string mergeKey) {
+    Step s;
+    s.description = std::move(description);
+    s.mergeKey = std::move(mergeKey);
+    Animation& a = content_.animation;
+    const auto orderBefore = orderOf(a);
+    bool added = false;
+    for (auto& c : channels) {
+        Channel* at = a.find(c.parameter);
+        if (at && *at == c) continue;
+        s.before.channels.insert_or_assign(c.parameter, at ? std::optional<Channel>(*at) : std::nullopt);
+        s.after.channels.insert_or_assign(c.parameter, c);
+        if (at) *at = std::move(c);
+        else {
+            a.channels.push_back(std::move(c));
+            added = true;
+        }
+    }
+    if (s.before.channels.empty()) return;
+    if (added) {
+        s.before.order = orderBefore;
+        s.after.order = orderOf(a);
+    }
+    push(std::move(s));
+}
+
 void AnimationDocument::replaceLabels(std::vector<LabelTrack> labels, std::string description, std::string mergeKey) {
     checkLabelTracks(labels);
     if (labels == content_.labels) return;

@@ -72,12 +72,14 @@ KnotRef addKnot(AnimationDocument& doc, const Profile* profile, const std::strin
     checkFinite(k);
     if (k.time < 0) throw Error("a knot at " + formatNumber(k.time) + " s is before 0");
     k.value = clampValue(profile, parameter, k.value);
-    Animation a = doc.animation();
-    Channel& c = a.channel(parameter);
+    const Channel* old = doc.animation().find(parameter);
+    Channel c = old ? *old : Channel{parameter, {}};
     c.insert(k);
     const auto at = static_cast<std::size_t>(
         std::upper_bound(c.knots.begin(), c.knots.end(), k.time, [](double x, const Knot& kk) { return x < kk.time; }) - c.knots.begin() - 1);
-    doc.replace(std::move(a), "Add a knot to " + parameter + " at " + formatNumber(k.time) + " s", mergeKey);
+    std::vector<Channel> changed;
+    changed.push_back(std::move(c));
+    doc.replaceChannels(std::move(changed), "Add a knot to " + parameter + " at " + formatNumber(k.time) + " s", mergeKey);
     return {parameter, at};
 }
 
@@ -92,7 +94,7 @@ std::vector<KnotRef> setKnots(AnimationDocument& doc, const Profile* profile, co
     std::size_t distinct = 0;
     for (const auto& [parameter, chosen] : selected) distinct += chosen.size();
     if (distinct != placed.size()) throw Error("a knot is placed twice");
-    Animation a = doc.animation();
+    std::vector<Channel> changed;
     // Each channel's knots, with where they came from, placed and then kept in time order.
     struct Entry {
         Knot knot;
@@ -100,7 +102,7 @@ std::vector<KnotRef> setKnots(AnimationDocument& doc, const Profile* profile, co
     };
     std::map<std::string, std::vector<std::size_t>> newIndex;
     for (const auto& [parameter, chosen] : selected) {
-        Channel& c = *a.find(parameter);
+        Channel c = *doc.animation().find(parameter);
         std::vector<Entry> entries;
         for (std::size_t i = 0; i < c.knots.size(); ++i) entries.push_back({c.knots[i], i});
         for (const auto& [r, k] : placed) {
@@ -115,8 +117,9 @@ std::vector<KnotRef> setKnots(AnimationDocument& doc, const Profile* profile, co
             where[entries[i].from] = i;
         }
         newIndex[parameter] = std::move(where);
+        changed.push_back(std::move(c));
     }
-    doc.replace(std::move(a), description, mergeKey);
+    doc.replaceChannels(std::move(changed), description, mergeKey);
     std::vector<KnotRef> out;
     for (const auto& r : refs) out.push_back({r.parameter, newIndex[r.parameter][r.index]});
     return out;
@@ -154,14 +157,15 @@ std::vector<KnotRef> moveKnots(AnimationDocument& doc, const Profile* profile, c
 void deleteKnots(AnimationDocument& doc, const std::vector<KnotRef>& knots) {
     if (knots.empty()) return;
     const auto selected = byChannel(doc.animation(), knots);
-    Animation a = doc.animation();
+    std::vector<Channel> changed;
     std::size_t n = 0;
     for (const auto& [parameter, chosen] : selected) {
-        Channel& c = *a.find(parameter);
+        Channel c = *doc.animation().find(parameter);
         for (auto it = chosen.rbegin(); it != chosen.rend(); ++it, ++n) c.knots.erase(c.knots.begin() + static_cast<std::ptrdiff_t>(*it));
+        changed.push_back(std::move(c));
     }
     doc.breakMerge();
-    doc.replace(std::move(a), "Delete " + knotCount(n));
+    doc.replaceChannels(std::move(changed), "Delete " + knotCount(n));
 }
 
 std::vector<KnotRef> knotsIn(const Animation& a, const std::string& parameter, double t0, double t1, double v0, double v1) {

@@ -34,6 +34,9 @@ public:
     // Any other change of the channels, as one step; steps with the same non-empty mergeKey
     // merge until breakMerge() (a drag is one step). A change that changes nothing is no step.
     void replace(Animation a, std::string description, std::string mergeKey = {});
+    // The same for a few channels (by parameter; one the animation lacks is added): what a knot
+    // edit uses, so that dragging a knot in a score of a million does not copy the rest.
+    void replaceChannels(std::vector<Channel> channels, std::string description, std::string mergeKey = {});
     // The label tracks, checked first (checkLabelTracks): refused unchanged when wrong.
     void replaceLabels(std::vector<LabelTrack> labels, std::string description, std::string mergeKey = {});
     void setAudio(std::filesystem::path audio); // empty: no sound
