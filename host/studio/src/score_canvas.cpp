@@ -389,7 +389,8 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
                 } else if (!was) {
                     knots_ = {*k};
                 }
-                gesture_ = was || !e.ShiftDown() ? Gesture::MoveKnots : Gesture::None;
+                // A drag moves the selection by the knot under the pointer, when it is in it.
+                gesture_ = std::find(knots_.begin(), knots_.end(), *k) != knots_.end() ? Gesture::MoveKnots : Gesture::None;
                 grabbed_ = *k;
                 dragRefs_ = knots_;
                 dragFrom_.clear();

@@ -180,6 +180,13 @@ bool ScorePanel::saveAs(ScoreCanvas* c, const std::filesystem::path& file) {
     return true;
 }
 
+int ScorePanel::askToSave(ScoreCanvas* c) {
+    const auto& f = c->document().file();
+    const std::string message = "The animation " + (f.empty() ? std::string("(untitled)") : f.filename().string()) + " has unsaved changes. Save them?";
+    return state_.ask ? state_.ask(message, "Unsaved changes", wxYES_NO | wxCANCEL)
+                      : wxMessageBox(wxString::FromUTF8(message), "Unsaved changes", wxYES_NO | wxCANCEL | wxICON_WARNING, this);
+}
+
 bool ScorePanel::close(ScoreCanvas* c) {
     if (!c) return false;
     if (playback_.canvas == c) {
@@ -187,10 +194,7 @@ bool ScorePanel::close(ScoreCanvas* c) {
         playback_ = {};
     }
     if (c->document().modified()) {
-        const auto& f = c->document().file();
-        const std::string message = "The animation " + (f.empty() ? std::string("(untitled)") : f.filename().string()) + " has unsaved changes. Save them?";
-        const int answer = state_.ask ? state_.ask(message, "Unsaved changes", wxYES_NO | wxCANCEL)
-                                      : wxMessageBox(wxString::FromUTF8(message), "Unsaved changes", wxYES_NO | wxCANCEL | wxICON_WARNING, this);
+        const int answer = askToSave(c);
         if (answer == wxCANCEL) return false;
         if (answer == wxYES && !save(c)) return false;
     }
@@ -207,10 +211,7 @@ bool ScorePanel::confirmDiscardAll() {
     for (std::size_t i = 0; i < count(); ++i) {
         ScoreCanvas* c = canvas(i);
         if (!c->document().modified()) continue;
-        const auto& f = c->document().file();
-        const std::string message = "The animation " + (f.empty() ? std::string("(untitled)") : f.filename().string()) + " has unsaved changes. Save them?";
-        const int answer = state_.ask ? state_.ask(message, "Unsaved changes", wxYES_NO | wxCANCEL)
-                                      : wxMessageBox(wxString::FromUTF8(message), "Unsaved changes", wxYES_NO | wxCANCEL | wxICON_WARNING, this);
+        const int answer = askToSave(c);
         if (answer == wxCANCEL) return false;
         if (answer == wxYES && !save(c)) return false;
         if (answer == wxNO) {

@@ -80,6 +80,7 @@ public:
 
 private:
     double lengthOf(ScoreCanvas* c, bool withLabels) const;
+    int askToSave(ScoreCanvas* c); // wxYES, wxNO or wxCANCEL
     void buildControls();
     void tick();
     player::PlaybackClock& clockFor(ScoreCanvas* c);
