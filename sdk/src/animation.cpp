@@ -21,6 +21,12 @@ double Channel::valueAt(double t, double neutral) const {
     return lo->value + (hi->value - lo->value) * (t - lo->time) / span;
 }
 
+double Channel::valueBefore(double t, double neutral) const {
+    auto it = std::lower_bound(knots.begin(), knots.end(), t, [](const Knot& k, double x) { return k.time < x; });
+    if (it != knots.end() && it->time == t) return it->value;
+    return valueAt(t, neutral);
+}
+
 void Channel::insert(Knot k) {
     auto at = std::upper_bound(knots.begin(), knots.end(), k.time, [](double x, const Knot& kk) { return x < kk.time; });
     knots.insert(at, k);

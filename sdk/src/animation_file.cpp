@@ -92,8 +92,7 @@ AnimationFile readAnimationFile(const XmlDocument& doc) {
                 if (!f.audio.empty()) r.fail(e, "a second <audio>: an animation has one sound");
                 const std::string& file = r.requireString(e, "file");
                 if (file.empty()) r.fail(e, "<audio> file is empty");
-                const fs::path p(file);
-                f.audio = p.is_absolute() ? p : fs::absolute(fs::path(doc.file).parent_path() / p).lexically_normal();
+                f.audio = resolveBeside(doc.file, file);
             } else if (e.name == "labels" || e.name == "audio") {
                 r.fail(e, "<" + e.name + "> is format 2; this file says format=\"1\"");
             } else {
@@ -124,12 +123,7 @@ XmlElement animationFileToXml(const AnimationFile& a, const fs::path& file) {
     root.set("format", extended ? animationFileFormatVersion : 1);
     if (!a.animation.name.empty()) root.set("name", a.animation.name);
     root.set("duration", a.animation.duration()); // for people reading it; not read back
-    if (!a.audio.empty()) {
-        fs::path written = a.audio;
-        const fs::path folder = fs::absolute(file).parent_path();
-        if (a.audio.is_absolute() && a.audio.root_path() == folder.root_path()) written = a.audio.lexically_relative(folder);
-        root.addChild("audio").set("file", written.generic_string());
-    }
+    if (!a.audio.empty()) root.addChild("audio").set("file", writtenBeside(file, a.audio).generic_string());
     for (const auto& c : a.animation.channels) {
         XmlElement& ce = root.addChild("channel");
         ce.set("param", c.parameter);

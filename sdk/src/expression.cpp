@@ -11,11 +11,16 @@ namespace chartoon {
 
 namespace fs = std::filesystem;
 
-double ExpressionEnvelope::at(double t) const {
-    if (t < 0 || t > length()) return 0;
-    if (t < onset) return onset > 0 ? t / onset : 1;
-    if (t <= onset + apex) return 1;
-    return offset > 0 ? std::max(0.0, 1 - (t - onset - apex) / offset) : 0;
+double ExpressionEnvelope::at(double t, bool justBefore) const {
+    const double top = onset + apex, end = length();
+    // The phases are half-open, [start, end) from t on and (start, end] just before it, so a
+    // phase of no time is skipped on either side of it: a jump.
+    auto before = [&](double edge) { return justBefore ? t <= edge : t < edge; };
+    if (before(0)) return 0;
+    if (before(onset)) return t / onset; // onset > 0 here
+    if (before(top)) return 1;
+    if (before(end)) return 1 - (t - top) / offset; // offset > 0 here
+    return 0;
 }
 
 const char* blendName(ExpressionBlend b) {
@@ -124,8 +129,7 @@ ExpressionTimeline readTimeline(const XmlDocument& doc) {
             TimelineEntry entry;
             const std::string& file = r.requireString(e, "file");
             if (file.empty()) r.fail(e, "<expression> file is empty");
-            const fs::path p(file);
-            entry.file = p.is_absolute() ? p : fs::absolute(fs::path(doc.file).parent_path() / p).lexically_normal();
+            entry.file = resolveBeside(doc.file, file);
             entry.start = seconds(r, e, "start", 0);
             entry.intensity = fraction(r, e, "intensity", 1);
             if (e.attribute("hold")) entry.hold = seconds(r, e, "hold", 0);
@@ -151,12 +155,9 @@ XmlElement timelineToXml(const ExpressionTimeline& t, const fs::path& file) {
     XmlElement root("chartoon-timeline");
     root.set("format", timelineFormatVersion);
     if (!t.name.empty()) root.set("name", t.name);
-    const fs::path folder = fs::absolute(file).parent_path();
     for (const auto& e : t.entries) {
-        fs::path written = e.file;
-        if (e.file.is_absolute() && e.file.root_path() == folder.root_path()) written = e.file.lexically_relative(folder);
         XmlElement& x = root.addChild("expression");
-        x.set("file", written.generic_string()).set("start", e.start);
+        x.set("file", writtenBeside(file, e.file).generic_string()).set("start", e.start);
         if (e.intensity != 1) x.set("intensity", e.intensity);
         if (e.hold >= 0) x.set("hold", e.hold);
         if (!e.prefix.empty()) x.set("prefix", e.prefix);

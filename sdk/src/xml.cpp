@@ -375,4 +375,15 @@ std::optional<double> parseNumber(std::string_view s) {
     return d;
 }
 
+std::filesystem::path resolveBeside(const std::string& documentFile, const std::filesystem::path& written) {
+    if (written.is_absolute()) return written;
+    return std::filesystem::absolute(std::filesystem::path(documentFile).parent_path() / written).lexically_normal();
+}
+
+std::filesystem::path writtenBeside(const std::filesystem::path& documentFile, const std::filesystem::path& target) {
+    const auto folder = std::filesystem::absolute(documentFile).parent_path();
+    if (target.is_absolute() && target.root_path() == folder.root_path()) return target.lexically_relative(folder);
+    return target;
+}
+
 } // namespace chartoon

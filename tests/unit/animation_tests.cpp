@@ -48,6 +48,14 @@ TEST_CASE("an animation gives every parameter a value, missing ones are neutral"
     CHECK(a.duration() == 4);
 }
 
+TEST_CASE("just before a step a channel has the earlier knot's value") {
+    const Channel c{"a", {{0, 0}, {1, 1}, {1, 5}, {2, 5}}};
+    CHECK(c.valueBefore(1, 0) == 1);
+    CHECK(c.valueAt(1, 0) == 5);
+    CHECK(c.valueBefore(0.5, 0) == 0.5);
+    CHECK(Channel{"b", {}}.valueBefore(3, 7) == 7);
+}
+
 TEST_CASE(".ctanim round trip is lossless, broken ones say where") {
     Animation a;
     a.name = "test";

@@ -107,6 +107,11 @@ TEST_CASE("expressions: the envelope rises, holds and falls") {
     CHECK(e.at(3.5) == 0);
     CHECK(e.at(4) == 0);
     CHECK(ExpressionEnvelope{0, 1, 0}.at(0) == 1); // no onset: at full at once
+    // Just before a phase of no time, the value from before it: a jump at 0 s and at 1 s.
+    CHECK(ExpressionEnvelope{0, 1, 0}.at(0, true) == 0);
+    CHECK(ExpressionEnvelope{0, 1, 0}.at(1, true) == 1);
+    CHECK(ExpressionEnvelope{0, 1, 0}.at(1) == 0);
+    CHECK(e.at(0.25, true) == 0.5); // inside a phase both sides agree
 }
 
 TEST_CASE("expressions: an expression fits a face under the prefixes its feature was inserted with") {

@@ -14,24 +14,13 @@ namespace chartoon::core {
 namespace {
 
 // One expression placed on one part of the face, its variation drawn.
-// The envelope just before t (side < 0) or from t on (side > 0): where a phase lasts no time
-// the two differ, and the channel jumps there.
-double envelopeSide(const ExpressionEnvelope& e, double t, int side) {
-    const double rise = e.onset, top = e.onset + e.apex, end = e.length();
-    if (side < 0 ? t <= 0 : t < 0) return 0;
-    if (side < 0 ? t <= rise : t < rise) return t / rise; // rise > 0 here
-    if (side < 0 ? t <= top : t < top) return 1;
-    if (side < 0 ? t <= end : t < end) return 1 - (t - top) / e.offset; // offset > 0 here
-    return 0;
-}
-
 struct Instance {
     ExpressionBlend blend;
     double start, weight, intensity;
     ExpressionEnvelope envelope;
     std::size_t order; // start order, for overwrites
     std::map<std::size_t, double> targets; // parameter index → value (add, overwrite) or factor (multiply)
-    double at(double t, int side = 1) const { return envelopeSide(envelope, t - start, side) * intensity * weight; }
+    double at(double t, bool justBefore = false) const { return envelope.at(t - start, justBefore) * intensity * weight; }
     double end() const { return start + envelope.length(); }
 };
 
@@ -63,14 +52,14 @@ std::string whyNoFit(const Expression& x, const Profile& profile) {
 
 namespace {
 
-double valueAt(const std::vector<const Instance*>& on, std::size_t parameter, double neutral, double t, int side = 1) {
+double valueAt(const std::vector<const Instance*>& on, std::size_t parameter, double neutral, double t, bool justBefore = false) {
     double v = neutral;
     for (const Instance* i : on)
-        if (i->blend == ExpressionBlend::Add) v += i->at(t, side) * (i->targets.at(parameter) - neutral);
+        if (i->blend == ExpressionBlend::Add) v += i->at(t, justBefore) * (i->targets.at(parameter) - neutral);
     for (const Instance* i : on)
-        if (i->blend == ExpressionBlend::Multiply) v = neutral + (v - neutral) * (1 + i->at(t, side) * (i->targets.at(parameter) - 1));
+        if (i->blend == ExpressionBlend::Multiply) v = neutral + (v - neutral) * (1 + i->at(t, justBefore) * (i->targets.at(parameter) - 1));
     for (const Instance* i : on)
-        if (i->blend == ExpressionBlend::Overwrite) v += i->at(t, side) * (i->targets.at(parameter) - v);
+        if (i->blend == ExpressionBlend::Overwrite) v += i->at(t, justBefore) * (i->targets.at(parameter) - v);
     return v;
 }
 
@@ -166,7 +155,7 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
         times.erase(std::unique(times.begin(), times.end()), times.end());
         std::vector<Knot> raw;
         for (double t : times) {
-            const double below = valueAt(on, p, par.neutral, t, -1), above = valueAt(on, p, par.neutral, t, 1);
+            const double below = valueAt(on, p, par.neutral, t, true), above = valueAt(on, p, par.neutral, t);
             raw.push_back({t, below});
             if (above != below) raw.push_back({t, above}); // a phase of no time: a jump
         }
@@ -220,13 +209,9 @@ std::vector<std::string> insertExpression(AnimationDocument& doc, const Profile&
             for (const auto& k : m.knots) times.push_back(k.time);
             std::sort(times.begin(), times.end());
             times.erase(std::unique(times.begin(), times.end()), times.end());
-            auto before = [](const Channel& ch, double t, double neutral) {
-                auto it = std::lower_bound(ch.knots.begin(), ch.knots.end(), t, [](const Knot& k, double u) { return k.time < u; });
-                return it != ch.knots.end() && it->time == t ? it->value : ch.valueAt(t, neutral);
-            };
             std::vector<Knot> sum;
             for (double t : times) {
-                const double a = par.clamp(before(*c, t, par.neutral) + before(m, t, par.neutral) - par.neutral);
+                const double a = par.clamp(c->valueBefore(t, par.neutral) + m.valueBefore(t, par.neutral) - par.neutral);
                 const double b = par.clamp(c->valueAt(t, par.neutral) + m.valueAt(t, par.neutral) - par.neutral);
                 sum.push_back({t, a});
                 if (b != a) sum.push_back({t, b});

@@ -13,9 +13,8 @@ namespace chartoon::core {
 
 namespace {
 
-std::vector<LabelTrack>& checkTrack(std::vector<LabelTrack>& tracks, std::size_t track) {
+void checkTrack(const std::vector<LabelTrack>& tracks, std::size_t track) {
     if (track >= tracks.size()) throw Error("there is no label track " + std::to_string(track + 1) + " (there are " + std::to_string(tracks.size()) + ")");
-    return tracks;
 }
 
 std::string uniqueTrackName(const std::vector<LabelTrack>& tracks, const std::string& wanted, std::size_t except = SIZE_MAX) {

@@ -8,13 +8,6 @@ namespace chartoon::mapping {
 
 namespace {
 
-// A channel's value just before t: at a step (two knots at t) the earlier knot.
-double valueBefore(const Channel& c, double t, double neutral) {
-    auto it = std::lower_bound(c.knots.begin(), c.knots.end(), t, [](const Knot& k, double x) { return k.time < x; });
-    if (it != c.knots.end() && it->time == t) return it->value;
-    return c.valueAt(t, neutral);
-}
-
 bool hasStep(const Channel& c, double t) {
     auto it = std::lower_bound(c.knots.begin(), c.knots.end(), t, [](const Knot& k, double x) { return k.time < x; });
     return it != c.knots.end() && it->time == t && std::next(it) != c.knots.end() && std::next(it)->time == t &&
@@ -65,7 +58,7 @@ public:
         mapper_.map(values_);
         for (const auto& h : hand_) {
             const Parameter& p = profile_[h.parameter];
-            const double a = before ? valueBefore(*h.channel, t, p.neutral) : h.channel->valueAt(t, p.neutral);
+            const double a = before ? h.channel->valueBefore(t, p.neutral) : h.channel->valueAt(t, p.neutral);
             const int m = mapped_[h.parameter];
             const double v = m >= 0 ? combineValues(mapper_.combineModes()[static_cast<std::size_t>(m)], values_.at(h.parameter), a, p.neutral) : a;
             values_.setAt(h.parameter, p.clamp(v));
@@ -149,7 +142,7 @@ ImportedData mapKnots(const MapFile& map, const ImportedData& source, const Prof
 
     auto load = [&](double t, bool before) {
         for (std::size_t i = 0; i < in.channels.size(); ++i)
-            inputs[i] = before ? valueBefore(in.channels[i], t, 0) : in.channels[i].valueAt(t, 0);
+            inputs[i] = before ? in.channels[i].valueBefore(t, 0) : in.channels[i].valueAt(t, 0);
     };
     for (std::size_t i = 0; i < times.size() && !mapper.calibrated(); ++i) {
         load(times[i], false);

@@ -264,6 +264,21 @@ void ScoreCanvas::runOperatorDialog(const std::string& id) {
     if (args) applyOperator(id, std::move(*args));
 }
 
+void ScoreCanvas::copySliceToClip(bool cut) {
+    if (!slice_ || !clip) return;
+    run([&] {
+        *clip = cut ? core::cutSlice(doc_, registry_, profile_, sliceTargets(), slice_->first, slice_->second)
+                    : core::copySlice(doc_, registry_, sliceTargets(), slice_->first, slice_->second);
+    });
+}
+
+void ScoreCanvas::pasteClip(const core::PasteOptions& options) {
+    if (!clip) return;
+    // At the slice's start, or at the cursor without one.
+    const double at = slice_ ? slice_->first : cursor_;
+    run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, at, options); });
+}
+
 bool ScoreCanvas::insertExpression(const std::filesystem::path& file) {
     return run([&] {
         if (!profile_) throw Error("an expression is played on a face: open one in the Face Editor first");
@@ -562,13 +577,12 @@ void ScoreCanvas::key(wxKeyEvent& e) {
         knots_.clear();
         labels_.clear();
         clearSlice();
-    } else if (ctrl && (k == 'C' || k == 'c') && slice_ && clip) {
-        run([&] { *clip = core::copySlice(doc_, registry_, sliceTargets(), slice_->first, slice_->second); });
-    } else if (ctrl && (k == 'X' || k == 'x') && slice_ && clip) {
-        run([&] { *clip = core::cutSlice(doc_, registry_, profile_, sliceTargets(), slice_->first, slice_->second); });
-    } else if (ctrl && (k == 'V' || k == 'v') && clip) {
-        const double at = slice_ ? slice_->first : cursor_;
-        run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, at, core::PasteOptions{false, e.ShiftDown(), ""}); });
+    } else if (ctrl && (k == 'C' || k == 'c')) {
+        copySliceToClip(false);
+    } else if (ctrl && (k == 'X' || k == 'x')) {
+        copySliceToClip(true);
+    } else if (ctrl && (k == 'V' || k == 'v')) {
+        pasteClip({false, e.ShiftDown(), ""});
     } else if (k == WXK_RETURN && knots_.size() == 1) {
         const core::KnotRef r = knots_.front();
         const Knot kn = doc_.animation().find(r.parameter)->knots[r.index];
@@ -598,18 +612,16 @@ void ScoreCanvas::contextMenu(wxPoint at) {
         actions.push_back(std::move(f));
     };
     const bool hasSlice = slice_.has_value(), hasClip = clip && !clip->channels.empty();
-    add("Cut slice", [this] { run([&] { *clip = core::cutSlice(doc_, registry_, profile_, sliceTargets(), slice_->first, slice_->second); }); }, hasSlice && clip);
-    add("Copy slice", [this] { run([&] { *clip = core::copySlice(doc_, registry_, sliceTargets(), slice_->first, slice_->second); }); }, hasSlice && clip);
-    const double pasteAt = hasSlice ? slice_->first : cursor_;
-    add("Paste at " + formatNumber(pasteAt) + " s", [this, pasteAt] { run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {}); }); }, hasClip);
-    add("Paste mirrored (left \u2194 right)", [this, pasteAt] { run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {false, true, ""}); }); }, hasClip);
-    add("Paste, pushing later knots back", [this, pasteAt] { run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {true, false, ""}); }); }, hasClip);
-    add("Paste onto other channels\u2026", [this, pasteAt] {
+    add("Cut slice", [this] { copySliceToClip(true); }, hasSlice && clip);
+    add("Copy slice", [this] { copySliceToClip(false); }, hasSlice && clip);
+    add("Paste at " + formatNumber(hasSlice ? slice_->first : cursor_) + " s", [this] { pasteClip({}); }, hasClip);
+    add("Paste mirrored (left \u2194 right)", [this] { pasteClip({false, true, ""}); }, hasClip);
+    add("Paste, pushing later knots back", [this] { pasteClip({true, false, ""}); }, hasClip);
+    add("Paste onto other channels\u2026", [this] {
         // Another face's channels: each of the clip's given a target, itself to begin with.
         std::string map;
         for (const auto& ch : clip->channels) map += (map.empty() ? "" : ",") + ch.parameter + "=" + ch.parameter;
-        if (auto answer = ask("Paste each channel of the clip onto (source=target, …):", map))
-            run([&] { core::pasteSlice(doc_, registry_, profile_, *clip, pasteAt, {false, false, *answer}); });
+        if (auto answer = ask("Paste each channel of the clip onto (source=target, …):", map)) pasteClip({false, false, *answer});
     }, hasClip);
     add("Insert an expression at " + formatNumber(cursor_) + " s\u2026", [this] {
         wxFileDialog d(this, "Insert an expression", wxString::FromUTF8((core::PartLibrary::bundledRepertoire() / "expressions").string()), "",

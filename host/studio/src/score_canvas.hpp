@@ -67,6 +67,10 @@ public:
     bool applyOperator(const std::string& id, std::map<std::string, std::string> args);
     // Asks for the operator's arguments in a dialog made from its schema, then runs it.
     void runOperatorDialog(const std::string& id);
+    // The slice into the clip (cut: out of the animation too); the clip pasted at the slice's
+    // start, or at the cursor.
+    void copySliceToClip(bool cut);
+    void pasteClip(const core::PasteOptions& options);
     // Inserts the expression in the file at the cursor, on every part of the face it fits, as one step.
     bool insertExpression(const std::filesystem::path& file);
     // The slice's channels (every staff's when none are chosen).

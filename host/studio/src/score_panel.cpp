@@ -113,7 +113,7 @@ void ScorePanel::preview(double t) {
     const Profile& profile = state_.document().face().profile;
     ParameterValues v(profile);
     c->document().animation().valuesAt(t, v);
-    if (!state_.testMode) state_.testMode = true;
+    if (!state_.testMode) state_.setTestMode(true);
     state_.setValues(v);
     state_.changed(Change::Values);
 }
@@ -349,14 +349,22 @@ void ScorePanel::buildControls() {
 // How long an animation plays and exports: to its last knot, or to the end of its sound when
 // that is later (an animation made to a sentence may stop moving before the sentence ends), as
 // `chartoon render` does; playing also runs to the last label.
-double ScorePanel::lengthOf(ScoreCanvas* c, bool withLabels) const {
+double ScorePanel::lengthOf(ScoreCanvas* c, bool withLabels) {
     double length = c->document().animation().duration();
-    if (!c->document().audio().empty()) {
-        try {
-            length = std::max(length, player::soundDuration(c->document().audio()));
-        } catch (const Error&) {
-            // Said when the sound was set or drawn; the knots alone give the length.
+    const auto& audio = c->document().audio();
+    if (!audio.empty()) {
+        // Read once per sound: grains while scrubbing ask on every mouse move.
+        auto it = soundLengths_.find(audio);
+        if (it == soundLengths_.end()) {
+            double seconds = 0;
+            try {
+                seconds = player::soundDuration(audio);
+            } catch (const Error&) {
+                // Said when the sound was set or drawn; the knots alone give the length.
+            }
+            it = soundLengths_.emplace(audio, seconds).first;
         }
+        length = std::max(length, it->second);
     }
     if (withLabels)
         for (const auto& t : c->document().labels())
@@ -463,7 +471,7 @@ bool ScorePanel::setSound(const std::filesystem::path& file) {
     ScoreCanvas* c = current();
     if (!c) return false;
     if (!c->run([&] {
-            if (!file.empty()) (void)player::readSoundPeaks(file); // a file that is no sound is refused, nothing changed
+            if (!file.empty()) (void)player::soundDuration(file); // a file that is no sound is refused, nothing changed
             c->document().setAudio(file.empty() ? file : std::filesystem::absolute(file).lexically_normal());
         }))
         return false;

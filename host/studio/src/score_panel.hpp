@@ -79,7 +79,7 @@ public:
     std::function<void()> onEdit; // an edit in a score worked
 
 private:
-    double lengthOf(ScoreCanvas* c, bool withLabels) const;
+    double lengthOf(ScoreCanvas* c, bool withLabels);
     int askToSave(ScoreCanvas* c); // wxYES, wxNO or wxCANCEL
     void buildControls();
     void tick();
@@ -107,6 +107,7 @@ private:
     Playback playback_;
     wxTimer tick_, grainEnd_, autosave_;
     std::map<ScoreCanvas*, int> untitled_;
+    std::map<std::filesystem::path, double> soundLengths_; // seconds, by file
     int nextUntitled_ = 1;
     bool loop_ = false;
     double rate_ = 1;

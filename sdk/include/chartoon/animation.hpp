@@ -28,6 +28,8 @@ struct CHARTOON_API Channel {
     // Linear between knots, held at the ends; `neutral` when there are no knots. At a time
     // with two knots (a step) the later one counts.
     double valueAt(double t, double neutral) const;
+    // Just before t: at a step, the earlier knot; elsewhere valueAt.
+    double valueBefore(double t, double neutral) const;
     // Inserts keeping the order (after any knot at the same time).
     void insert(Knot k);
     // Adds a knot at t with the channel's own value there, unless one is there already.

@@ -28,8 +28,9 @@ struct CHARTOON_API ExpressionTarget {
 struct CHARTOON_API ExpressionEnvelope {
     double onset = 0.25, apex = 1, offset = 0.35;
     double length() const { return onset + apex + offset; }
-    // 0 … 1 at t seconds after the start: linear up, held, linear down.
-    double at(double t) const;
+    // 0 … 1 at t seconds after the start: linear up, held, linear down; `justBefore` gives
+    // the value just before t, which differs from the one at t where a phase lasts no time.
+    double at(double t, bool justBefore = false) const;
     friend bool operator==(const ExpressionEnvelope&, const ExpressionEnvelope&) = default;
 };
 

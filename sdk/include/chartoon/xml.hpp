@@ -59,6 +59,12 @@ CHARTOON_API std::string writeXmlText(const XmlElement& root);
 // Writes to a temporary file beside the target and renames it over the target, so a
 // failed save never leaves a half-written file.
 CHARTOON_API void writeXmlFile(const std::filesystem::path& path, const XmlElement& root);
+// A file a document names (a sound, an expression): as written, relative to the document's
+// folder unless absolute; returned absolute.
+CHARTOON_API std::filesystem::path resolveBeside(const std::string& documentFile, const std::filesystem::path& written);
+// How a document saved as `documentFile` names `target`: relative to its folder when they
+// share a root, else absolute.
+CHARTOON_API std::filesystem::path writtenBeside(const std::filesystem::path& documentFile, const std::filesystem::path& target);
 CHARTOON_API void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes);
 
 // Typed access to attributes, failing with the element's file and line.
