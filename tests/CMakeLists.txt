@@ -78,6 +78,9 @@ chartoon_add_test_suite(animation-tests
   unit/expression_tests.cpp)
 target_link_libraries(animation-tests PRIVATE chartoon-core chartoon-score-view)
 
+chartoon_add_test_suite(repertoire-tests unit/repertoire_tests.cpp)
+target_link_libraries(repertoire-tests PRIVATE chartoon-sheets chartoon-core)
+
 chartoon_add_test_suite(live-tests unit/live_protocol_tests.cpp unit/live_input_tests.cpp unit/scene_tests.cpp)
 target_link_libraries(live-tests PRIVATE chartoon-player ZLIB::ZLIB)
 

@@ -28,6 +28,7 @@ Action addPlayCommand(CLI::App& app);
 Action addSendCommand(CLI::App& app);
 Action addExpressCommand(CLI::App& app);
 Action addExpressionsCommand(CLI::App& app);
+Action addContactSheetCommand(CLI::App& app);
 
 // The command line, for `play` to hand on to the player window.
 extern int playArgc;

@@ -83,7 +83,7 @@ Action addExpressionsCommand(CLI::App& app) {
         bool all = false;
     };
     auto a = std::make_shared<Args>();
-    CLI::App* cmd = app.add_subcommand("expressions", "List the expressions that fit a face: those whose feature's parameters it has (under any prefix)");
+    CLI::App* cmd = app.add_subcommand("expressions", "List the expressions that fit a face: those whose feature's parameters it has (under any prefix), and what it lacks of them");
     cmd->add_option("FACE", a->face, "The face (.ctface) or its profile (.ctprofile)")->required()->check(CLI::ExistingFile);
     cmd->add_option("DIR", a->dirs, "Folders of .ctexpr files, or .ctexpr files (default: the bundled repertoire's expressions)");
     cmd->add_flag("--all", a->all, "Also those that do not fit, with what the face lacks");
@@ -121,7 +121,13 @@ Action addExpressionsCommand(CLI::App& app) {
             if (!prefixes.empty()) {
                 ++fitting;
                 std::string under;
-                for (const auto& p : prefixes) under += (under.empty() ? "" : ", ") + (p.empty() ? std::string("as it is") : p);
+                for (const auto& p : prefixes) {
+                    under += (under.empty() ? "" : ", ") + (p.empty() ? std::string("as it is") : p);
+                    const auto missing = core::missingTargets(x, profile, p);
+                    std::string ids;
+                    for (const auto& m : missing) ids += (ids.empty() ? "" : ", ") + m;
+                    if (!ids.empty()) under += " (without " + ids + ")";
+                }
                 std::cout << about << "  fits " << under << "\n";
             } else if (a->all) {
                 std::cout << about << "  does not fit: " << core::whyNoFit(x, profile) << "\n";

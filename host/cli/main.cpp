@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     add(addSendCommand);
     add(addExpressCommand);
     add(addExpressionsCommand);
+    add(addContactSheetCommand);
     playArgc = argc;
     playArgv = argv;
 

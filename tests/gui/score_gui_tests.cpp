@@ -490,7 +490,7 @@ TEST_CASE("score: an expression inserted at the cursor plays on every part of th
     Studio s(repertoire / "faces/round.ctface");
     ScoreCanvas* c = showScore(s, s.frame->score()->newAnimation());
     c->setCursor(1);
-    REQUIRE(c->insertExpression(repertoire / "expressions/eye/blink.ctexpr"));
+    REQUIRE(c->insertExpression(repertoire / "expressions/eyes/blink.ctexpr"));
     CHECK(c->document().undoDescription() == "Insert expression 'blink' at 1 s");
     for (const char* eye : {"left.eye.open", "right.eye.open"}) {
         INFO(eye);

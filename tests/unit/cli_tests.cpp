@@ -534,14 +534,14 @@ TEST_CASE("express and expressions: a timeline becomes an animation chartoon ren
     CHECK(a.find("right.eye.open")->valueAt(2.8, 1) == 0);
     CHECK(test::runChartoon("render " + round + " -a " + q(out) + " --to 1 --size 100x100 -o " + q(test::outputDir() / "greeting_%02d.png")).status == 0);
     // One expression at a time, varied: two seeds, two smiles.
-    const std::string smile = q(src + "/repertoire/expressions/mouth/smile.ctexpr");
+    const std::string smile = q(src + "/repertoire/expressions/mouths/smile.ctexpr");
     CHECK(test::runChartoon("express " + round + " " + smile + " --at 0.5 --intensity 0.5 --vary 1 -o " + q(test::outputDir() / "s1.ctanim")).status == 0);
     CHECK(test::runChartoon("express " + round + " " + smile + " --at 0.5 --intensity 0.5 --vary 2 -o " + q(test::outputDir() / "s2.ctanim")).status == 0);
     CHECK_FALSE(loadAnimation(test::outputDir() / "s1.ctanim") == loadAnimation(test::outputDir() / "s2.ctanim"));
     // Mistakes on the command line, and an expression that fits nothing.
     CHECK(test::runChartoon("express " + round + " " + smile + " -o " + q(test::outputDir() / "x.ctmovie")).status == 2);
     CHECK(test::runChartoon("express " + round + " " + q(src + "/repertoire/expressions/timelines/greeting.cttimeline") + " --at 2 -o " + q(out)).status == 2);
-    const auto none = test::runChartoon("express " + def + " " + q(src + "/repertoire/expressions/eye/blink.ctexpr") + " -o " + q(test::outputDir() / "n.ctanim"));
+    const auto none = test::runChartoon("express " + def + " " + q(src + "/repertoire/expressions/eyes/blink.ctexpr") + " -o " + q(test::outputDir() / "n.ctanim"));
     CHECK(none.status == 1);
     CHECK_THAT(none.err, Catch::Contains("'blink' fits no part of the face"));
 
@@ -558,10 +558,10 @@ TEST_CASE("express and expressions: a timeline becomes an animation chartoon ren
 
     const auto list = test::runChartoon("expressions " + round);
     CHECK(list.status == 0);
-    CHECK_THAT(list.out, Catch::Contains("eye/blink.ctexpr  blink (eye)  overwrite, 0.2 s  fits left., right."));
-    CHECK_THAT(list.out, Catch::Contains("mouth/smile.ctexpr  smile (mouth)  add, 2.1 s  fits as it is"));
+    CHECK_THAT(list.out, Catch::Contains("eyes/blink.ctexpr  blink (eye)  overwrite, 0.2 s  fits left., right."));
+    CHECK_THAT(list.out, Catch::Contains("mouths/smile.ctexpr  smile (mouth)  add, 2.1 s  fits as it is"));
     const auto lacking = test::runChartoon("expressions " + def + " --all");
-    CHECK_THAT(lacking.out, Catch::Contains("eye/blink.ctexpr  blink (eye)  overwrite, 0.2 s  does not fit: it has no eye.open under any prefix"));
+    CHECK_THAT(lacking.out, Catch::Contains("eyes/blink.ctexpr  blink (eye)  overwrite, 0.2 s  does not fit: it has none of eye.open under any prefix"));
 
     // validate reads expressions and timelines (and every expression a timeline names), and
     // says of an animation's sound that is not there.

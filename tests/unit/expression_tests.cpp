@@ -64,7 +64,7 @@ TEST_CASE("expressions: the file round-trips, and every kind of broken one is re
     const fs::path f = test::outputDir() / "blink.ctexpr";
     saveExpression(x, f);
     CHECK(loadExpression(f) == x);
-    CHECK(loadExpression(repertoire / "expressions/eye/blink.ctexpr").targets.size() == 1);
+    CHECK(loadExpression(repertoire / "expressions/eyes/blink.ctexpr").targets.size() == 1);
 
     const std::string head = "<chartoon-expression format=\"1\" name=\"n\">\n";
     CHECK_THAT(errorOf("<chartoon-expression format=\"1\" blend=\"mix\">\n<target param=\"a\" value=\"1\"/>\n</chartoon-expression>"),
@@ -116,18 +116,39 @@ TEST_CASE("expressions: the envelope rises, holds and falls") {
 
 TEST_CASE("expressions: an expression fits a face under the prefixes its feature was inserted with") {
     const Face round = loadFace(repertoire / "faces/round.ctface", test::plugins());
-    const Expression blink = loadExpression(repertoire / "expressions/eye/blink.ctexpr");
-    const Expression smile = loadExpression(repertoire / "expressions/mouth/smile.ctexpr");
+    const Expression blink = loadExpression(repertoire / "expressions/eyes/blink.ctexpr");
+    const Expression smile = loadExpression(repertoire / "expressions/mouths/smile.ctexpr");
     CHECK(fittingPrefixes(blink, round.profile) == std::vector<std::string>{"left.", "right."});
     CHECK(fittingPrefixes(smile, round.profile) == std::vector<std::string>{""});
-    // Whole words only; and every target must be there under the one prefix.
+    // Whole words only.
     Profile p;
     p.add({"xeye.open", "", "", 0, 1, 1, 0});
     p.add({"left.eye.open", "", "", 0, 1, 1, 0});
     CHECK(fittingPrefixes(blink, p) == std::vector<std::string>{"left."});
+    // One target of two is enough to fit; the other is what it lacks.
     Profile q;
     q.add({"mouth.smile", "", "", -1, 0, 1, 0});
-    CHECK(fittingPrefixes(smile, q).empty()); // no mouth.open
+    CHECK(fittingPrefixes(smile, q) == std::vector<std::string>{""});
+    CHECK(missingTargets(smile, q, "") == std::vector<std::string>{"mouth.open"});
+    CHECK(missingTargets(smile, round.profile, "").empty());
+    Profile none;
+    none.add({"nose.flare", "", "", 0, 0, 1, 0});
+    CHECK(fittingPrefixes(smile, none).empty());
+    CHECK(whyNoFit(smile, none) == "it has none of mouth.smile, mouth.open under any prefix");
+}
+
+TEST_CASE("expressions: on a face lacking some of its parameters, the rest is applied and the lack is warned") {
+    // Hand-worked: the smile (add; onset 0.4, apex 1.2, offset 0.5) of mouth.smile 0.8 and
+    // mouth.open 0.15 at intensity 0.5 on a face with only mouth.smile (neutral 0): 0.4 at the apex.
+    const Expression smile = loadExpression(repertoire / "expressions/mouths/smile.ctexpr");
+    Profile q;
+    q.add({"mouth.smile", "", "", -1, 0, 1, 0});
+    Diagnostics w;
+    const Animation a = express({{&smile, 1, 0.5, -1, "", "t.cttimeline:2"}}, q, {}, &w);
+    REQUIRE(a.channels.size() == 1);
+    CHECK(a.find("mouth.smile")->knots == Knots{{1, 0}, {1.4, 0.4}, {2.6, 0.4}, {3.1, 0}});
+    REQUIRE(w.warnings().size() == 1);
+    CHECK_THAT(w.warnings()[0].what(), Catch::Contains("t.cttimeline:2: 'smile': the face has no mouth.open; the rest of it applied"));
 }
 
 TEST_CASE("expressions: one expression's channel is the neutral plus the envelope times the intensity times the distance") {
@@ -215,7 +236,7 @@ TEST_CASE("expressions: a timeline plays on the round face, both eyes blinking, 
     Diagnostics lacking;
     const Animation d = expressTimeline(loadTimeline(file), file.string(), def.profile, {}, &lacking);
     REQUIRE(lacking.warnings().size() == 2);
-    CHECK_THAT(lacking.warnings()[0].what(), Catch::Contains("greeting.cttimeline:8: 'blink' fits no part of the face (it has no eye.open"));
+    CHECK_THAT(lacking.warnings()[0].what(), Catch::Contains("greeting.cttimeline:8: 'blink' fits no part of the face (it has none of eye.open"));
     CHECK_THAT(lacking.warnings()[1].what(), Catch::Contains("greeting.cttimeline:9: 'blink' does not fit the face under the prefix 'right.'"));
     CHECK(d.find("mouth.smile") != nullptr);
     // An entry whose file is missing is refused at its line.
@@ -270,12 +291,20 @@ TEST_CASE("expressions: a phase of no time is a jump; an envelope of no time is 
 
 TEST_CASE("expressions: what does not fit says why, both eyes of one varied blink stay together, a hold asked for is kept") {
     const Face round = loadFace(repertoire / "faces/round.ctface", test::plugins());
+    // Targets of two features: each part gets what it has, and what it lacks is said per part.
     Expression surprise = expression(ExpressionBlend::Add, {{"mouth.open", 1, 0}, {"brow.arch", 1, 0}});
     Diagnostics w;
-    (void)express({{&surprise, 0, 1, -1, "", "t:1"}}, round.profile, {}, &w);
-    REQUIRE(w.warnings().size() == 1);
-    CHECK_THAT(w.warnings()[0].what(), Catch::Contains("no one prefix holds all its targets: mouth.open as it is; brow.arch left., right.; an expression is for one feature"));
-    Expression blink = loadExpression(repertoire / "expressions/eye/blink.ctexpr");
+    const Animation both = express({{&surprise, 0, 1, -1, "", "t:1"}}, round.profile, {}, &w);
+    CHECK(both.find("mouth.open"));
+    CHECK(both.find("left.brow.arch"));
+    CHECK(both.find("right.brow.arch"));
+    REQUIRE(w.warnings().size() == 3);
+    std::string said;
+    for (const auto& e : w.warnings()) said += std::string(e.what()) + "\n";
+    CHECK_THAT(said, Catch::Contains("t:1: 'x' under 'left.': the face has no left.mouth.open; the rest of it applied"));
+    CHECK_THAT(said, Catch::Contains("t:1: 'x' under 'right.': the face has no right.mouth.open; the rest of it applied"));
+    CHECK_THAT(said, Catch::Contains("t:1: 'x': the face has no brow.arch; the rest of it applied"));
+    Expression blink = loadExpression(repertoire / "expressions/eyes/blink.ctexpr");
     blink.vary = {0.3, 0.5, 0.2};
     ExpressOptions o;
     o.varySeed = 3;

@@ -33,21 +33,18 @@ struct Draws {
 
 } // namespace
 
-// An expression is one feature's: a surprise of mouth and brows is two.
 std::string whyNoFit(const Expression& x, const Profile& profile) {
-    std::string missing, where;
-    for (const auto& t : x.targets) {
-        std::string under;
-        for (const auto& p : profile.parameters())
-            if (p.id.size() >= t.parameter.size() && p.id.compare(p.id.size() - t.parameter.size(), t.parameter.size(), t.parameter) == 0) {
-                const std::string prefix = p.id.substr(0, p.id.size() - t.parameter.size());
-                if (prefix.empty() || prefix.back() == '.') under += (under.empty() ? "" : ", ") + (prefix.empty() ? std::string("as it is") : prefix);
-            }
-        if (under.empty()) missing += (missing.empty() ? "" : ", ") + t.parameter;
-        else where += (where.empty() ? "" : "; ") + t.parameter + " " + under;
-    }
-    if (!missing.empty()) return "it has no " + missing + " under any prefix";
-    return "no one prefix holds all its targets: " + where + "; an expression is for one feature";
+    (void)profile;
+    std::string ids;
+    for (const auto& t : x.targets) ids += (ids.empty() ? "" : ", ") + t.parameter;
+    return "it has none of " + ids + " under any prefix";
+}
+
+std::vector<std::string> missingTargets(const Expression& x, const Profile& profile, const std::string& prefix) {
+    std::vector<std::string> out;
+    for (const auto& t : x.targets)
+        if (!profile.find(prefix + t.parameter)) out.push_back(t.parameter);
+    return out;
 }
 
 namespace {
@@ -67,16 +64,15 @@ double valueAt(const std::vector<const Instance*>& on, std::size_t parameter, do
 
 std::vector<std::string> fittingPrefixes(const Expression& x, const Profile& profile) {
     std::vector<std::string> out;
-    if (x.targets.empty()) return out;
-    const std::string& first = x.targets.front().parameter;
-    for (const auto& p : profile.parameters()) {
-        if (p.id.size() < first.size() || p.id.compare(p.id.size() - first.size(), first.size(), first) != 0) continue;
-        const std::string prefix = p.id.substr(0, p.id.size() - first.size());
-        // A prefix is whole words: "left." fits "eye.open", "xeye.open" is another parameter.
-        if (!prefix.empty() && prefix.back() != '.') continue;
-        const bool all = std::all_of(x.targets.begin(), x.targets.end(), [&](const ExpressionTarget& t) { return profile.find(prefix + t.parameter); });
-        if (all && std::find(out.begin(), out.end(), prefix) == out.end()) out.push_back(prefix);
-    }
+    for (const auto& p : profile.parameters())
+        for (const auto& t : x.targets) {
+            const std::string& id = t.parameter;
+            if (p.id.size() < id.size() || p.id.compare(p.id.size() - id.size(), id.size(), id) != 0) continue;
+            const std::string prefix = p.id.substr(0, p.id.size() - id.size());
+            // A prefix is whole words: "left." fits "eye.open", "xeye.open" is another parameter.
+            if (!prefix.empty() && prefix.back() != '.') continue;
+            if (std::find(out.begin(), out.end(), prefix) == out.end()) out.push_back(prefix);
+        }
     return out;
 }
 
@@ -104,6 +100,13 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
             continue;
         }
         for (std::size_t k = 0; k < prefixes.size(); ++k) {
+            const std::vector<std::string> missing = missingTargets(x, profile, prefixes[k]);
+            if (!missing.empty()) {
+                std::string ids;
+                for (const auto& m : missing) ids += (ids.empty() ? "" : ", ") + prefixes[k] + m;
+                warn(use.where, "'" + x.name + "'" + (prefixes[k].empty() ? std::string() : " under '" + prefixes[k] + "'") +
+                                    ": the face has no " + ids + "; the rest of it applied");
+            }
             // One draw per use: both eyes of one blink blink together.
             Draws d{std::mt19937_64(options.varySeed.value_or(0) * 0x9E3779B97F4A7C15ull + u * 1000003)};
             auto vary = [&](double fraction) { return options.varySeed ? 1 + fraction * d.next() : 1.0; };
@@ -120,7 +123,9 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
             if (use.hold < 0) in.envelope.apex *= apexScale; // a hold asked for is kept
             in.envelope.offset *= vary(x.vary.timing);
             for (const auto& t : x.targets) {
-                const std::size_t p = *profile.indexOf(prefixes[k] + t.parameter);
+                const auto found = profile.indexOf(prefixes[k] + t.parameter);
+                if (!found) continue;
+                const std::size_t p = *found;
                 const double neutral = profile[p].neutral, scale = vary(x.vary.value);
                 in.targets[p] = x.blend == ExpressionBlend::Multiply ? 1 + (t.value - 1) * scale : neutral + (t.value - neutral) * scale;
             }

@@ -45,9 +45,16 @@ void PartLibrary::scan(const Registry& registry) {
     auto scanFolder = [&](const fs::path& dir, bool user) {
         std::error_code ec;
         if (!fs::is_directory(dir, ec)) return;
+        // Parts in the folder and one level down: the repertoire keeps each feature's variants
+        // in a folder of their own (features/eyes/round.ctpart).
         std::vector<fs::path> files;
-        for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+        for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
             if (it->path().extension() == ".ctpart") files.push_back(it->path());
+            std::error_code sub;
+            if (it->is_directory(sub))
+                for (fs::directory_iterator in(it->path(), sub), stop; !sub && in != stop; in.increment(sub))
+                    if (in->path().extension() == ".ctpart") files.push_back(in->path());
+        }
         std::sort(files.begin(), files.end());
         for (const auto& f : files) {
             try {

@@ -15,13 +15,16 @@
 
 namespace chartoon::core {
 
-// The prefixes under which every target of the expression is a parameter of the profile
-// ("" when the face has the feature's ids as they are; "left.", "right." for a feature
-// inserted twice), in the profile's order.
+// The prefixes under which the profile has the expression's targets ("" when the face has the
+// feature's ids as they are; "left.", "right." for a feature inserted twice), in the profile's
+// order. A prefix fits when it holds at least one target: a face whose eye lacks a lower lid
+// still blinks, and the targets it lacks are said (missingTargets).
 std::vector<std::string> fittingPrefixes(const Expression& x, const Profile& profile);
 
-// Why an expression fits no part of the profile, for messages: the targets it lacks under any
-// prefix, or that no one prefix holds them all.
+// The expression's targets (unprefixed) that the profile lacks under the prefix.
+std::vector<std::string> missingTargets(const Expression& x, const Profile& profile, const std::string& prefix);
+
+// Why an expression fits no part of the profile, for messages.
 std::string whyNoFit(const Expression& x, const Profile& profile);
 
 struct ExpressionUse {
