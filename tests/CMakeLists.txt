@@ -75,7 +75,8 @@ chartoon_add_test_suite(animation-tests
   unit/operator_tests.cpp
   unit/score_tests.cpp
   unit/score_view_tests.cpp
-  unit/expression_tests.cpp)
+  unit/expression_tests.cpp
+  unit/lipsync_tests.cpp)
 target_link_libraries(animation-tests PRIVATE chartoon-core chartoon-score-view)
 
 chartoon_add_test_suite(repertoire-tests unit/repertoire_tests.cpp)

@@ -29,6 +29,7 @@ Action addSendCommand(CLI::App& app);
 Action addExpressCommand(CLI::App& app);
 Action addExpressionsCommand(CLI::App& app);
 Action addContactSheetCommand(CLI::App& app);
+Action addLipsyncCommand(CLI::App& app);
 
 // The command line, for `play` to hand on to the player window.
 extern int playArgc;

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     add(addExpressCommand);
     add(addExpressionsCommand);
     add(addContactSheetCommand);
+    add(addLipsyncCommand);
     playArgc = argc;
     playArgv = argv;
 

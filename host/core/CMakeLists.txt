@@ -1,4 +1,4 @@
-# chartoon-core: the wx-free editing logic — face and animation documents, undoable commands and operators, the score's commands, expressions applied to faces, selection, Test Mode, parts and the part library.
+# chartoon-core: the wx-free editing logic — face and animation documents, undoable commands and operators, the score's commands, expressions applied to faces, lip-sync, selection, Test Mode, parts and the part library.
 add_library(chartoon-core STATIC
   src/face_state.cpp
   src/history.cpp
@@ -16,7 +16,8 @@ add_library(chartoon-core STATIC
   src/knot_commands.cpp
   src/slice_commands.cpp
   src/label_commands.cpp
-  src/express.cpp)
+  src/express.cpp
+  src/lipsync.cpp)
 target_include_directories(chartoon-core PUBLIC include)
 target_link_libraries(chartoon-core PUBLIC chartoon-sdk PRIVATE chartoon_warnings)
 target_compile_definitions(chartoon-core PRIVATE CHARTOON_SOURCE_REPERTOIRE="${PROJECT_SOURCE_DIR}/repertoire")

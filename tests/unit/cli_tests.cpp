@@ -522,6 +522,60 @@ TEST_CASE("render: an animation made to a sound is rendered with it, and op keep
     CHECK(back.animation != f.animation);
 }
 
+TEST_CASE("lipsync: the Papagayo example's mouth shapes become a mouth's motion, with its words and sound, merged into an animation") {
+    const std::string src = CHARTOON_SOURCE_DIR;
+    const fs::path pgo = fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo/example1.pgo", wav = fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo/example1.wav";
+    INFO("the real data must be there (CI has ../shared/realdata): " << pgo);
+    REQUIRE(fs::exists(pgo));
+    const std::string card = q(src + "/repertoire/faces/cards/mouths-lips.ctface");
+    const fs::path out = test::outputDir() / "lipsync.ctanim";
+    const auto r = test::runChartoon("lipsync " + card + " " + q(pgo) + " --audio " + q(wav) + " -o " + q(out));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("mouth shapes on 3 channels"));
+    const AnimationFile f = loadAnimationFile(out);
+    CHECK(f.audio == fs::absolute(wav).lexically_normal());
+    const auto track = [&](const std::string& name) { return std::find_if(f.labels.begin(), f.labels.end(), [&](const LabelTrack& t) { return t.name == name; }); };
+    REQUIRE(track("mouth") != f.labels.end());
+    REQUIRE(track("words") != f.labels.end());
+    // Where the file says C (open: 0.42 in the repertoire's C.ctexpr), the mouth is C, held
+    // between the blends; where it says rest, closed.
+    for (const Label& l : track("mouth")->labels) {
+        if (l.end - l.start < 0.1) continue;
+        const double mid = (l.start + l.end) / 2, open = f.animation.find("mouth.open")->valueAt(mid, 0);
+        INFO(l.text << " at " << mid);
+        if (l.text == "C") CHECK(open == Approx(0.42));
+        if (l.text == "D") CHECK(open == Approx(0.85));
+        if (l.text == "X" || l.text == "A") CHECK(open == 0);
+    }
+    // It renders, with the sound.
+    CHECK(test::runChartoon("render " + card + " -a " + q(out) + " --size 120x90 -o " + q(test::outputDir() / "lipsync.mp4")).status == 0);
+
+    // Merged: the mouth replaced, the rest of the animation kept.
+    Animation base;
+    base.name = "base";
+    base.channel("mouth.open").knots = {{0, 1}};
+    base.channel("mouth.smile").knots = {{0, 0}, {2, 0.6}};
+    const fs::path basePath = test::outputDir() / "lipsync-base.ctanim";
+    saveAnimation(base, basePath);
+    const fs::path merged = test::outputDir() / "lipsync-merged.ctanim";
+    REQUIRE(test::runChartoon("lipsync " + card + " " + q(pgo) + " --merge " + q(basePath) + " -o " + q(merged)).status == 0);
+    const AnimationFile m = loadAnimationFile(merged);
+    CHECK(m.animation.name == "base");
+    CHECK(m.animation.find("mouth.smile")->knots == base.find("mouth.smile")->knots);
+    CHECK(m.animation.find("mouth.open")->knots == f.animation.find("mouth.open")->knots);
+
+    // Mistakes: not an animation to write, a file without mouth shapes, a prefix the face lacks.
+    CHECK(test::runChartoon("lipsync " + card + " " + q(pgo) + " -o " + q(test::outputDir() / "x.mp4")).status == 2);
+    const auto none = test::runChartoon("lipsync " + card + " " + q(src + "/repertoire/animations/default.ctanim") + " -o " + q(test::outputDir() / "n.ctanim"));
+    CHECK(none.status == 1);
+    CHECK_THAT(none.err, Catch::Contains("no mouth shapes in it"));
+    const auto prefix = test::runChartoon("lipsync " + card + " " + q(pgo) + " --prefix left. -o " + q(test::outputDir() / "n.ctanim"));
+    CHECK(prefix.status == 1);
+    CHECK_THAT(prefix.err, Catch::Contains("under the prefix 'left.'"));
+    CHECK_FALSE(fs::exists(test::outputDir() / "n.ctanim"));
+}
+
 TEST_CASE("express and expressions: a timeline becomes an animation chartoon renders; what fits a face is listed") {
     const std::string src = CHARTOON_SOURCE_DIR;
     const std::string round = q(src + "/repertoire/faces/round.ctface"), def = q(src + "/repertoire/faces/default.ctface");

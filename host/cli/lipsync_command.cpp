@@ -1,0 +1,82 @@
+// chartoon lipsync FACE LABELS -o OUT.ctanim: a lip-sync file's mouth shapes as the face's
+// mouth motion, merged into an animation when asked (docs/lipsync.md).
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include <chartoon/animation_file.hpp>
+#include <chartoon/core/lipsync.hpp>
+#include <chartoon/core/part_library.hpp>
+#include <chartoon/error.hpp>
+#include <chartoon/xml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace chartoon::cli {
+
+namespace fs = std::filesystem;
+
+Action addLipsyncCommand(CLI::App& app) {
+    struct Args {
+        std::string face, labels, output, audio, merge, visemes, prefix, name;
+        double blend = 0.1, intensity = 1;
+    };
+    auto a = std::make_shared<Args>();
+    CLI::App* cmd = app.add_subcommand("lipsync", "Turn a lip-sync file's mouth shapes (Rhubarb, Papagayo, Audacity labels) into a face's mouth motion");
+    cmd->add_option("FACE", a->face, "The face (.ctface) or its profile (.ctprofile)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("LABELS", a->labels, "A lip-sync file: Rhubarb's TSV, XML or JSON, a Papagayo .pgo, Audacity labels of shapes or phonemes")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", a->output, "The .ctanim to write (with the label tracks and the sound)")->required();
+    cmd->add_option("--audio", a->audio, "The sound the labels are of, kept in the animation for playing and exporting")->check(CLI::ExistingFile);
+    cmd->add_option("--merge", a->merge, "An animation (.ctanim) to keep the rest of: its mouth channels are replaced, the rest kept")->check(CLI::ExistingFile);
+    cmd->add_option("--visemes", a->visemes, "The folder of the nine mouth shapes, A.ctexpr … H.ctexpr and X.ctexpr (default: the repertoire's)");
+    cmd->add_option("--prefix", a->prefix, "Only the mouth under this prefix (default: every mouth the shapes fit)");
+    cmd->add_option("--blend", a->blend, "Seconds a shape takes to become the next (default 0.1)");
+    cmd->add_option("--intensity", a->intensity, "0 to 1 (default 1)");
+    cmd->add_option("--name", a->name, "The animation's name");
+    return [a] {
+        if (fs::path(a->output).extension() != ".ctanim") throw UserError("lipsync writes an animation (.ctanim), not '" + a->output + "'");
+        if (!(a->blend >= 0 && a->blend <= 1)) throw UserError("--blend is 0 to 1 s");
+        if (!(a->intensity >= 0 && a->intensity <= 1)) throw UserError("--intensity is from 0 to 1");
+        const Profile profile = loadProfileOf(a->face);
+        const fs::path visemes = a->visemes.empty() ? core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes" : fs::path(a->visemes);
+        const core::VisemeSet shapes = core::loadVisemes(visemes);
+
+        Diagnostics warnings;
+        const ImportedData in = registry().importFile(a->labels, &warnings);
+        const LabelTrack* mouth = nullptr;
+        for (const auto& t : in.labels)
+            if (t.name == "mouth") mouth = &t;
+        if (!mouth || mouth->labels.empty())
+            throw Error("no mouth shapes in it: a lip-sync file of shapes (A–H, X) or of phonemes (Preston Blair's, CMU's) is needed", a->labels);
+
+        core::LipsyncOptions o;
+        o.blend = a->blend;
+        o.intensity = a->intensity;
+        o.prefix = a->prefix;
+        const Animation motion = core::lipsync(mouth->labels, shapes, profile, o, &warnings);
+
+        AnimationFile out;
+        if (!a->merge.empty()) out = loadAnimationFile(a->merge, &warnings);
+        out.animation = core::mergeChannels(out.animation, motion);
+        if (!a->name.empty()) out.animation.name = a->name;
+        else if (out.animation.name.empty()) out.animation.name = fs::path(a->labels).stem().string();
+        // The lip-sync file's tracks (mouth, words, phrases…) beside the animation's own; one
+        // of the same name is replaced.
+        for (const auto& t : in.labels) {
+            auto same = std::find_if(out.labels.begin(), out.labels.end(), [&](const LabelTrack& x) { return x.name == t.name; });
+            if (same != out.labels.end()) *same = t;
+            else out.labels.push_back(t);
+        }
+        if (!a->audio.empty()) out.audio = fs::absolute(a->audio);
+        for (const auto& w : warnings.warnings()) std::cerr << "chartoon: warning: " << w.what() << "\n";
+        saveAnimationFile(out, a->output);
+        std::cout << "wrote " << a->output << ": " << mouth->labels.size() << " mouth shapes on " << motion.channels.size()
+                  << (motion.channels.size() == 1 ? " channel, " : " channels, ") << formatNumber(std::round(out.animation.duration() * 1000) / 1000)
+                  << " s\n";
+        return 0;
+    };
+}
+
+} // namespace chartoon::cli

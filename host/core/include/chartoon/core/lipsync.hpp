@@ -1,0 +1,53 @@
+// Lip-sync: a track of mouth shapes — Rhubarb's nine, A–H and X, as the lip-sync importers
+// make them from Rhubarb, Papagayo and Audacity files — turned into a face's mouth motion
+// through its viseme expressions, each shape blending into the next (docs/lipsync.md).
+#pragma once
+
+#include <chartoon/animation.hpp>
+#include <chartoon/expression.hpp>
+#include <chartoon/label_track.hpp>
+#include <chartoon/parameter.hpp>
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace chartoon {
+class Diagnostics;
+}
+
+namespace chartoon::core {
+
+// The nine shapes, each an expression of the mouth's parameters.
+struct VisemeSet {
+    std::map<std::string, Expression> shapes; // "A" … "H", "X"
+};
+
+// The shapes' names, in Rhubarb's order.
+const std::vector<std::string>& visemeNames();
+
+// A.ctexpr … H.ctexpr and X.ctexpr from the folder. Throws chartoon::Error naming every one
+// missing or unreadable.
+VisemeSet loadVisemes(const std::filesystem::path& folder);
+
+struct LipsyncOptions {
+    // Seconds a shape takes to become the next, centred on their boundary, so that the next
+    // shape's onset overlaps the last one's offset. Shortened where a shape is brief, so that
+    // every shape is held at its full value for at least half its time: none is lost.
+    double blend = 0.1;
+    double intensity = 1; // 0 … 1: each shape's distance from the neutral
+    std::string prefix;   // the mouth's prefix in the face; empty: every mouth the shapes fit
+};
+
+// One channel per mouth parameter the shapes drive, from 0 s to the last shape's end; the
+// time before the first shape and between shapes is X (rest). A label naming no shape is
+// rest, with a warning.
+Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, const Profile& profile, const LipsyncOptions& options,
+                  Diagnostics* warnings = nullptr);
+
+// The animation with the lip-sync's channels in place of its own of the same parameters; the
+// rest of it (brows, eyes, a smile) kept.
+Animation mergeChannels(const Animation& base, const Animation& over);
+
+} // namespace chartoon::core

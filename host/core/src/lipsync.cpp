@@ -1,0 +1,136 @@
+#include <chartoon/core/lipsync.hpp>
+
+#include <chartoon/core/express.hpp>
+#include <chartoon/error.hpp>
+#include <chartoon/xml.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace chartoon::core {
+
+const std::vector<std::string>& visemeNames() {
+    static const std::vector<std::string> names{"A", "B", "C", "D", "E", "F", "G", "H", "X"};
+    return names;
+}
+
+VisemeSet loadVisemes(const std::filesystem::path& folder) {
+    VisemeSet out;
+    Diagnostics problems;
+    for (const auto& n : visemeNames()) {
+        const auto file = folder / (n + ".ctexpr");
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(file, ec)) {
+            problems.add(Error("no mouth shape " + n + " (" + n + ".ctexpr) in this folder of visemes", folder.string()));
+            continue;
+        }
+        try {
+            out.shapes.emplace(n, loadExpression(file));
+        } catch (const Error& e) {
+            problems.add(e);
+        }
+    }
+    problems.throwIfAny();
+    return out;
+}
+
+namespace {
+
+struct Segment {
+    double start, end;
+    std::string shape;
+};
+
+} // namespace
+
+Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, const Profile& profile, const LipsyncOptions& o,
+                  Diagnostics* warnings) {
+    if (!(o.blend >= 0 && o.blend <= 1)) throw Error("a blend between mouth shapes is 0 to 1 s");
+    if (!(o.intensity >= 0 && o.intensity <= 1)) throw Error("a lip-sync's intensity is from 0 to 1");
+    for (const auto& n : visemeNames())
+        if (!visemes.shapes.count(n)) throw Error("the visemes lack the shape " + n);
+
+    // The shapes in time order, the gaps and the time before the first one at rest.
+    std::vector<Label> cues = mouth;
+    std::stable_sort(cues.begin(), cues.end(), [](const Label& a, const Label& b) { return a.start < b.start; });
+    std::vector<Segment> segs;
+    double at = 0;
+    for (std::size_t i = 0; i < cues.size(); ++i) {
+        const Label& c = cues[i];
+        if (!std::isfinite(c.start) || !std::isfinite(c.end)) throw Error("a mouth shape at a time that is not a number");
+        std::string shape = c.text;
+        if (!visemes.shapes.count(shape)) {
+            if (warnings) warnings->warn(Error("'" + c.text + "' at " + formatNumber(c.start) + " s is no mouth shape (A–H, X): the mouth rests there"));
+            shape = "X";
+        }
+        // A point label lasts until the next one; a span past the next start ends there.
+        double end = c.end > c.start ? c.end : (i + 1 < cues.size() ? cues[i + 1].start : c.start);
+        if (i + 1 < cues.size()) end = std::min(end, cues[i + 1].start);
+        const double start = std::max(c.start, at);
+        if (end <= start) continue;
+        if (start > at) segs.push_back({at, start, "X"});
+        if (!segs.empty() && segs.back().shape == shape) segs.back().end = end;
+        else segs.push_back({start, end, shape});
+        at = end;
+    }
+    Animation out;
+    if (segs.empty()) return out;
+
+    std::vector<std::string> prefixes = fittingPrefixes(visemes.shapes.at("A"), profile);
+    if (!o.prefix.empty()) {
+        if (std::find(prefixes.begin(), prefixes.end(), o.prefix) == prefixes.end())
+            throw Error("the mouth shapes do not fit the face under the prefix '" + o.prefix + "'");
+        prefixes = {o.prefix};
+    }
+    if (prefixes.empty()) throw Error("the mouth shapes fit no part of the face (" + whyNoFit(visemes.shapes.at("A"), profile) + ")");
+
+    // Every parameter any shape drives.
+    std::vector<std::string> params;
+    for (const auto& n : visemeNames())
+        for (const auto& t : visemes.shapes.at(n).targets)
+            if (std::find(params.begin(), params.end(), t.parameter) == params.end()) params.push_back(t.parameter);
+
+    // Half of each boundary's blend: at most a quarter of either shape beside it.
+    std::vector<double> half(segs.size(), 0);
+    for (std::size_t i = 0; i + 1 < segs.size(); ++i)
+        half[i] = std::min({o.blend / 2, (segs[i].end - segs[i].start) / 4, (segs[i + 1].end - segs[i + 1].start) / 4});
+
+    for (const auto& prefix : prefixes)
+        for (const auto& param : params) {
+            const Parameter* par = profile.find(prefix + param);
+            if (!par) {
+                if (warnings) warnings->warn(Error("the face has no " + prefix + param + ": the mouth shapes move the rest of the mouth"));
+                continue;
+            }
+            auto value = [&](const std::string& shape) {
+                double target = par->neutral;
+                for (const auto& t : visemes.shapes.at(shape).targets)
+                    if (t.parameter == param) target = t.value;
+                return par->clamp(par->neutral + o.intensity * (target - par->neutral));
+            };
+            Channel c{par->id, {}};
+            c.knots.push_back({segs.front().start, value(segs.front().shape)});
+            for (std::size_t i = 0; i + 1 < segs.size(); ++i) {
+                const double t = segs[i].end;
+                c.knots.push_back({t - half[i], value(segs[i].shape)});
+                c.knots.push_back({t + half[i], value(segs[i + 1].shape)});
+            }
+            c.knots.push_back({segs.back().end, value(segs.back().shape)});
+            for (auto& k : c.knots) k.time = std::round(k.time * 1e9) / 1e9;
+            c.knots.erase(std::unique(c.knots.begin(), c.knots.end()), c.knots.end());
+            c.knots = simplifyKnots(c.knots, 1e-9);
+            out.channels.push_back(std::move(c));
+        }
+    return out;
+}
+
+Animation mergeChannels(const Animation& base, const Animation& over) {
+    Animation out = base;
+    for (const auto& c : over.channels) {
+        if (Channel* mine = out.find(c.parameter)) mine->knots = c.knots;
+        else out.channels.push_back(c);
+    }
+    return out;
+}
+
+} // namespace chartoon::core

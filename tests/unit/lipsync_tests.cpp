@@ -1,0 +1,118 @@
+// Lip-sync: mouth shapes into mouth motion through the repertoire's visemes, each blending
+// into the next and none lost, worked out by hand; and merged into an animation.
+#include "test_support.hpp"
+
+#include <chartoon/core/lipsync.hpp>
+#include <chartoon/error.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace chartoon;
+using namespace chartoon::core;
+namespace fs = std::filesystem;
+using Knots = std::vector<Knot>;
+
+namespace {
+
+const fs::path visemeDir = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/expressions/mouths/visemes";
+
+Profile mouth(const std::string& prefix = "") {
+    Profile p;
+    p.add({prefix + "mouth.open", "", "", 0, 0, 1, 0});
+    p.add({prefix + "mouth.smile", "", "", -1, 0, 1, 0});
+    p.add({prefix + "mouth.wide", "", "", -1, 0, 1, 0});
+    p.add({prefix + "mouth.upper", "", "", 0, 0, 1, 0});
+    return p;
+}
+
+Knots knots(const Animation& a, const std::string& id) {
+    const Channel* c = a.find(id);
+    REQUIRE(c);
+    return c->knots;
+}
+
+} // namespace
+
+TEST_CASE("lipsync: each shape blends into the next across their boundary, a brief one is held for half its time") {
+    const VisemeSet v = loadVisemes(visemeDir);
+    // Rest until 0.2 s, D (open 0.85) to 0.5, a brief A (closed) of 20 ms, C (open 0.42) to 1 s.
+    const std::vector<Label> cues{{0.2, 0.5, "D"}, {0.5, 0.52, "A"}, {0.52, 1.0, "C"}};
+    const Animation a = lipsync(cues, v, mouth(), {});
+    // Blends of 0.1 s, at most a quarter of the shapes beside them: 0.05 s either side of 0.2
+    // (rest lasts 0.2, D 0.3), 5 ms either side of 0.5 and of 0.52 (A lasts 20 ms).
+    CHECK(knots(a, "mouth.open") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.85}, {0.495, 0.85}, {0.505, 0}, {0.515, 0}, {0.525, 0.42}, {1, 0.42}});
+    // The smile is no shape's: the visemes leave it to other expressions.
+    CHECK_FALSE(a.find("mouth.smile"));
+    // mouth.wide: rest 0, D 0.1, A −0.15, C 0.2.
+    CHECK(knots(a, "mouth.wide") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.1}, {0.495, 0.1}, {0.505, -0.15}, {0.515, -0.15}, {0.525, 0.2}, {1, 0.2}});
+    // At half intensity each shape goes half as far from the neutral.
+    LipsyncOptions half;
+    half.intensity = 0.5;
+    CHECK(lipsync(cues, v, mouth(), half).find("mouth.open")->valueAt(0.3, 0) == Approx(0.425));
+    // With no blend, steps at the boundaries.
+    LipsyncOptions none;
+    none.blend = 0;
+    CHECK(knots(lipsync(cues, v, mouth(), none), "mouth.open") == Knots{{0, 0}, {0.2, 0}, {0.2, 0.85}, {0.5, 0.85}, {0.5, 0}, {0.52, 0}, {0.52, 0.42}, {1, 0.42}});
+}
+
+TEST_CASE("lipsync: point labels last until the next, overlaps end at the next start, a repeated shape is one, an unknown one rests") {
+    const VisemeSet v = loadVisemes(visemeDir);
+    LipsyncOptions o;
+    o.blend = 0;
+    Diagnostics w;
+    // D at 0 (a point: until 0.4), D again from 0.4 (one shape), C from 0.6 overlapping "Q" at 0.5.
+    const std::vector<Label> cues{{0, 0, "D"}, {0.4, 0.6, "D"}, {0.5, 0.8, "Q"}, {0.6, 1, "C"}};
+    const Animation a = lipsync(cues, v, mouth(), o, &w);
+    CHECK(knots(a, "mouth.open") == Knots{{0, 0.85}, {0.5, 0.85}, {0.5, 0}, {0.6, 0}, {0.6, 0.42}, {1, 0.42}});
+    REQUIRE(w.warnings().size() == 1);
+    CHECK_THAT(w.warnings()[0].what(), Catch::Contains("'Q' at 0.5 s is no mouth shape (A–H, X): the mouth rests there"));
+}
+
+TEST_CASE("lipsync: every mouth the shapes fit, or one by its prefix; what cannot be done is said") {
+    const VisemeSet v = loadVisemes(visemeDir);
+    Profile two = mouth("left.");
+    const Profile right = mouth("right.");
+    for (const auto& p : right.parameters()) two.add(p);
+    const std::vector<Label> cues{{0, 1, "D"}};
+    CHECK(lipsync(cues, v, two, {}).channels.size() == 6);
+    LipsyncOptions o;
+    o.prefix = "right.";
+    const Animation one = lipsync(cues, v, two, o);
+    CHECK(one.channels.size() == 3);
+    CHECK(one.find("right.mouth.open"));
+    o.prefix = "middle.";
+    CHECK_THROWS_WITH(lipsync(cues, v, two, o), Catch::Contains("do not fit the face under the prefix 'middle.'"));
+    Profile eyes;
+    eyes.add({"eye.open", "", "", 0, 1, 1, 0});
+    CHECK_THROWS_WITH(lipsync(cues, v, eyes, {}), Catch::Contains("fit no part of the face"));
+    // A face with a mouth that only opens: the rest is said, the opening done.
+    Profile opens;
+    opens.add({"mouth.open", "", "", 0, 0, 1, 0});
+    Diagnostics w;
+    CHECK(lipsync(cues, v, opens, {}, &w).channels.size() == 1);
+    CHECK(w.warnings().size() == 2); // no mouth.wide, no mouth.upper
+    // A folder lacking shapes names each one missing.
+    const fs::path partial = test::outputDir() / "visemes-partial";
+    fs::create_directories(partial);
+    fs::copy_file(visemeDir / "A.ctexpr", partial / "A.ctexpr", fs::copy_options::overwrite_existing);
+    try {
+        (void)loadVisemes(partial);
+        FAIL("accepted");
+    } catch (const Error& e) {
+        CHECK_THAT(e.what(), Catch::Contains("no mouth shape B (B.ctexpr)"));
+        CHECK_THAT(e.what(), Catch::Contains("no mouth shape X (X.ctexpr)"));
+    }
+}
+
+TEST_CASE("lipsync: merged into an animation, the mouth's channels are replaced and the rest kept") {
+    Animation base;
+    base.channel("mouth.open").knots = {{0, 0.3}};
+    base.channel("mouth.smile").knots = {{0, 0}, {1, 0.8}};
+    base.channel("brow.y").knots = {{0.5, 1}};
+    const Animation lip = lipsync({{0, 1, "D"}}, loadVisemes(visemeDir), mouth(), {});
+    const Animation m = mergeChannels(base, lip);
+    CHECK(m.find("mouth.open")->knots == lip.find("mouth.open")->knots);
+    CHECK(m.find("mouth.smile")->knots == base.find("mouth.smile")->knots);
+    CHECK(m.find("brow.y")->knots == base.find("brow.y")->knots);
+    CHECK(m.find("mouth.wide"));
+}
