@@ -14,12 +14,14 @@ packages=(
   # the player's live sources (VMC is OSC) and its sound (read by libsndfile, heard through PortAudio)
   liblo-dev libsndfile1-dev portaudio19-dev zlib1g-dev
   libavcodec-dev libavformat-dev libswscale-dev libswresample-dev libavutil-dev libavfilter-dev
+  # lip-sync from the sound alone: PocketSphinx and its US English model, speech resampled to 16 kHz
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libsamplerate0-dev
   # the studio
   libwxgtk3.2-dev
   # the score's text, the same glyphs on every machine (its golden picture depends on them)
   fonts-dejavu-core
-  # tests (the studio's under a virtual display)
-  catch2 python3 xvfb xauth ffmpeg
+  # tests (the studio's under a virtual display; speech synthesised with known phoneme times)
+  catch2 python3 xvfb xauth ffmpeg libespeak-ng-dev
 )
 
 missing=()

@@ -26,6 +26,7 @@ add_library(chartoon-sdk SHARED
   src/animation.cpp
   src/animation_file.cpp
   src/expression.cpp
+  src/phoneme_shapes.cpp
   src/movie_script.cpp
   src/operator.cpp
   src/importer.cpp

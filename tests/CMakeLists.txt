@@ -82,6 +82,11 @@ target_link_libraries(animation-tests PRIVATE chartoon-core chartoon-score-view)
 chartoon_add_test_suite(repertoire-tests unit/repertoire_tests.cpp)
 target_link_libraries(repertoire-tests PRIVATE chartoon-sheets chartoon-core)
 
+pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
+pkg_check_modules(TEST_SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+chartoon_add_test_suite(speech-tests unit/speech_tests.cpp)
+target_link_libraries(speech-tests PRIVATE chartoon-speech chartoon-core PkgConfig::ESPEAK PkgConfig::TEST_SNDFILE)
+
 chartoon_add_test_suite(live-tests unit/live_protocol_tests.cpp unit/live_input_tests.cpp unit/scene_tests.cpp)
 target_link_libraries(live-tests PRIVATE chartoon-player ZLIB::ZLIB)
 

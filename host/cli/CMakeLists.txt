@@ -1,4 +1,4 @@
-# The `chartoon` command: render (images, videos), pose, profile, validate, plugins, formats, channels, map, insert, library, sample, op, ops, bench, play (the Face Player, headless), send (files as live packets), express and expressions (expressions played on a face), contact-sheet (faces × expressions in one image), lipsync (mouth shapes into mouth motion).
+# The `chartoon` command: render (images, videos), pose, profile, validate, plugins, formats, channels, map, insert, library, sample, op, ops, bench, play (the Face Player, headless), send (files as live packets), express and expressions (expressions played on a face), contact-sheet (faces × expressions in one image), lipsync (mouth shapes, or speech recognised, into mouth motion).
 add_executable(chartoon
   main.cpp
   cli_support.cpp
@@ -20,6 +20,6 @@ add_executable(chartoon
   express_command.cpp
   contact_sheet_command.cpp
   lipsync_command.cpp)
-target_link_libraries(chartoon PRIVATE chartoon-player chartoon-mapping chartoon-score-view chartoon-sheets chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO chartoon_warnings)
+target_link_libraries(chartoon PRIVATE chartoon-player chartoon-mapping chartoon-score-view chartoon-sheets chartoon-speech chartoon-core chartoon-sdk CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::CAIRO chartoon_warnings)
 target_compile_definitions(chartoon PRIVATE CHARTOON_VERSION="${PROJECT_VERSION}")
 install(TARGETS chartoon RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

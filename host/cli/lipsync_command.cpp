@@ -7,9 +7,12 @@
 #include <chartoon/core/lipsync.hpp>
 #include <chartoon/core/part_library.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
+#include <chartoon/speech/sound_lipsync.hpp>
 #include <chartoon/xml.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -20,13 +23,13 @@ namespace fs = std::filesystem;
 
 Action addLipsyncCommand(CLI::App& app) {
     struct Args {
-        std::string face, labels, output, audio, merge, visemes, prefix, name;
+        std::string face, labels, output, audio, merge, visemes, prefix, name, transcript, transcriptFile, compare;
         double blend = 0.1, intensity = 1;
     };
     auto a = std::make_shared<Args>();
-    CLI::App* cmd = app.add_subcommand("lipsync", "Turn a lip-sync file's mouth shapes (Rhubarb, Papagayo, Audacity labels) into a face's mouth motion");
+    CLI::App* cmd = app.add_subcommand("lipsync", "Turn a lip-sync file's mouth shapes (Rhubarb, Papagayo, Audacity labels), or speech itself (WAV, OGG, FLAC), into a face's mouth motion");
     cmd->add_option("FACE", a->face, "The face (.ctface) or its profile (.ctprofile)")->required()->check(CLI::ExistingFile);
-    cmd->add_option("LABELS", a->labels, "A lip-sync file: Rhubarb's TSV, XML or JSON, a Papagayo .pgo, Audacity labels of shapes or phonemes")->required()->check(CLI::ExistingFile);
+    cmd->add_option("LABELS", a->labels, "A lip-sync file: Rhubarb's TSV, XML or JSON, a Papagayo .pgo, Audacity labels of shapes or phonemes; or the speech (.wav, .ogg, .flac), its phonemes recognised")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", a->output, "The .ctanim to write (with the label tracks and the sound)")->required();
     cmd->add_option("--audio", a->audio, "The sound the labels are of, kept in the animation for playing and exporting")->check(CLI::ExistingFile);
     cmd->add_option("--merge", a->merge, "An animation (.ctanim) to keep the rest of: its mouth channels are replaced, the rest kept")->check(CLI::ExistingFile);
@@ -35,6 +38,9 @@ Action addLipsyncCommand(CLI::App& app) {
     cmd->add_option("--blend", a->blend, "Seconds a shape takes to become the next (default 0.1)");
     cmd->add_option("--intensity", a->intensity, "0 to 1 (default 1)");
     cmd->add_option("--name", a->name, "The animation's name");
+    cmd->add_option("--transcript", a->transcript, "For speech: the words spoken, to align the phonemes to (English)");
+    cmd->add_option("--transcript-file", a->transcriptFile, "For speech: a text file of the words spoken")->check(CLI::ExistingFile);
+    cmd->add_option("--compare", a->compare, "A lip-sync file of the same speech: say how much of the time the two show the same mouth shape")->check(CLI::ExistingFile);
     return [a] {
         if (fs::path(a->output).extension() != ".ctanim") throw UserError("lipsync writes an animation (.ctanim), not '" + a->output + "'");
         if (!(a->blend >= 0 && a->blend <= 1)) throw UserError("--blend is 0 to 1 s");
@@ -44,12 +50,30 @@ Action addLipsyncCommand(CLI::App& app) {
         const core::VisemeSet shapes = core::loadVisemes(visemes);
 
         Diagnostics warnings;
-        const ImportedData in = registry().importFile(a->labels, &warnings);
+        std::string ext = fs::path(a->labels).extension().string();
+        for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        const bool sound = ext == ".wav" || ext == ".ogg" || ext == ".oga" || ext == ".flac" || ext == ".aiff" || ext == ".aif";
+        if (!sound && (!a->transcript.empty() || !a->transcriptFile.empty()))
+            throw UserError("--transcript is for speech (a .wav, .ogg or .flac): a lip-sync file has its shapes already");
+        ImportedData in;
+        double byLoudness = -1;
+        if (sound) {
+            speech::RecogniserOptions ro;
+            ro.transcript = a->transcript;
+            if (!a->transcriptFile.empty()) ro.transcript += " " + readInputFile(a->transcriptFile, 1 << 20, "transcript");
+            speech::SoundLipsync heard = speech::lipsyncFromSound(a->labels, ro, &warnings);
+            byLoudness = heard.loudnessShare;
+            in.labels = {std::move(heard.phonemes), std::move(heard.mouth)};
+            if (a->audio.empty()) a->audio = a->labels; // the speech is the sound
+        } else {
+            in = registry().importFile(a->labels, &warnings);
+        }
         const LabelTrack* mouth = nullptr;
         for (const auto& t : in.labels)
             if (t.name == "mouth") mouth = &t;
         if (!mouth || mouth->labels.empty())
-            throw Error("no mouth shapes in it: a lip-sync file of shapes (A–H, X) or of phonemes (Preston Blair's, CMU's) is needed", a->labels);
+            throw Error(sound ? "no speech heard in it" : "no mouth shapes in it: a lip-sync file of shapes (A–H, X) or of phonemes (Preston Blair's, CMU's) is needed",
+                        a->labels);
 
         core::LipsyncOptions o;
         o.blend = a->blend;
@@ -74,7 +98,21 @@ Action addLipsyncCommand(CLI::App& app) {
         saveAnimationFile(out, a->output);
         std::cout << "wrote " << a->output << ": " << mouth->labels.size() << " mouth shapes on " << motion.channels.size()
                   << (motion.channels.size() == 1 ? " channel, " : " channels, ") << formatNumber(std::round(out.animation.duration() * 1000) / 1000)
-                  << " s\n";
+                  << " s";
+        if (byLoudness >= 0) std::cout << " (" << formatNumber(std::round(byLoudness * 1000) / 10) << "% of the time by loudness, where no phoneme was heard)";
+        std::cout << "\n";
+        if (!a->compare.empty()) {
+            const ImportedData known = registry().importFile(a->compare);
+            const LabelTrack* theirs = nullptr;
+            for (const auto& t : known.labels)
+                if (t.name == "mouth") theirs = &t;
+            if (!theirs) throw Error("no mouth shapes in it to compare with", a->compare);
+            double end = 0;
+            for (const auto* t : {theirs, mouth})
+                for (const auto& l : t->labels) end = std::max(end, l.end);
+            std::cout << "the same mouth shape as " << a->compare << " for " << formatNumber(std::round(core::shapeAgreement(mouth->labels, theirs->labels, end) * 1000) / 10)
+                      << "% of " << formatNumber(std::round(end * 1000) / 1000) << " s\n";
+        }
         return 0;
     };
 }

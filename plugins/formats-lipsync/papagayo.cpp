@@ -1,6 +1,6 @@
 #include "papagayo.hpp"
 #include "mouth_cues.hpp"
-#include "phoneme_shapes.hpp"
+#include <chartoon/phoneme_shapes.hpp>
 
 #include <chartoon/error.hpp>
 #include <chartoon/input_file.hpp>

@@ -124,6 +124,28 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
     return out;
 }
 
+double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, double duration) {
+    if (!(duration > 0)) return 0;
+    // Every boundary of either track cuts [0, duration] into spans of one shape each.
+    std::vector<double> cuts{0, duration};
+    for (const auto* track : {&a, &b})
+        for (const auto& l : *track)
+            for (double t : {l.start, l.end})
+                if (t > 0 && t < duration) cuts.push_back(t);
+    std::sort(cuts.begin(), cuts.end());
+    auto shapeAt = [](const std::vector<Label>& track, double t) -> std::string {
+        for (const auto& l : track)
+            if (l.start <= t && t < l.end) return l.text;
+        return "X";
+    };
+    double same = 0;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double mid = (cuts[i] + cuts[i + 1]) / 2;
+        if (shapeAt(a, mid) == shapeAt(b, mid)) same += cuts[i + 1] - cuts[i];
+    }
+    return same / duration;
+}
+
 Animation mergeChannels(const Animation& base, const Animation& over) {
     Animation out = base;
     for (const auto& c : over.channels) {

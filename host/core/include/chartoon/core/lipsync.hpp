@@ -46,6 +46,10 @@ struct LipsyncOptions {
 Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, const Profile& profile, const LipsyncOptions& options,
                   Diagnostics* warnings = nullptr);
 
+// The share of [0, duration] over which two tracks of mouth shapes show the same shape (the
+// time neither covers is rest, X): how well a recognised lip-sync agrees with a known one.
+double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, double duration);
+
 // The animation with the lip-sync's channels in place of its own of the same parameters; the
 // rest of it (brows, eyes, a smile) kept.
 Animation mergeChannels(const Animation& base, const Animation& over);

@@ -1,8 +1,8 @@
-#include "phoneme_shapes.hpp"
+#include <chartoon/phoneme_shapes.hpp>
 
 #include <cctype>
 
-namespace chartoon::formats {
+namespace chartoon {
 
 namespace {
 
@@ -68,4 +68,4 @@ std::optional<std::string> shapeOfPhoneme(std::string_view phoneme, PhonemeSet s
     return s ? std::optional<std::string>(s) : std::nullopt;
 }
 
-} // namespace chartoon::formats
+} // namespace chartoon
