@@ -39,12 +39,12 @@ void applyAssignments(const Face& face, ParameterValues& values, const std::vect
     }
 }
 
-std::pair<int, int> parseSize(const std::string& text) {
+std::pair<int, int> parseSize(const std::string& text, const std::string& option, int least, int most) {
     auto x = text.find_first_of("xX");
     auto w = x == std::string::npos ? std::nullopt : parseNumber(std::string_view(text).substr(0, x));
     auto h = x == std::string::npos ? std::nullopt : parseNumber(std::string_view(text).substr(x + 1));
-    if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != static_cast<int>(*w) || *h != static_cast<int>(*h))
-        throw UserError("--size takes WIDTHxHEIGHT in whole pixels from 1 to 16384, like 640x480, not '" + text + "'");
+    if (!w || !h || *w < least || *h < least || *w > most || *h > most || *w != static_cast<int>(*w) || *h != static_cast<int>(*h))
+        throw UserError(option + " takes WIDTHxHEIGHT in whole pixels from " + std::to_string(least) + " to " + std::to_string(most) + ", like 640x480, not '" + text + "'");
     return {static_cast<int>(*w), static_cast<int>(*h)};
 }
 

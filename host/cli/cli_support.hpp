@@ -29,7 +29,7 @@ Registry& registry(bool quiet = false);
 void applyAssignments(const Face& face, ParameterValues& values, const std::vector<std::string>& sets);
 
 // "640x480"
-std::pair<int, int> parseSize(const std::string& text);
+std::pair<int, int> parseSize(const std::string& text, const std::string& option = "--size", int least = 1, int most = 16384);
 // A colour, or "none" for transparent.
 std::optional<Colour> parseBackground(const std::string& text);
 

@@ -28,7 +28,7 @@ Action addContactSheetCommand(CLI::App& app) {
     auto a = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("contact-sheet", "Draw faces (rows) at the apex of expressions (columns) into one PNG, to look at a repertoire");
     cmd->add_option("FACE", a->faces, "Faces (.ctface) or parts (.ctpart, drawn alone), one row each")->required()->check(CLI::ExistingFile);
-    cmd->add_option("-x,--expressions", a->expressions, "Expressions (.ctexpr), or folders of them (in name order), one column each, in the order given")->required();
+    cmd->add_option("-x,--expressions", a->expressions, "Expressions (.ctexpr), or folders of them (and their subfolders, in path order), one column each, in the order given")->required();
     cmd->add_option("-o,--output", a->output, "The PNG to write")->required();
     cmd->add_option("--cell", a->cell, "Size of a cell in pixels (default 200x150)")->type_name("WxH");
     cmd->add_option("--intensity", a->intensity, "0 to 1 (default 1)");
@@ -37,13 +37,13 @@ Action addContactSheetCommand(CLI::App& app) {
     return [a] {
         if (fs::path(a->output).extension() != ".png") throw UserError("contact-sheet writes a .png, not '" + a->output + "'");
         if (!(a->intensity >= 0 && a->intensity <= 1)) throw UserError("--intensity is from 0 to 1");
-        const auto [cw, ch] = parseSize(a->cell);
+        const auto [cw, ch] = parseSize(a->cell, "--cell", 16, 4096);
         std::vector<fs::path> files;
         for (const auto& e : a->expressions) {
             std::error_code ec;
             if (fs::is_directory(e, ec)) {
                 std::vector<fs::path> in;
-                for (const auto& d : fs::directory_iterator(e, ec))
+                for (const auto& d : fs::recursive_directory_iterator(e, ec))
                     if (d.path().extension() == ".ctexpr") in.push_back(d.path());
                 std::sort(in.begin(), in.end());
                 if (in.empty()) throw UserError("no .ctexpr in " + e);
@@ -66,7 +66,10 @@ Action addContactSheetCommand(CLI::App& app) {
         for (std::size_t i = 0; i < faces.size(); ++i) rows.push_back({fs::path(a->faces[i]).stem().string(), &faces[i]});
         std::vector<sheets::SheetColumn> columns;
         if (!a->noNeutral) columns.push_back({"neutral", nullptr});
-        for (const auto& x : xs) columns.push_back({x.name, &x});
+        // Columns of several features are named with their feature: "brow anger", "eye anger".
+        bool features = false;
+        for (const auto& x : xs) features = features || x.feature != xs.front().feature;
+        for (const auto& x : xs) columns.push_back({features && !x.feature.empty() ? x.feature + " " + x.name : x.name, &x});
         sheets::SheetOptions o;
         o.cellWidth = cw;
         o.cellHeight = ch;
@@ -78,9 +81,10 @@ Action addContactSheetCommand(CLI::App& app) {
                 std::vector<std::string> missing;
                 (void)sheets::valuesAtApex(*r.face, x, 1, &missing);
                 if (core::fittingPrefixes(x, r.face->profile).empty())
-                    std::cerr << "chartoon: note: '" << x.name << "' does not fit " << r.label << "\n";
+                    std::cerr << "chartoon: note: '" << x.name << "'" << (x.feature.empty() ? "" : " (" + x.feature + ")") << " does not fit " << r.label << "\n";
                 else if (!missing.empty())
-                    std::cerr << "chartoon: note: '" << x.name << "' on " << r.label << " lacks " << missing.size() << " of its parameters\n";
+                    std::cerr << "chartoon: note: '" << x.name << "'" << (x.feature.empty() ? "" : " (" + x.feature + ")") << " on " << r.label
+                              << ": the face lacks " << missing.size() << " of its parameters\n";
             }
         const RasterCanvas sheet = sheets::drawContactSheet(rows, columns, o);
         sheet.writePng(a->output);

@@ -114,8 +114,17 @@ Action addExpressionsCommand(CLI::App& app) {
             }
             ++readable;
             const auto prefixes = core::fittingPrefixes(x, profile);
-            std::string shown = fs::relative(f, dirs.front()).generic_string();
-            if (shown.rfind("..", 0) == 0) shown = f.string();
+            // Shown relative to the folder it was found in; a file named on its own, as given.
+            std::string shown = f.string();
+            for (const auto& d : dirs) {
+                std::error_code ec;
+                if (!fs::is_directory(d, ec)) continue;
+                const std::string r = fs::relative(f, d, ec).generic_string();
+                if (!ec && !r.empty() && r != "." && r.rfind("..", 0) != 0) {
+                    shown = r;
+                    break;
+                }
+            }
             const std::string about = shown + "  " + x.name + (x.feature.empty() ? "" : " (" + x.feature + ")") + "  " + blendName(x.blend) + ", " +
                                       formatNumber(std::round(x.envelope.length() * 1000) / 1000) + " s";
             if (!prefixes.empty()) {

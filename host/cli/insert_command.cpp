@@ -17,6 +17,7 @@ namespace {
 struct InsertArgs {
     std::string face, part, at, flip, prefix, id, layer = "fg0", output;
     double scale = 1;
+    bool share = false;
 };
 
 Point parsePoint(const std::string& text) {
@@ -46,6 +47,7 @@ int run(const InsertArgs& a) {
         o.flip = a.flip[0];
     }
     o.prefix = a.prefix;
+    o.shareParameters = a.share;
     o.id = a.id;
     auto layer = Layer::parse(a.layer);
     if (!layer) throw UserError("--layer takes fg0–fg9 or bg0–bg9, not '" + a.layer + "'");
@@ -70,6 +72,7 @@ Action addInsertCommand(CLI::App& app) {
     cmd->add_option("--flip", a->flip, "Mirror it: h (left-right) or v (upside down)")->type_name("h|v");
     cmd->add_option("--prefix", a->prefix, "Prefix for its parameter and component ids, e.g. left.")->type_name("P");
     cmd->add_option("--id", a->id, "Id of the new composite (default: prefix + part name)");
+    cmd->add_flag("--share-parameters", a->share, "The prefix goes on its components only: its parameters keep their ids and are shared with the face's (both eyes on one eye.open)");
     cmd->add_option("--layer", a->layer, "Layer of the new composite (default fg0)");
     cmd->add_option("-o,--output", a->output, "The face to write (may be FACE itself)")->required()->type_name("OUT");
     return [a] { return run(*a); };

@@ -25,26 +25,40 @@ Action addLipsyncCommand(CLI::App& app) {
     struct Args {
         std::string face, labels, output, audio, merge, visemes, prefix, name, transcript, transcriptFile, compare;
         double blend = 0.1, intensity = 1;
+        bool transcriptGiven = false;
     };
     auto a = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("lipsync", "Turn a lip-sync file's mouth shapes (Rhubarb, Papagayo, Audacity labels), or speech itself (WAV, OGG, FLAC), into a face's mouth motion");
     cmd->add_option("FACE", a->face, "The face (.ctface) or its profile (.ctprofile)")->required()->check(CLI::ExistingFile);
-    cmd->add_option("LABELS", a->labels, "A lip-sync file: Rhubarb's TSV, XML or JSON, a Papagayo .pgo, Audacity labels of shapes or phonemes; or the speech (.wav, .ogg, .flac), its phonemes recognised")->required()->check(CLI::ExistingFile);
+    cmd->add_option("LABELS", a->labels, "A lip-sync file: Rhubarb's TSV, XML or JSON, a Papagayo .pgo, Audacity labels of shapes or phonemes; or the speech (.wav, .ogg, .flac, .aiff), its phonemes recognised (about three times as long as the speech takes)")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", a->output, "The .ctanim to write (with the label tracks and the sound)")->required();
     cmd->add_option("--audio", a->audio, "The sound the labels are of, kept in the animation for playing and exporting")->check(CLI::ExistingFile);
-    cmd->add_option("--merge", a->merge, "An animation (.ctanim) to keep the rest of: its mouth channels are replaced, the rest kept")->check(CLI::ExistingFile);
+    cmd->add_option("--merge", a->merge, "An animation (.ctanim) to speak in: its mouth channels follow the speech while it lasts, the rest of it kept")->check(CLI::ExistingFile);
     cmd->add_option("--visemes", a->visemes, "The folder of the nine mouth shapes, A.ctexpr … H.ctexpr and X.ctexpr (default: the repertoire's)");
     cmd->add_option("--prefix", a->prefix, "Only the mouth under this prefix (default: every mouth the shapes fit)");
-    cmd->add_option("--blend", a->blend, "Seconds a shape takes to become the next (default 0.1)");
+    cmd->add_option("--blend", a->blend, "Seconds a shape takes to become the next, 0 to 1 (default 0.1)");
     cmd->add_option("--intensity", a->intensity, "0 to 1 (default 1)");
     cmd->add_option("--name", a->name, "The animation's name");
-    cmd->add_option("--transcript", a->transcript, "For speech: the words spoken, to align the phonemes to (English)");
+    cmd->add_option("--transcript", a->transcript, "For speech: the words spoken, to align the phonemes to (English)")->each([a](const std::string&) { a->transcriptGiven = true; });
     cmd->add_option("--transcript-file", a->transcriptFile, "For speech: a text file of the words spoken")->check(CLI::ExistingFile);
     cmd->add_option("--compare", a->compare, "A lip-sync file of the same speech: say how much of the time the two show the same mouth shape")->check(CLI::ExistingFile);
     return [a] {
         if (fs::path(a->output).extension() != ".ctanim") throw UserError("lipsync writes an animation (.ctanim), not '" + a->output + "'");
         if (!(a->blend >= 0 && a->blend <= 1)) throw UserError("--blend is 0 to 1 s");
         if (!(a->intensity >= 0 && a->intensity <= 1)) throw UserError("--intensity is from 0 to 1");
+        if (!a->merge.empty() && fs::path(a->merge).extension() != ".ctanim") throw UserError("--merge takes an animation (.ctanim), not '" + a->merge + "'");
+        if (!a->transcript.empty() && !a->transcriptFile.empty()) throw UserError("--transcript and --transcript-file are two ways to say one thing: give one");
+        if (a->transcriptGiven && a->transcript.find_first_not_of(" \t\r\n") == std::string::npos && a->transcriptFile.empty())
+            throw UserError("--transcript is empty: give the words spoken, or leave it out to recognise them freely");
+        // What to compare with is read first: a mistake there should not cost a recognition.
+        const LabelTrack* theirs = nullptr;
+        ImportedData known;
+        if (!a->compare.empty()) {
+            known = registry().importFile(a->compare);
+            for (const auto& t : known.labels)
+                if (t.name == "mouth") theirs = &t;
+            if (!theirs) throw Error("no mouth shapes in it to compare with", a->compare);
+        }
         const Profile profile = loadProfileOf(a->face);
         const fs::path visemes = a->visemes.empty() ? core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes" : fs::path(a->visemes);
         const core::VisemeSet shapes = core::loadVisemes(visemes);
@@ -83,7 +97,8 @@ Action addLipsyncCommand(CLI::App& app) {
 
         AnimationFile out;
         if (!a->merge.empty()) out = loadAnimationFile(a->merge, &warnings);
-        out.animation = core::mergeChannels(out.animation, motion);
+        const auto [from, to] = core::speechSpan(mouth->labels, a->blend);
+        if (from <= to) out.animation = core::mergeChannels(out.animation, motion, from, to);
         if (!a->name.empty()) out.animation.name = a->name;
         else if (out.animation.name.empty()) out.animation.name = fs::path(a->labels).stem().string();
         // The lip-sync file's tracks (mouth, words, phrases…) beside the animation's own; one
@@ -101,12 +116,7 @@ Action addLipsyncCommand(CLI::App& app) {
                   << " s";
         if (byLoudness >= 0) std::cout << " (" << formatNumber(std::round(byLoudness * 1000) / 10) << "% of the time by loudness, where no phoneme was heard)";
         std::cout << "\n";
-        if (!a->compare.empty()) {
-            const ImportedData known = registry().importFile(a->compare);
-            const LabelTrack* theirs = nullptr;
-            for (const auto& t : known.labels)
-                if (t.name == "mouth") theirs = &t;
-            if (!theirs) throw Error("no mouth shapes in it to compare with", a->compare);
+        if (theirs) {
             double end = 0;
             for (const auto* t : {theirs, mouth})
                 for (const auto& l : t->labels) end = std::max(end, l.end);

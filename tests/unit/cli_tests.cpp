@@ -563,7 +563,10 @@ TEST_CASE("lipsync: the Papagayo example's mouth shapes become a mouth's motion,
     const AnimationFile m = loadAnimationFile(merged);
     CHECK(m.animation.name == "base");
     CHECK(m.animation.find("mouth.smile")->knots == base.find("mouth.smile")->knots);
-    CHECK(m.animation.find("mouth.open")->knots == f.animation.find("mouth.open")->knots);
+    // While the speech lasts, the speech's mouth; after it, the animation's own again.
+    for (const Label& l : track("mouth")->labels)
+        if (l.text == "C" && l.end - l.start >= 0.1) CHECK(m.animation.find("mouth.open")->valueAt((l.start + l.end) / 2, 0) == Approx(0.42));
+    CHECK(m.animation.find("mouth.open")->valueAt(f.animation.duration() + 0.5, 0) == 1);
 
     // Mistakes: not an animation to write, a file without mouth shapes, a prefix the face lacks.
     CHECK(test::runChartoon("lipsync " + card + " " + q(pgo) + " -o " + q(test::outputDir() / "x.mp4")).status == 2);
@@ -573,6 +576,17 @@ TEST_CASE("lipsync: the Papagayo example's mouth shapes become a mouth's motion,
     const auto prefix = test::runChartoon("lipsync " + card + " " + q(pgo) + " --prefix left. -o " + q(test::outputDir() / "n.ctanim"));
     CHECK(prefix.status == 1);
     CHECK_THAT(prefix.err, Catch::Contains("under the prefix 'left.'"));
+    CHECK_FALSE(fs::exists(test::outputDir() / "n.ctanim"));
+    // Checked before anything is heard or written: --merge of what is no animation, a comparison
+    // with a file of no mouth shapes, two transcripts or an empty one.
+    const auto merge = test::runChartoon("lipsync " + card + " " + q(pgo) + " --merge " + q(pgo) + " -o " + q(test::outputDir() / "n.ctanim"));
+    CHECK(merge.status == 2);
+    CHECK_THAT(merge.err, Catch::Contains("--merge takes an animation (.ctanim)"));
+    const auto compare = test::runChartoon("lipsync " + card + " " + q(wav) + " --compare " + q(src + "/repertoire/animations/default.ctanim") + " -o " + q(test::outputDir() / "n.ctanim"));
+    CHECK(compare.status == 1);
+    CHECK_THAT(compare.err, Catch::Contains("no mouth shapes in it to compare with"));
+    CHECK(test::runChartoon("lipsync " + card + " " + q(wav) + " --transcript hi --transcript-file " + q(src + "/README.md") + " -o " + q(test::outputDir() / "n.ctanim")).status == 2);
+    CHECK_THAT(test::runChartoon("lipsync " + card + " " + q(wav) + " --transcript \"\" -o " + q(test::outputDir() / "n.ctanim")).err, Catch::Contains("--transcript is empty"));
     CHECK_FALSE(fs::exists(test::outputDir() / "n.ctanim"));
 }
 
@@ -615,7 +629,7 @@ TEST_CASE("express and expressions: a timeline becomes an animation chartoon ren
     CHECK_THAT(list.out, Catch::Contains("eyes/blink.ctexpr  blink (eye)  overwrite, 0.2 s  fits left., right."));
     CHECK_THAT(list.out, Catch::Contains("mouths/smile.ctexpr  smile (mouth)  add, 2.1 s  fits as it is"));
     const auto lacking = test::runChartoon("expressions " + def + " --all");
-    CHECK_THAT(lacking.out, Catch::Contains("eyes/blink.ctexpr  blink (eye)  overwrite, 0.2 s  does not fit: it has none of eye.open under any prefix"));
+    CHECK_THAT(lacking.out, Catch::Contains("eyes/blink.ctexpr  blink (eye)  overwrite, 0.2 s  does not fit: the face has none of eye.open under any prefix"));
 
     // validate reads expressions and timelines (and every expression a timeline names), and
     // says of an animation's sound that is not there.

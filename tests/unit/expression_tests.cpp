@@ -134,7 +134,7 @@ TEST_CASE("expressions: an expression fits a face under the prefixes its feature
     Profile none;
     none.add({"nose.flare", "", "", 0, 0, 1, 0});
     CHECK(fittingPrefixes(smile, none).empty());
-    CHECK(whyNoFit(smile, none) == "it has none of mouth.smile, mouth.open under any prefix");
+    CHECK(whyNoFit(smile, none) == "the face has none of mouth.smile, mouth.open under any prefix");
 }
 
 TEST_CASE("expressions: on a face lacking some of its parameters, the rest is applied and the lack is warned") {
@@ -236,7 +236,7 @@ TEST_CASE("expressions: a timeline plays on the round face, both eyes blinking, 
     Diagnostics lacking;
     const Animation d = expressTimeline(loadTimeline(file), file.string(), def.profile, {}, &lacking);
     REQUIRE(lacking.warnings().size() == 2);
-    CHECK_THAT(lacking.warnings()[0].what(), Catch::Contains("greeting.cttimeline:8: 'blink' fits no part of the face (it has none of eye.open"));
+    CHECK_THAT(lacking.warnings()[0].what(), Catch::Contains("greeting.cttimeline:8: 'blink' fits no part of the face (the face has none of eye.open"));
     CHECK_THAT(lacking.warnings()[1].what(), Catch::Contains("greeting.cttimeline:9: 'blink' does not fit the face under the prefix 'right.'"));
     CHECK(d.find("mouth.smile") != nullptr);
     // An entry whose file is missing is refused at its line.

@@ -40,11 +40,13 @@ TEST_CASE("lipsync: each shape blends into the next across their boundary, a bri
     const Animation a = lipsync(cues, v, mouth(), {});
     // Blends of 0.1 s, at most a quarter of the shapes beside them: 0.05 s either side of 0.2
     // (rest lasts 0.2, D 0.3), 5 ms either side of 0.5 and of 0.52 (A lasts 20 ms).
-    CHECK(knots(a, "mouth.open") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.85}, {0.495, 0.85}, {0.505, 0}, {0.515, 0}, {0.525, 0.42}, {1, 0.42}});
+    // After the last shape, back to rest over 0.1 s: C lasts 0.48, the rest 0.1, so 25 ms either
+    // side of 1 s.
+    CHECK(knots(a, "mouth.open") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.85}, {0.495, 0.85}, {0.505, 0}, {0.515, 0}, {0.525, 0.42}, {0.975, 0.42}, {1.025, 0}, {1.1, 0}});
     // The smile is no shape's: the visemes leave it to other expressions.
     CHECK_FALSE(a.find("mouth.smile"));
     // mouth.wide: rest 0, D 0.1, A −0.15, C 0.2.
-    CHECK(knots(a, "mouth.wide") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.1}, {0.495, 0.1}, {0.505, -0.15}, {0.515, -0.15}, {0.525, 0.2}, {1, 0.2}});
+    CHECK(knots(a, "mouth.wide") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.1}, {0.495, 0.1}, {0.505, -0.15}, {0.515, -0.15}, {0.525, 0.2}, {0.975, 0.2}, {1.025, 0}, {1.1, 0}});
     // At half intensity each shape goes half as far from the neutral.
     LipsyncOptions half;
     half.intensity = 0.5;
@@ -52,7 +54,7 @@ TEST_CASE("lipsync: each shape blends into the next across their boundary, a bri
     // With no blend, steps at the boundaries.
     LipsyncOptions none;
     none.blend = 0;
-    CHECK(knots(lipsync(cues, v, mouth(), none), "mouth.open") == Knots{{0, 0}, {0.2, 0}, {0.2, 0.85}, {0.5, 0.85}, {0.5, 0}, {0.52, 0}, {0.52, 0.42}, {1, 0.42}});
+    CHECK(knots(lipsync(cues, v, mouth(), none), "mouth.open") == Knots{{0, 0}, {0.2, 0}, {0.2, 0.85}, {0.5, 0.85}, {0.5, 0}, {0.52, 0}, {0.52, 0.42}, {1, 0.42}, {1, 0}, {1.1, 0}});
 }
 
 TEST_CASE("lipsync: point labels last until the next, overlaps end at the next start, a repeated shape is one, an unknown one rests") {
@@ -63,7 +65,7 @@ TEST_CASE("lipsync: point labels last until the next, overlaps end at the next s
     // D at 0 (a point: until 0.4), D again from 0.4 (one shape), C from 0.6 overlapping "Q" at 0.5.
     const std::vector<Label> cues{{0, 0, "D"}, {0.4, 0.6, "D"}, {0.5, 0.8, "Q"}, {0.6, 1, "C"}};
     const Animation a = lipsync(cues, v, mouth(), o, &w);
-    CHECK(knots(a, "mouth.open") == Knots{{0, 0.85}, {0.5, 0.85}, {0.5, 0}, {0.6, 0}, {0.6, 0.42}, {1, 0.42}});
+    CHECK(knots(a, "mouth.open") == Knots{{0, 0.85}, {0.5, 0.85}, {0.5, 0}, {0.6, 0}, {0.6, 0.42}, {1, 0.42}, {1, 0}, {1.1, 0}});
     REQUIRE(w.warnings().size() == 1);
     CHECK_THAT(w.warnings()[0].what(), Catch::Contains("'Q' at 0.5 s is no mouth shape (A–H, X): the mouth rests there"));
 }
@@ -81,7 +83,7 @@ TEST_CASE("lipsync: every mouth the shapes fit, or one by its prefix; what canno
     CHECK(one.channels.size() == 3);
     CHECK(one.find("right.mouth.open"));
     o.prefix = "middle.";
-    CHECK_THROWS_WITH(lipsync(cues, v, two, o), Catch::Contains("do not fit the face under the prefix 'middle.'"));
+    CHECK_THROWS_WITH(lipsync(cues, v, two, o), Catch::Contains("do not fit the face under the prefix 'middle.' (they fit 'left.', 'right.')"));
     Profile eyes;
     eyes.add({"eye.open", "", "", 0, 1, 1, 0});
     CHECK_THROWS_WITH(lipsync(cues, v, eyes, {}), Catch::Contains("fit no part of the face"));
@@ -104,15 +106,22 @@ TEST_CASE("lipsync: every mouth the shapes fit, or one by its prefix; what canno
     }
 }
 
-TEST_CASE("lipsync: merged into an animation, the mouth's channels are replaced and the rest kept") {
+TEST_CASE("lipsync: merged into an animation, the mouth follows the speech while it lasts and the rest is kept") {
     Animation base;
-    base.channel("mouth.open").knots = {{0, 0.3}};
+    base.channel("mouth.open").knots = {{0, 0.3}, {10, 0.3}};
     base.channel("mouth.smile").knots = {{0, 0}, {1, 0.8}};
     base.channel("brow.y").knots = {{0.5, 1}};
-    const Animation lip = lipsync({{0, 1, "D"}}, loadVisemes(visemeDir), mouth(), {});
-    const Animation m = mergeChannels(base, lip);
-    CHECK(m.find("mouth.open")->knots == lip.find("mouth.open")->knots);
+    const std::vector<Label> cues{{1, 2, "D"}};
+    // The speech spans 0.9 (the blend before D) to 2.1 (the rest after it). Within, the
+    // lip-sync's knots: D's rise at 0.95–1.05, its fall back to rest at 1.975–2.025.
+    const auto [from, to] = speechSpan(cues, 0.1);
+    CHECK(from == Approx(0.9));
+    CHECK(to == Approx(2.1));
+    const Animation lip = lipsync(cues, loadVisemes(visemeDir), mouth(), {});
+    const Animation m = mergeChannels(base, lip, from, to);
+    CHECK(m.find("mouth.open")->knots == Knots{{0, 0.3}, {0.9, 0.3}, {0.95, 0}, {1.05, 0.85}, {1.975, 0.85}, {2.025, 0}, {2.1, 0.3}, {10, 0.3}});
     CHECK(m.find("mouth.smile")->knots == base.find("mouth.smile")->knots);
     CHECK(m.find("brow.y")->knots == base.find("brow.y")->knots);
-    CHECK(m.find("mouth.wide"));
+    CHECK(m.find("mouth.wide")->knots == lip.find("mouth.wide")->knots); // none of its own: the lip-sync's
+    CHECK(speechSpan({{0, 1, "X"}}, 0.1).first > speechSpan({{0, 1, "X"}}, 0.1).second);
 }

@@ -37,7 +37,7 @@ std::string whyNoFit(const Expression& x, const Profile& profile) {
     (void)profile;
     std::string ids;
     for (const auto& t : x.targets) ids += (ids.empty() ? "" : ", ") + t.parameter;
-    return "it has none of " + ids + " under any prefix";
+    return "the face has none of " + ids + " under any prefix";
 }
 
 std::vector<std::string> missingTargets(const Expression& x, const Profile& profile, const std::string& prefix) {

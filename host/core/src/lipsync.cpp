@@ -75,11 +75,17 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
     }
     Animation out;
     if (segs.empty()) return out;
+    // Speech ends at rest: a last shape that is not X goes back to it, as Rhubarb's files end.
+    if (segs.back().shape != "X") segs.push_back({segs.back().end, segs.back().end + std::max(o.blend, 0.1), "X"});
 
     std::vector<std::string> prefixes = fittingPrefixes(visemes.shapes.at("A"), profile);
     if (!o.prefix.empty()) {
-        if (std::find(prefixes.begin(), prefixes.end(), o.prefix) == prefixes.end())
-            throw Error("the mouth shapes do not fit the face under the prefix '" + o.prefix + "'");
+        if (std::find(prefixes.begin(), prefixes.end(), o.prefix) == prefixes.end()) {
+            std::string fit;
+            for (const auto& p : prefixes) fit += (fit.empty() ? "" : ", ") + (p.empty() ? std::string("with no prefix") : "'" + p + "'");
+            throw Error("the mouth shapes do not fit the face under the prefix '" + o.prefix + "'" +
+                        (fit.empty() ? std::string(" (nor under any other)") : " (they fit " + fit + ")"));
+        }
         prefixes = {o.prefix};
     }
     if (prefixes.empty()) throw Error("the mouth shapes fit no part of the face (" + whyNoFit(visemes.shapes.at("A"), profile) + ")");
@@ -146,13 +152,40 @@ double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, 
     return same / duration;
 }
 
-Animation mergeChannels(const Animation& base, const Animation& over) {
+Animation mergeChannels(const Animation& base, const Animation& over, double from, double to) {
     Animation out = base;
     for (const auto& c : over.channels) {
-        if (Channel* mine = out.find(c.parameter)) mine->knots = c.knots;
-        else out.channels.push_back(c);
+        Channel* mine = out.find(c.parameter);
+        if (!mine || mine->knots.empty()) {
+            out.channel(c.parameter).knots = c.knots;
+            continue;
+        }
+        // Its own up to `from`, the lip-sync's within, its own again from `to`: each side
+        // joined by a straight line to the other's next knot.
+        const double neutral = 0; // unused: both channels have knots
+        std::vector<Knot> k;
+        for (const auto& x : mine->knots)
+            if (x.time < from) k.push_back(x);
+        k.push_back({from, mine->valueAt(from, neutral)});
+        for (const auto& x : c.knots)
+            if (x.time > from && x.time < to) k.push_back(x);
+        k.push_back({to, mine->valueAt(to, neutral)});
+        for (const auto& x : mine->knots)
+            if (x.time > to) k.push_back(x);
+        mine->knots = simplifyKnots(k, 1e-9);
     }
     return out;
+}
+
+std::pair<double, double> speechSpan(const std::vector<Label>& mouth, double blend) {
+    double from = 1e300, to = -1e300;
+    for (const auto& l : mouth)
+        if (l.text != "X") {
+            from = std::min(from, l.start);
+            to = std::max(to, l.end);
+        }
+    if (from > to) return {1, 0};
+    return {std::max(0.0, from - blend), to + std::max(blend, 0.1)};
 }
 
 } // namespace chartoon::core

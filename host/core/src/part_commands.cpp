@@ -44,13 +44,15 @@ PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions
             throw Error("the prefix '" + o.prefix + "' may not hold '/', spaces, quotes or <>&: it becomes part of ids");
     if (o.flip != 0 && o.flip != 'h' && o.flip != 'v') throw Error("flip is h (left-right) or v (upside down)");
     const std::string& prefix = o.prefix;
+    const std::string parameterPrefix = o.shareParameters ? std::string() : prefix;
     PreparedPart out;
     for (const auto& p : part.parameters.parameters()) {
         Parameter q = p;
-        q.id = prefix + p.id;
+        q.id = parameterPrefix + p.id;
         if (const Parameter* mine = face.profile.find(q.id)) {
             if (!(mine->min == q.min && mine->neutral == q.neutral && mine->max == q.max && mine->step == q.step))
-                throw Error("the face already has a parameter '" + q.id + "' with another range; insert with a prefix (e.g. left.)");
+                throw Error("the face already has a parameter '" + q.id + "' with another range; insert with a prefix (e.g. left.)" +
+                            std::string(o.shareParameters ? ", not sharing its parameters" : ""));
             continue; // shared
         }
         out.parameters.push_back(std::move(q));
@@ -58,7 +60,7 @@ PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions
     ComponentPtr composite = registry.createGroup();
     auto* kids = composite->mutableChildren();
     if (!kids) throw Error("the " + composite->type().displayName + " type holds no components");
-    Renamer r{[&](const std::string& id) { return prefix + id; }, [&](const std::string& id) { return prefix + id; }};
+    Renamer r{[&](const std::string& id) { return parameterPrefix + id; }, [&](const std::string& id) { return prefix + id; }};
     for (const auto& c : part.components) {
         ComponentPtr copy = clone(*c);
         copy->renameReferences(r);
@@ -76,7 +78,7 @@ PreparedPart preparePart(const Face& face, const Part& part, const InsertOptions
                              Affine::translation(-part.origin.x, -part.origin.y);
     composite->transformRest(placement);
     keepScreenDirections(*composite, placement, [&](const std::string& id) {
-        const Parameter* p = part.parameters.find(id.starts_with(prefix) ? id.substr(prefix.size()) : id);
+        const Parameter* p = part.parameters.find(id.starts_with(parameterPrefix) ? id.substr(parameterPrefix.size()) : id);
         return p && p->direction == Parameter::Direction::Screen;
     });
     out.composite = std::move(composite);

@@ -41,7 +41,8 @@ struct LipsyncOptions {
 };
 
 // One channel per mouth parameter the shapes drive, from 0 s to the last shape's end; the
-// time before the first shape and between shapes is X (rest). A label naming no shape is
+// time before the first shape and between shapes is X (rest), and a last shape other than X
+// goes back to rest over the blend (at least 0.1 s) after it. A label naming no shape is
 // rest, with a warning.
 Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, const Profile& profile, const LipsyncOptions& options,
                   Diagnostics* warnings = nullptr);
@@ -50,8 +51,12 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
 // time neither covers is rest, X): how well a recognised lip-sync agrees with a known one.
 double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, double duration);
 
-// The animation with the lip-sync's channels in place of its own of the same parameters; the
-// rest of it (brows, eyes, a smile) kept.
-Animation mergeChannels(const Animation& base, const Animation& over);
+// The animation with the lip-sync's channels in place of its own of the same parameters over
+// [from, to] (the speech), its own before and after; the rest of it (brows, eyes, a smile) kept.
+Animation mergeChannels(const Animation& base, const Animation& over, double from, double to);
+
+// Where the mouth shapes speak: from the blend before the first shape that is not rest to the
+// blend after the last one. Empty (from > to) when all of it is rest.
+std::pair<double, double> speechSpan(const std::vector<Label>& mouth, double blend);
 
 } // namespace chartoon::core
