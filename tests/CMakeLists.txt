@@ -79,8 +79,8 @@ chartoon_add_test_suite(animation-tests
   unit/lipsync_tests.cpp)
 target_link_libraries(animation-tests PRIVATE chartoon-core chartoon-score-view)
 
-chartoon_add_test_suite(repertoire-tests unit/repertoire_tests.cpp)
-target_link_libraries(repertoire-tests PRIVATE chartoon-sheets chartoon-core)
+chartoon_add_test_suite(repertoire-tests unit/repertoire_tests.cpp unit/production_tests.cpp)
+target_link_libraries(repertoire-tests PRIVATE chartoon-sheets chartoon-core chartoon-player)
 
 pkg_check_modules(ESPEAK REQUIRED IMPORTED_TARGET espeak-ng)
 pkg_check_modules(TEST_SNDFILE REQUIRED IMPORTED_TARGET sndfile)

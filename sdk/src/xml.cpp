@@ -376,7 +376,8 @@ std::optional<double> parseNumber(std::string_view s) {
 }
 
 std::filesystem::path resolveBeside(const std::string& documentFile, const std::filesystem::path& written) {
-    if (written.is_absolute()) return written;
+    // Normal either way, so that what is written back reads back the same ("/../x" is "/x").
+    if (written.is_absolute()) return written.lexically_normal();
     return std::filesystem::absolute(std::filesystem::path(documentFile).parent_path() / written).lexically_normal();
 }
 

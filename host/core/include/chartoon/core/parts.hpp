@@ -15,11 +15,11 @@ struct InsertOptions {
     double scale = 1;
     char flip = 0;           // 0, 'h' (mirror left-right) or 'v' (upside down)
     std::string prefix;      // prepended to parameter and component ids: "left."
+    std::string id;          // the new composite's id (default: prefix + part name)
+    Layer layer{Layer::Kind::Foreground, 0};
     // Parameters keep their ids (the prefix goes on components only), so that they are shared
     // with the face's parameters of the same ids: both eyes on one eye.open.
     bool shareParameters = false;
-    std::string id;          // the new composite's id (default: prefix + part name)
-    Layer layer{Layer::Kind::Foreground, 0};
 };
 
 // The part as a composite in the face, its parameters renamed with the prefix and added to
