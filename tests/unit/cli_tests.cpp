@@ -3,6 +3,7 @@
 
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/animation_file.hpp>
+#include <chartoon/face_io.hpp>
 #include <chartoon/player/video_probe.hpp>
 
 #include <chartoon/plugin.hpp>
@@ -177,6 +178,34 @@ TEST_CASE("cli: insert a part by file or by library name, placed, flipped and pr
     }
     CHECK(sawBody);
     CHECK(test::runChartoon("validate " + q(out)).status == 0);
+}
+
+TEST_CASE("cli: insert --share-parameters puts a feature in twice on one set of parameters") {
+    const auto out = test::outputDir() / "cli-share.ctface";
+    const auto base = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/bases/card-pair.ctface";
+    const auto eye = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eyes/dot.ctpart";
+    REQUIRE(test::runChartoon("insert " + q(base) + " " + q(eye) + " --at 130,95 --prefix left. --share-parameters -o " + q(out)).status == 0);
+    REQUIRE(test::runChartoon("insert " + q(out) + " " + q(eye) + " --at 270,95 --flip h --prefix right. --share-parameters -o " + q(out)).status == 0);
+    const Face f = loadFace(out, test::plugins());
+    CHECK(f.profile.size() == 4); // eye.open, eye.lower, gaze.x, gaze.y: once
+    CHECK(f.profile.find("gaze.x"));
+    CHECK(f.find("left.dot"));
+    CHECK(f.find("right.dot"));
+    // One gaze.x moves both dots the same way on screen (the right one is mirrored).
+    auto dotX = [&](const std::string& set, const std::string& id) {
+        auto j = nlohmann::json::parse(test::runChartoon("pose " + q(out) + " --set " + set).out);
+        for (auto& c : j["components"])
+            if (c["id"] == id) return c["points"][0]["x"].get<double>();
+        return -1.0;
+    };
+    CHECK(dotX("gaze.x=1", "left.dot") > dotX("gaze.x=0", "left.dot") + 5);
+    CHECK(dotX("gaze.x=1", "right.dot") > dotX("gaze.x=0", "right.dot") + 5);
+    // A part whose parameter of the same id has another range is refused, and why is said.
+    const auto plain = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eye.ctpart"; // eye.open neutral 1
+    const auto r = test::runChartoon("insert " + q(out) + " " + q(plain) + " --at 200,95 --prefix middle. --share-parameters -o " + q(out));
+    CHECK(r.status != 0);
+    CHECK_THAT(r.err, Catch::Contains("the face already has a parameter 'eye.open' with another range"));
+    CHECK(loadFace(out, test::plugins()).profile.size() == 4);
 }
 
 TEST_CASE("cli: insert refuses bad input and leaves the output alone") {
