@@ -245,6 +245,39 @@ TEST_CASE("score: playing a slice advances the cursor through it in real time, t
     CHECK_FALSE(panel->playing());
 }
 
+TEST_CASE("score: a lip-sync file's mouth track makes the face's mouth speak, in one undoable step") {
+    const fs::path realdata = CHARTOON_REALDATA_DIR;
+    REQUIRE(fs::exists(realdata)); // CI always has ../shared
+    Studio s(repertoire / "productions/nine-faces/faces/sunny.ctface");
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = showScore(s, panel->newAnimation());
+    std::string status;
+    panel->onStatus = [&](const std::string& m) { status = m; };
+    REQUIRE(panel->importLabels(realdata / "papagayo-pgo/example1.pgo"));
+    REQUIRE(panel->lipsync());
+    CHECK(c->lastError.empty());
+    CHECK_THAT(status, Catch::Contains("the mouth speaks the track 'mouth' on 3 channels"));
+    CHECK(c->document().undoDescription() == "Lip-sync from 'mouth'");
+    const auto& tracks = c->document().labels();
+    const auto mouth = std::find_if(tracks.begin(), tracks.end(), [](const LabelTrack& t) { return t.name == "mouth"; });
+    REQUIRE(mouth != tracks.end());
+    // Where the file says C, the mouth is the repertoire's C (open 0.42), held between blends.
+    int checked = 0;
+    for (const Label& l : mouth->labels)
+        if (l.text == "C" && l.end - l.start >= 0.1) {
+            CHECK(c->document().animation().find("mouth.open")->valueAt((l.start + l.end) / 2, 0) == Approx(0.42));
+            ++checked;
+        }
+    CHECK(checked > 0);
+    c->document().undo();
+    CHECK_FALSE(c->document().animation().find("mouth.open"));
+    // A track of words says why it cannot.
+    const auto words = std::find_if(tracks.begin(), tracks.end(), [](const LabelTrack& t) { return t.name == "words"; });
+    REQUIRE(words != tracks.end());
+    CHECK_FALSE(panel->lipsync(static_cast<std::size_t>(words - tracks.begin())));
+    CHECK_THAT(c->lastError, Catch::Contains("names no mouth shape or phoneme"));
+}
+
 TEST_CASE("score: a Rhubarb file becomes a label track, a label is dragged and renamed, the sound's outline drawn") {
     const fs::path realdata = CHARTOON_REALDATA_DIR;
     REQUIRE(fs::exists(realdata)); // CI always has ../shared

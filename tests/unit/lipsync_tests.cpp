@@ -125,3 +125,24 @@ TEST_CASE("lipsync: merged into an animation, the mouth follows the speech while
     CHECK(m.find("mouth.wide")->knots == lip.find("mouth.wide")->knots); // none of its own: the lip-sync's
     CHECK(speechSpan({{0, 1, "X"}}, 0.1).first > speechSpan({{0, 1, "X"}}, 0.1).second);
 }
+
+TEST_CASE("lipsync: the Animation Editor's lip-sync from a label track is one undoable step; phonemes are read as shapes, words refused") {
+    AnimationDocument doc;
+    Animation base;
+    base.channel("mouth.smile").knots = {{0, 0.5}};
+    doc.replace(base, "start");
+    // CMU phonemes: HH (C) 0.2–0.3, AA (D) 0.3–0.5.
+    doc.replaceLabels({{"phonemes", {{0.2, 0.3, "HH"}, {0.3, 0.5, "AA1"}}}, {"words", {{0.2, 0.5, "ha"}}}}, "labels");
+    const std::string before = doc.undoDescription();
+    const auto changed = lipsyncTrack(doc, mouth(), loadVisemes(visemeDir), 0);
+    CHECK(changed == std::vector<std::string>{"mouth.open", "mouth.wide", "mouth.upper"});
+    CHECK(doc.undoDescription() == "Lip-sync from 'phonemes'");
+    CHECK(doc.animation().find("mouth.open")->valueAt(0.25, 0) == Approx(0.42)); // C
+    CHECK(doc.animation().find("mouth.open")->valueAt(0.4, 0) == Approx(0.85));  // D
+    CHECK(doc.animation().find("mouth.smile")->knots == Knots{{0, 0.5}});
+    doc.undo();
+    CHECK(doc.undoDescription() == before);
+    CHECK_FALSE(doc.animation().find("mouth.open"));
+    CHECK_THROWS_WITH(lipsyncTrack(doc, mouth(), loadVisemes(visemeDir), 1), Catch::Contains("names no mouth shape or phoneme"));
+    CHECK_THROWS_WITH(lipsyncTrack(doc, mouth(), loadVisemes(visemeDir), 5), Catch::Contains("no label track"));
+}

@@ -2,6 +2,7 @@
 
 #include <chartoon/core/express.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/phoneme_shapes.hpp>
 #include <chartoon/xml.hpp>
 
 #include <algorithm>
@@ -186,6 +187,34 @@ std::pair<double, double> speechSpan(const std::vector<Label>& mouth, double ble
         }
     if (from > to) return {1, 0};
     return {std::max(0.0, from - blend), to + std::max(blend, 0.1)};
+}
+
+std::vector<std::string> lipsyncTrack(AnimationDocument& doc, const Profile& profile, const VisemeSet& visemes, std::size_t track,
+                                      const LipsyncOptions& options, Diagnostics* warnings) {
+    if (track >= doc.labels().size()) throw Error("there is no label track to lip-sync from");
+    const LabelTrack& t = doc.labels()[track];
+    if (t.labels.empty()) throw Error("the label track '" + t.name + "' is empty");
+    // Shapes as they are; phonemes as the shapes they show.
+    std::vector<std::string> texts;
+    for (const auto& l : t.labels) texts.push_back(l.text);
+    const PhonemeSet set = guessPhonemeSet(texts);
+    std::vector<Label> shapes;
+    int unknown = 0;
+    for (const auto& l : t.labels) {
+        const auto s = shapeOfPhoneme(l.text, set);
+        if (!s) ++unknown;
+        shapes.push_back({l.start, l.end, s.value_or(l.text)});
+    }
+    if (unknown == static_cast<int>(t.labels.size()))
+        throw Error("the label track '" + t.name + "' names no mouth shape or phoneme (a track of words? lip-sync from the track of shapes or phonemes)");
+    const Animation motion = lipsync(shapes, visemes, profile, options, warnings);
+    const auto [from, to] = speechSpan(shapes, options.blend);
+    if (motion.channels.empty() || from > to) throw Error("the label track '" + t.name + "' is all rest: nothing to say");
+    std::vector<std::string> changed;
+    for (const auto& c : motion.channels) changed.push_back(c.parameter);
+    doc.breakMerge();
+    doc.replace(mergeChannels(doc.animation(), motion, from, to), "Lip-sync from '" + t.name + "'");
+    return changed;
 }
 
 } // namespace chartoon::core

@@ -2,6 +2,8 @@
 
 #include "autosave_path.hpp"
 
+#include <chartoon/core/lipsync.hpp>
+#include <chartoon/core/part_library.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/player/frame_export.hpp>
@@ -295,6 +297,8 @@ void ScorePanel::buildControls() {
         m.Append(3, wxString::FromUTF8("Export a track as Audacity labels\u2026"))->Enable(any);
         m.Append(4, wxString::FromUTF8("Rename a track\u2026"))->Enable(any);
         m.Append(5, "Remove a track")->Enable(any);
+        m.AppendSeparator();
+        m.Append(6, wxString::FromUTF8("Lip-sync the mouth from a track"))->Enable(any);
         const int chosen = GetPopupMenuSelectionFromUser(m);
         // The track meant: the selected label's, else the first.
         const std::size_t track = c->selectedLabels().empty() ? 0 : c->selectedLabels().front().track;
@@ -312,6 +316,8 @@ void ScorePanel::buildControls() {
             if (d.ShowModal() == wxID_OK) c->run([&] { core::renameLabelTrack(c->document(), track, d.GetValue().utf8_string()); });
         } else if (chosen == 5) {
             c->run([&] { core::removeLabelTrack(c->document(), track); });
+        } else if (chosen == 6) {
+            lipsync(c->selectedLabels().empty() ? std::nullopt : std::optional<std::size_t>(track));
         }
     });
     button("export", wxString::FromUTF8("Export \u25BE"), [this] {
@@ -488,6 +494,33 @@ bool ScorePanel::importLabels(const std::filesystem::path& file) {
     c->view().scrollY = 0;
     c->Refresh();
     if (onStatus) onStatus("imported " + std::to_string(n) + (n == 1 ? " label track" : " label tracks") + " from " + file.filename().string());
+    return true;
+}
+
+bool ScorePanel::lipsync(std::optional<std::size_t> track) {
+    ScoreCanvas* c = current();
+    if (!c) return false;
+    // The selected label's track, else the one named "mouth" (a lip-sync file's shapes), else
+    // the first.
+    const auto& tracks = c->document().labels();
+    std::size_t t = 0;
+    if (track) t = *track;
+    else
+        for (std::size_t i = 0; i < tracks.size(); ++i)
+            if (tracks[i].name == "mouth") t = i;
+    std::vector<std::string> changed;
+    Diagnostics warnings;
+    if (!c->run([&] {
+            if (!state_.hasDocument()) throw Error("lip-sync moves a face's mouth: open the face in the Face Editor first");
+            const Profile* profile = &state_.document().face().profile;
+            const core::VisemeSet visemes = core::loadVisemes(core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes");
+            changed = core::lipsyncTrack(c->document(), *profile, visemes, t, {}, &warnings);
+        }))
+        return false;
+    c->Refresh();
+    if (onStatus)
+        onStatus("the mouth speaks the track '" + tracks[t].name + "' on " + std::to_string(changed.size()) + " channels" +
+                 (warnings.warnings().empty() ? std::string() : " (" + std::string(warnings.warnings().front().what()) + ")"));
     return true;
 }
 

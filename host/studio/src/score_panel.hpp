@@ -13,6 +13,7 @@
 #include <wx/timer.h>
 
 #include <filesystem>
+#include <optional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -58,6 +59,9 @@ public:
     // The current animation's sound (empty: none), label files in and out, exports.
     bool setSound(const std::filesystem::path& file);
     bool importLabels(const std::filesystem::path& file);
+    // The mouth's motion from a label track of shapes or phonemes (the "mouth" track of a
+    // lip-sync file by default), one undoable step; false (and said) when it cannot.
+    bool lipsync(std::optional<std::size_t> track = std::nullopt);
     bool exportLabels(std::size_t track, const std::filesystem::path& file);
     bool exportMovieScript(const std::filesystem::path& file, double fps);
     // Through the exporters `chartoon render` uses, with the sound; a progress dialog unless quiet.

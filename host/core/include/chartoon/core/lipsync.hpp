@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chartoon/animation.hpp>
+#include <chartoon/core/animation_document.hpp>
 #include <chartoon/expression.hpp>
 #include <chartoon/label_track.hpp>
 #include <chartoon/parameter.hpp>
@@ -54,6 +55,13 @@ double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, 
 // The animation with the lip-sync's channels in place of its own of the same parameters over
 // [from, to] (the speech), its own before and after; the rest of it (brows, eyes, a smile) kept.
 Animation mergeChannels(const Animation& base, const Animation& over, double from, double to);
+
+// The Animation Editor's "lip-sync the mouth from a label track", as one undoable step: the
+// track's labels — mouth shapes, or phonemes of Preston Blair's or CMU's set, read as shapes —
+// become the mouth's motion while they speak, merged into the animation. Returns the channels
+// it changed; warnings (a face lacking some of the mouth's parameters) go to `warnings`.
+std::vector<std::string> lipsyncTrack(AnimationDocument& doc, const Profile& profile, const VisemeSet& visemes, std::size_t track,
+                                      const LipsyncOptions& options = {}, Diagnostics* warnings = nullptr);
 
 // Where the mouth shapes speak: from the blend before the first shape that is not rest to the
 // blend after the last one. Empty (from > to) when all of it is rest.
