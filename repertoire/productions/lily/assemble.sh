@@ -29,10 +29,10 @@ pair $P/earring.ctpart 100,326 400,326 1.2 fg0
 pair $F/eyes/round.ctpart 193,258 307,258 1.15 fg1
 q $F/noses/button.ctpart --at 250,320 --scale 1.3 --layer fg1
 pair $P/cheek.ctpart 168,332 332,332 1 fg1
-q $F/mouths/lips.ctpart --at 250,378 --scale 1.1 --layer fg1
-q $P/tongue.ctpart --at 250,386 --layer fg2
+q $F/mouths/lips.ctpart --at 250,374 --scale 1 --layer fg1
+q $P/tongue.ctpart --at 250,381 --layer fg2
 pair $P/tear.ctpart 190,290 310,290 1 fg2
-q $P/sweat.ctpart --at 360,185 --layer fg3
+q $P/sweat.ctpart --at 372,222 --layer fg3
 q $P/freckles.ctpart --at 250,318 --layer fg1
 pair $F/brows/edge.ctpart 193,203 307,203 1.1 fg3
 q $P/bow.ctpart --at 335,110 --layer fg3

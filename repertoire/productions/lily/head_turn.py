@@ -34,11 +34,9 @@ for comp in root.find('components'):
             ET.SubElement(beh, 'scale', {'axis': 'y', 'param': 'breathe', 'at-min': '1', 'at-max': '1.06'})
             ET.SubElement(beh, 'anchor', {'x': '250', 'y': '600'})
         continue
+    # A translation is on screen, a mirrored composite's (insert --flip h) too: both eyes move
+    # the same way.
     dx, dy = depth(cid)
-    # A composite placed mirrored (insert --flip h) moves in its own mirrored frame.
-    placement = comp.find('placement')
-    if placement is not None and float(placement.get('matrix').split()[0]) < 0:
-        dx = -dx
     beh = comp.find('behaviours')
     if beh is None:
         beh = ET.Element('behaviours')

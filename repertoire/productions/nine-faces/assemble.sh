@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the Nine Faces from their bare heads (bases/) and the repertoire's features, with
 # nothing but `chartoon insert`. Both eyes (both brows, both ears) share one set of parameters
-# (--share-parameters), so that each face has 6 to 12, as the paper's did.
+# (--share-parameters), so that each face has 10 to 12 (the paper's had 6 to 12).
 #   bash repertoire/productions/nine-faces/assemble.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
