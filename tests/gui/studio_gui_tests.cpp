@@ -186,11 +186,22 @@ TEST_CASE("studio: build a small animated face from nothing, try it, save it, re
     CHECK(doc.face().find("polygon")->style.fill == Colour{240, 200, 160, 255});
 
     // An eye from the repertoire, with its own parameters.
-    s.frame->palette()->askPrefix = [](const std::string&) { return std::optional<std::string>("left."); };
+    s.frame->palette()->askInsert = [](const std::string&) { return std::optional<PalettePanel::PartInsertChoice>({"left.", false}); };
     REQUIRE(s.frame->palette()->insert("part:" + (fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eye.ctpart").string(), {150, 220}, s.frame));
     settle();
     CHECK(doc.face().find("left.eye"));
     CHECK(doc.face().profile.find("left.eye.open"));
+    // Two dot eyes on one set of parameters: prefixed components, shared ids.
+    const std::size_t before = doc.face().profile.size();
+    for (const char* prefix : {"a.", "b."}) {
+        s.frame->palette()->askInsert = [prefix](const std::string&) { return std::optional<PalettePanel::PartInsertChoice>({prefix, true}); };
+        REQUIRE(s.frame->palette()->insert("part:" + (fs::path(CHARTOON_SOURCE_DIR) / "repertoire/features/eyes/dot.ctpart").string(), {100, 300}, s.frame));
+        settle();
+    }
+    CHECK(doc.face().find("a.dot"));
+    CHECK(doc.face().find("b.dot"));
+    CHECK(doc.face().profile.size() == before + 4); // eye.open, eye.lower, gaze.x, gaze.y once
+    CHECK(doc.face().profile.find("gaze.x"));
 
     // A brow as a point skeleton: its outer end stays (a fixed skeleton point: the joint),
     // its middle becomes a control point driven by a new parameter.

@@ -18,6 +18,10 @@
 #include <wx/imaglist.h>
 #include <wx/listctrl.h>
 #include <wx/sizer.h>
+#include <wx/checkbox.h>
+#include <wx/dialog.h>
+#include <wx/stattext.h>
+#include <wx/textctrl.h>
 #include <wx/textdlg.h>
 
 namespace chartoon::studio {
@@ -192,17 +196,27 @@ bool PalettePanel::insert(const std::string& what, Point p, wxWindow* parent) {
             return false;
         }
         // Parameters are shared when they are the same, unless a prefix keeps them apart.
-        std::optional<std::string> prefix;
-        if (askPrefix) {
-            prefix = askPrefix(part.name);
+        std::optional<PartInsertChoice> choice;
+        if (askInsert) {
+            choice = askInsert(part.name);
         } else {
-            wxTextEntryDialog d(parent, "Prefix for its parameters and components (e.g. left.), or empty:", "Insert " + wxString::FromUTF8(part.name), "");
-            if (d.ShowModal() == wxID_OK) prefix = d.GetValue().utf8_string();
+            wxDialog d(parent, wxID_ANY, "Insert " + wxString::FromUTF8(part.name));
+            auto* sizer = new wxBoxSizer(wxVERTICAL);
+            sizer->Add(new wxStaticText(&d, wxID_ANY, "Prefix for its parameters and components (e.g. left.), or empty:"), 0, wxALL, 10);
+            auto* text = new wxTextCtrl(&d, wxID_ANY, "");
+            sizer->Add(text, 0, wxEXPAND | wxLEFT | wxRIGHT, 10);
+            auto* share = new wxCheckBox(&d, wxID_ANY, "Share the face's parameters: the prefix goes on its components only (both eyes on one eye.open)");
+            sizer->Add(share, 0, wxALL, 10);
+            sizer->Add(d.CreateButtonSizer(wxOK | wxCANCEL), 0, wxEXPAND | wxALL, 10);
+            d.SetSizerAndFit(sizer);
+            text->SetFocus();
+            if (d.ShowModal() == wxID_OK) choice = PartInsertChoice{text->GetValue().utf8_string(), share->GetValue()};
         }
-        if (!prefix) return false;
+        if (!choice) return false;
         core::InsertOptions o;
         o.at = p;
-        o.prefix = *prefix;
+        o.prefix = choice->prefix;
+        o.shareParameters = choice->shareParameters;
         std::string id;
         if (!state_.run([&] { id = core::insertPart(doc, part, o, state_.registry()); })) return false;
         state_.selection().set({id});

@@ -20,8 +20,14 @@ public:
     void rebuild();
     // "type:chartoon.polygon" or "part:/path/to/eye.ctpart", inserted at p (drawing units).
     bool insert(const std::string& what, Point p, wxWindow* parentForDialogs);
-    // Asks for a part's prefix (nullopt: cancelled). A dialog unless replaced (tests do).
-    std::function<std::optional<std::string>(const std::string& partName)> askPrefix;
+    // What a part is inserted with: a prefix, and whether its parameters keep their ids to be
+    // shared with the face's (both eyes on one set; insert --share-parameters).
+    struct PartInsertChoice {
+        std::string prefix;
+        bool shareParameters = false;
+    };
+    // Asks how to insert a part (nullopt: cancelled). A dialog unless replaced (tests do).
+    std::function<std::optional<PartInsertChoice>(const std::string& partName)> askInsert;
     // Asks for the file a new component of a type needs first (ComponentType::fileProperty,
     // an image's picture), with the type's filter (nullopt: cancelled).
     std::function<std::optional<std::string>(const ComponentType& type)> askFile;
