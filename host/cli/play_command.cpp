@@ -93,14 +93,15 @@ Action addPlayCommand(CLI::App& app) {
     cmd->add_flag("--stats", o->stats, "With --headless: print frames, dropped frames, each input's packets and drops and latency at the end");
     cmd->add_flag("--on-packet", o->onPacket, "With --headless: draw a frame as soon as a live packet arrives, besides the frames at the rate (lowest latency)");
     cmd->add_flag("--no-draw", o->noPaint, "With --headless: pose without drawing (measures the sources and posing alone)");
-    return [o] {
+    return [o, cmd] {
+        // Given, it is checked (0 included: it is not "the default").
+        if (cmd->count("--fps") > 0 || o->request.fps != 0) checkFrameRateOption(o->request.fps);
         if (!o->headless) {
             if (!o->record.empty() || o->stats || o->duration != -1 || o->onPacket || o->noPaint)
                 throw UserError("--record, --stats, --duration, --on-packet and --no-draw are for --headless (the window shows its figures with O)");
             return openWindow(playArgc, playArgv);
         }
         if (o->duration < 0 && o->duration != -1) throw UserError("--duration is 0 or more seconds");
-        if (o->request.fps != 0) checkFrameRateOption(o->request.fps);
         if (!o->record.empty() && std::filesystem::path(o->record).extension() != ".ctmovie") {
             try {
                 (void)player::chooseExporter(registry(), o->record, false);

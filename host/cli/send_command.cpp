@@ -102,8 +102,10 @@ Action addSendCommand(CLI::App& app) {
     cmd->add_flag("--loop", o->loop, "Start again at the end, until stopped (Ctrl-C) or --duration");
     cmd->add_option("--duration", o->duration, "Stop after this many seconds");
     cmd->add_flag("-q,--quiet", o->quiet, "No summary");
-    return [o] {
-        if (o->rate != 0 && !(o->rate >= 0.001 && o->rate <= 1000)) throw UserError("--rate must be from 0.001 to 1000 frames a second");
+    return [o, cmd] {
+        // Given, it is checked (0 included: it is not "the default").
+        if ((cmd->count("--rate") > 0 || o->rate != 0) && !(o->rate >= 0.001 && o->rate <= 1000))
+            throw UserError("--rate must be from 0.001 to 1000 frames a second");
         const LiveSourceType* type = registry().liveSourceFor(o->protocol);
         if (!type) throw UserError("no live source speaks '" + o->protocol + "'; `chartoon formats` lists the protocols");
         if (!type->createEncoder) throw UserError(type->protocol + " can be listened to but not sent");

@@ -336,7 +336,7 @@ TEST_CASE("chartoon send into chartoon play --headless --record: the recorded mo
     CHECK(checked > 150);
 }
 
-TEST_CASE("play: a protocol, a listening address or an input the command line gets wrong exits 2, saying which") {
+TEST_CASE("play and send: a protocol, a listening address, an input or a rate the command line gets wrong exits 2, saying which") {
     const std::string src = CHARTOON_SOURCE_DIR;
     const std::string face = src + "/repertoire/faces/default.ctface", scene = src + "/repertoire/scenes/conversation.ctscene";
     struct Case {
@@ -348,6 +348,9 @@ TEST_CASE("play: a protocol, a listening address or an input the command line ge
         {"play " + face + " --live ascii --listen udp://localhost:7000 --headless --duration 0", "not an IPv4 address"},
         {"play " + face + " --live ascii --listen udp://127.0.0.1:70000 --headless --duration 0", "70000"},
         {"play " + scene + " --input nobody=udp://127.0.0.1:0 --headless --duration 0", "nobody"},
+        // A rate of 0 is a rate asked for, not the default: refused.
+        {"play " + face + " --live ascii --headless --duration 0 --fps 0", "--fps must be from 0.001 to 1000"},
+        {"send " + src + "/repertoire/animations/default.ctanim --to udp://127.0.0.1:9 --rate 0", "--rate must be from 0.001 to 1000 frames a second"},
     };
     for (const auto& c : cases) {
         INFO(c.args);
