@@ -619,6 +619,25 @@ TEST_CASE("lipsync: the Papagayo example's mouth shapes become a mouth's motion,
     CHECK_FALSE(fs::exists(test::outputDir() / "n.ctanim"));
 }
 
+TEST_CASE("contact-sheet: faces in rows, expressions in columns, at the size asked; mistakes refused") {
+    const std::string src = CHARTOON_SOURCE_DIR;
+    const std::string cards = q(src + "/repertoire/faces/cards/eyes-round.ctface") + " " + q(src + "/repertoire/faces/cards/eyes-dot.ctface");
+    const std::string x = q(src + "/repertoire/expressions/eyes/happiness.ctexpr") + " " + q(src + "/repertoire/expressions/eyes/blink.ctexpr");
+    const fs::path out = test::outputDir() / "sheet.png";
+    const auto r = test::runChartoon("contact-sheet " + cards + " -x " + x + " --cell 100x50 -o " + q(out));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    // 150 px of names, then 3 columns (at rest and the two) of 100 + 2; 30 px of names, 2 rows of 50 + 2.
+    const RasterCanvas sheet = RasterCanvas::readPng(out);
+    CHECK(sheet.width() == 150 + 3 * 102);
+    CHECK(sheet.height() == 30 + 2 * 52);
+    CHECK(test::runChartoon("contact-sheet " + cards + " -x " + x + " --cell 10x10 -o " + q(out)).err.find("--cell takes WIDTHxHEIGHT in whole pixels from 16 to 4096") != std::string::npos);
+    CHECK(test::runChartoon("contact-sheet " + cards + " -x " + x + " -o " + q(test::outputDir() / "sheet.jpg")).status == 2);
+    const auto huge = test::runChartoon("contact-sheet " + cards + " -x " + q(src + "/repertoire/expressions") + " --cell 4096x4096 -o " + q(out));
+    CHECK(huge.status == 1);
+    CHECK_THAT(huge.err, Catch::Contains("over 16384 pixels a side"));
+}
+
 TEST_CASE("express and expressions: a timeline becomes an animation chartoon renders; what fits a face is listed") {
     const std::string src = CHARTOON_SOURCE_DIR;
     const std::string round = q(src + "/repertoire/faces/round.ctface"), def = q(src + "/repertoire/faces/default.ctface");

@@ -176,3 +176,14 @@ TEST_CASE("speech: on the Papagayo example the recognised mouth shapes agree wit
     CHECK(a > r + 0.1);
     CHECK(b > r + 0.1);
 }
+
+TEST_CASE("speech: agreement over long tracks is computed in one pass") {
+    // 20,000 labels a track, offset by half a label: each half of every label agrees with a
+    // shape of the same letter half of the time (A/B alternate), so exactly half agrees.
+    std::vector<Label> a, b;
+    for (int i = 0; i < 20000; ++i) {
+        a.push_back({i * 0.1, (i + 1) * 0.1, i % 2 ? "B" : "A"});
+        b.push_back({i * 0.1 + 0.05, (i + 1) * 0.1 + 0.05, i % 2 ? "B" : "A"});
+    }
+    CHECK(core::shapeAgreement(a, b, 2000) == Approx(0.5).margin(1e-3));
+}

@@ -140,15 +140,26 @@ double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, 
             for (double t : {l.start, l.end})
                 if (t > 0 && t < duration) cuts.push_back(t);
     std::sort(cuts.begin(), cuts.end());
-    auto shapeAt = [](const std::vector<Label>& track, double t) -> std::string {
-        for (const auto& l : track)
-            if (l.start <= t && t < l.end) return l.text;
-        return "X";
+    // Each track walked once, in time order, beside the cuts: long tracks stay fast.
+    struct Walker {
+        std::vector<Label> track;
+        std::size_t next = 0;
+        std::string at(double t) {
+            while (next < track.size() && track[next].end <= t) ++next;
+            for (std::size_t i = next; i < track.size() && track[i].start <= t; ++i)
+                if (t < track[i].end) return track[i].text;
+            return "X";
+        }
     };
+    auto sorted = [](std::vector<Label> t) {
+        std::stable_sort(t.begin(), t.end(), [](const Label& x, const Label& y) { return x.start < y.start; });
+        return t;
+    };
+    Walker wa{sorted(a)}, wb{sorted(b)};
     double same = 0;
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
         const double mid = (cuts[i] + cuts[i + 1]) / 2;
-        if (shapeAt(a, mid) == shapeAt(b, mid)) same += cuts[i + 1] - cuts[i];
+        if (wa.at(mid) == wb.at(mid)) same += cuts[i + 1] - cuts[i];
     }
     return same / duration;
 }

@@ -40,7 +40,12 @@ RasterCanvas drawContactSheet(const std::vector<SheetRow>& rows, const std::vect
     if (rows.empty() || columns.empty()) throw Error("a contact sheet needs at least one face and one column");
     if (o.cellWidth < 16 || o.cellHeight < 16 || o.cellWidth > 4096 || o.cellHeight > 4096) throw Error("a contact sheet's cells are 16 to 4096 pixels a side");
     const int left = o.labels ? 150 : 0, top = o.labels ? 30 : 0, gap = 2;
-    const int w = left + static_cast<int>(columns.size()) * (o.cellWidth + gap), h = top + static_cast<int>(rows.size()) * (o.cellHeight + gap);
+    // At most 16384 pixels a side, as any image CharToon writes.
+    const double wide = left + static_cast<double>(columns.size()) * (o.cellWidth + gap), high = top + static_cast<double>(rows.size()) * (o.cellHeight + gap);
+    if (wide > 16384 || high > 16384)
+        throw Error("a contact sheet of " + std::to_string(rows.size()) + " rows and " + std::to_string(columns.size()) +
+                    " columns at this cell size is over 16384 pixels a side: fewer faces or expressions, or smaller cells (--cell)");
+    const int w = static_cast<int>(wide), h = static_cast<int>(high);
     RasterCanvas sheet(w, h);
     sheet.clear(Colour{255, 255, 255, 255});
     cairo_t* cr = cairo_create(sheet.surface());
