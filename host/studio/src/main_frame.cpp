@@ -98,8 +98,8 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     palette_ = new PalettePanel(this, state_);
     score_ = new ScorePanel(this, state_);
     aui_.AddPane(centre, wxAuiPaneInfo().Name("canvas").CenterPane());
-    aui_.AddPane(palette_, wxAuiPaneInfo().Name("palette").Caption("Components").Left().BestSize(230, 400));
-    aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(230, 300));
+    aui_.AddPane(palette_, wxAuiPaneInfo().Name("palette").Caption("Components").Left().BestSize(300, 400).MinSize(240, 200));
+    aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(300, 300));
     aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters: at neutral (a slider starts Test Mode)").Right().BestSize(340, 400));
     aui_.AddPane(properties_, wxAuiPaneInfo().Name("properties").Caption("Properties").Right().BestSize(340, 300));
     aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 420).MinSize(300, 260).Hide());
