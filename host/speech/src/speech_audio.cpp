@@ -18,16 +18,21 @@ Speech readSpeech(const std::filesystem::path& file) {
         sf_close(sf);
         throw Error("the sound is empty, or longer than an hour", file.string());
     }
-    std::vector<float> all(static_cast<std::size_t>(info.frames * info.channels));
-    const sf_count_t got = sf_readf_float(sf, all.data(), info.frames);
-    sf_close(sf);
-    if (got <= 0) throw Error("the sound has no samples that can be read", file.string());
-    std::vector<float> mono(static_cast<std::size_t>(got));
-    for (sf_count_t i = 0; i < got; ++i) {
-        float sum = 0;
-        for (int c = 0; c < info.channels; ++c) sum += all[static_cast<std::size_t>(i * info.channels + c)];
-        mono[static_cast<std::size_t>(i)] = sum / static_cast<float>(info.channels);
+    // Mixed down as it is read, a second at a time: a long stereo take is not held twice.
+    std::vector<float> mono;
+    mono.reserve(static_cast<std::size_t>(info.frames));
+    std::vector<float> block(static_cast<std::size_t>(info.samplerate) * static_cast<std::size_t>(info.channels));
+    for (;;) {
+        const sf_count_t got = sf_readf_float(sf, block.data(), info.samplerate);
+        if (got <= 0) break;
+        for (sf_count_t i = 0; i < got; ++i) {
+            float sum = 0;
+            for (int c = 0; c < info.channels; ++c) sum += block[static_cast<std::size_t>(i * info.channels + c)];
+            mono.push_back(sum / static_cast<float>(info.channels));
+        }
     }
+    sf_close(sf);
+    if (mono.empty()) throw Error("the sound has no samples that can be read", file.string());
     std::vector<float> at16 = mono;
     if (info.samplerate != speechRate) {
         const double ratio = static_cast<double>(speechRate) / info.samplerate;
