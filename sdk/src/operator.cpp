@@ -63,7 +63,9 @@ std::string rangeText(const OperatorArgument& a) {
 void checkOperatorArguments(const OperatorType& op, std::map<std::string, std::string>& args) {
     const std::string who = "operator '" + op.id + "'";
     for (const auto& [key, value] : args) {
-        auto it = std::find_if(op.arguments.begin(), op.arguments.end(), [&](const OperatorArgument& a) { return a.key == key; });
+        // The binding captured by name: C++20 allows capturing a structured binding, clang 14
+        // (emscripten's) does not yet.
+        auto it = std::find_if(op.arguments.begin(), op.arguments.end(), [&key = key](const OperatorArgument& a) { return a.key == key; });
         if (it == op.arguments.end()) {
             std::string known;
             for (const auto& a : op.arguments) known += (known.empty() ? "" : ", ") + a.key;
