@@ -78,13 +78,14 @@ Action addContactSheetCommand(CLI::App& app) {
         // What does not fit, or fits only in part, is said here as well as drawn.
         for (const auto& r : rows)
             for (const auto& x : xs) {
-                std::vector<std::string> missing;
-                (void)sheets::valuesAtApex(*r.face, x, 1, &missing);
-                if (core::fittingPrefixes(x, r.face->profile).empty())
+                const auto prefixes = core::fittingPrefixes(x, r.face->profile);
+                std::size_t missing = 0;
+                for (const auto& p : prefixes) missing += core::missingTargets(x, r.face->profile, p).size();
+                if (prefixes.empty())
                     std::cerr << "chartoon: note: '" << x.name << "'" << (x.feature.empty() ? "" : " (" + x.feature + ")") << " does not fit " << r.label << "\n";
-                else if (!missing.empty())
+                else if (missing > 0)
                     std::cerr << "chartoon: note: '" << x.name << "'" << (x.feature.empty() ? "" : " (" + x.feature + ")") << " on " << r.label
-                              << ": the face lacks " << missing.size() << " of its parameters\n";
+                              << ": the face lacks " << missing << " of its parameters\n";
             }
         const RasterCanvas sheet = sheets::drawContactSheet(rows, columns, o);
         sheet.writePng(a->output);

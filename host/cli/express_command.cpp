@@ -139,7 +139,7 @@ Action addExpressionsCommand(CLI::App& app) {
                 }
                 std::cout << about << "  fits " << under << "\n";
             } else if (a->all) {
-                std::cout << about << "  does not fit: " << core::whyNoFit(x, profile) << "\n";
+                std::cout << about << "  does not fit: " << core::whyNoFit(x) << "\n";
             }
         }
         std::cerr << fitting << " of " << readable << " expressions fit " << a->face

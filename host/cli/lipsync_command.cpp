@@ -21,6 +21,17 @@ namespace chartoon::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The "mouth" track of shapes the lip-sync importers make, or none.
+const LabelTrack* mouthTrack(const std::vector<LabelTrack>& tracks) {
+    for (const auto& t : tracks)
+        if (t.name == "mouth" && !t.labels.empty()) return &t;
+    return nullptr;
+}
+
+} // namespace
+
 Action addLipsyncCommand(CLI::App& app) {
     struct Args {
         std::string face, labels, output, audio, merge, visemes, prefix, name, transcript, transcriptFile, compare;
@@ -55,8 +66,7 @@ Action addLipsyncCommand(CLI::App& app) {
         ImportedData known;
         if (!a->compare.empty()) {
             known = registry().importFile(a->compare);
-            for (const auto& t : known.labels)
-                if (t.name == "mouth") theirs = &t;
+            theirs = mouthTrack(known.labels);
             if (!theirs) throw Error("no mouth shapes in it to compare with", a->compare);
         }
         const Profile profile = loadProfileOf(a->face);
@@ -82,10 +92,8 @@ Action addLipsyncCommand(CLI::App& app) {
         } else {
             in = registry().importFile(a->labels, &warnings);
         }
-        const LabelTrack* mouth = nullptr;
-        for (const auto& t : in.labels)
-            if (t.name == "mouth") mouth = &t;
-        if (!mouth || mouth->labels.empty())
+        const LabelTrack* mouth = mouthTrack(in.labels);
+        if (!mouth)
             throw Error(sound ? "no speech heard in it" : "no mouth shapes in it: a lip-sync file of shapes (A–H, X) or of phonemes (Preston Blair's, CMU's) is needed",
                         a->labels);
 

@@ -134,7 +134,7 @@ TEST_CASE("expressions: an expression fits a face under the prefixes its feature
     Profile none;
     none.add({"nose.flare", "", "", 0, 0, 1, 0});
     CHECK(fittingPrefixes(smile, none).empty());
-    CHECK(whyNoFit(smile, none) == "the face has none of mouth.smile, mouth.open under any prefix");
+    CHECK(whyNoFit(smile) == "the face has none of mouth.smile, mouth.open under any prefix");
 }
 
 TEST_CASE("expressions: on a face lacking some of its parameters, the rest is applied and the lack is warned") {

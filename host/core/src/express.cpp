@@ -33,8 +33,7 @@ struct Draws {
 
 } // namespace
 
-std::string whyNoFit(const Expression& x, const Profile& profile) {
-    (void)profile;
+std::string whyNoFit(const Expression& x) {
     std::string ids;
     for (const auto& t : x.targets) ids += (ids.empty() ? "" : ", ") + t.parameter;
     return "the face has none of " + ids + " under any prefix";
@@ -96,7 +95,7 @@ Animation express(const std::vector<ExpressionUse>& uses, const Profile& profile
             prefixes = {use.prefix};
         }
         if (prefixes.empty()) {
-            warn(use.where, "'" + x.name + "' fits no part of the face (" + whyNoFit(x, profile) + "); left out");
+            warn(use.where, "'" + x.name + "' fits no part of the face (" + whyNoFit(x) + "); left out");
             continue;
         }
         for (std::size_t k = 0; k < prefixes.size(); ++k) {

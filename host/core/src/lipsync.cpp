@@ -89,7 +89,7 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
         }
         prefixes = {o.prefix};
     }
-    if (prefixes.empty()) throw Error("the mouth shapes fit no part of the face (" + whyNoFit(visemes.shapes.at("A"), profile) + ")");
+    if (prefixes.empty()) throw Error("the mouth shapes fit no part of the face (" + whyNoFit(visemes.shapes.at("A")) + ")");
 
     // Every parameter any shape drives.
     std::vector<std::string> params;
@@ -174,14 +174,14 @@ Animation mergeChannels(const Animation& base, const Animation& over, double fro
         }
         // Its own up to `from`, the lip-sync's within, its own again from `to`: each side
         // joined by a straight line to the other's next knot.
-        const double neutral = 0; // unused: both channels have knots
+        // Its own channel has knots, so the neutral valueAt falls back to is never used.
         std::vector<Knot> k;
         for (const auto& x : mine->knots)
             if (x.time < from) k.push_back(x);
-        k.push_back({from, mine->valueAt(from, neutral)});
+        k.push_back({from, mine->valueAt(from, 0)});
         for (const auto& x : c.knots)
             if (x.time > from && x.time < to) k.push_back(x);
-        k.push_back({to, mine->valueAt(to, neutral)});
+        k.push_back({to, mine->valueAt(to, 0)});
         for (const auto& x : mine->knots)
             if (x.time > to) k.push_back(x);
         mine->knots = simplifyKnots(k, 1e-9);

@@ -25,7 +25,7 @@ std::vector<std::string> fittingPrefixes(const Expression& x, const Profile& pro
 std::vector<std::string> missingTargets(const Expression& x, const Profile& profile, const std::string& prefix);
 
 // Why an expression fits no part of the profile, for messages.
-std::string whyNoFit(const Expression& x, const Profile& profile);
+std::string whyNoFit(const Expression& x);
 
 struct ExpressionUse {
     const Expression* expression = nullptr;
