@@ -35,6 +35,11 @@ if(CHARTOON_WERROR)
   target_compile_options(chartoon_warnings INTERFACE -Werror)
 endif()
 
+if(EMSCRIPTEN)
+  include(cmake/Web.cmake)
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(GDKPIXBUF REQUIRED IMPORTED_TARGET gdk-pixbuf-2.0)

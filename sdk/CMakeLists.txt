@@ -1,5 +1,7 @@
-# libchartoon-sdk: the model and the extension points — geometry, parameters, points, components and their registry, faces and their files, posing, the renderers, the plugin loader.
-add_library(chartoon-sdk SHARED
+# libchartoon-sdk: the model and the extension points — geometry, parameters, points, components and their registry, faces and their files, posing, the renderers, the plugin loader (in the browser build, a static library without Cairo, SVG or plugin loading).
+# What both builds compile; the native build adds Cairo, SVG, image decoding and plugin loading,
+# the browser build (docs/web.md) its own image hand-over.
+set(CHARTOON_SDK_PORTABLE_SOURCES
   src/error.cpp
   src/xml.cpp
   src/input_file.cpp
@@ -17,11 +19,7 @@ add_library(chartoon-sdk SHARED
   src/face_io.cpp
   src/pose.cpp
   src/contour.cpp
-  src/raster_image.cpp
   src/renderer.cpp
-  src/cairo_renderer.cpp
-  src/svg_renderer.cpp
-  src/plugin_loader.cpp
   src/part.cpp
   src/animation.cpp
   src/animation_file.cpp
@@ -32,6 +30,23 @@ add_library(chartoon-sdk SHARED
   src/importer.cpp
   src/exporter.cpp
   src/live_source.cpp
+  src/raster_image_pixels.cpp
+  src/plugin_registration.cpp
+  src/builtin_plugins.cpp
+)
+if(EMSCRIPTEN)
+  add_library(chartoon-sdk STATIC ${CHARTOON_SDK_PORTABLE_SOURCES} src/raster_image_browser.cpp)
+  target_include_directories(chartoon-sdk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_definitions(chartoon-sdk PRIVATE CHARTOON_SDK_BUILDING)
+  target_link_libraries(chartoon-sdk PUBLIC chartoon_boost_headers PRIVATE chartoon_warnings)
+  return()
+endif()
+
+add_library(chartoon-sdk SHARED ${CHARTOON_SDK_PORTABLE_SOURCES}
+  src/raster_image.cpp
+  src/cairo_renderer.cpp
+  src/svg_renderer.cpp
+  src/plugin_loader.cpp
 )
 add_library(CharToon::sdk ALIAS chartoon-sdk)
 target_include_directories(chartoon-sdk PUBLIC

@@ -30,6 +30,7 @@ Action addExpressCommand(CLI::App& app);
 Action addExpressionsCommand(CLI::App& app);
 Action addContactSheetCommand(CLI::App& app);
 Action addLipsyncCommand(CLI::App& app);
+Action addExportWebCommand(CLI::App& app);
 
 // The command line, for `play` to hand on to the player window.
 extern int playArgc;

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     add(addExpressionsCommand);
     add(addContactSheetCommand);
     add(addLipsyncCommand);
+    add(addExportWebCommand);
     playArgc = argc;
     playArgv = argv;
 

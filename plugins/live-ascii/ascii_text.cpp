@@ -1,6 +1,7 @@
 #include "ascii_text.hpp"
 
-#include <charconv>
+#include <chartoon/xml.hpp>
+
 #include <cmath>
 
 namespace chartoon::live {
@@ -21,19 +22,11 @@ bool splitCells(std::string_view line, std::vector<std::string_view>& cells, std
     return true;
 }
 
-std::optional<double> parseNumber(std::string_view cell) {
-    if (!cell.empty() && cell.front() == '+') cell.remove_prefix(1);
-    double v = 0;
-    auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-    if (ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v)) return std::nullopt;
-    return v;
-}
+// The SDK's numbers, as every CharToon file writes and reads them (the same in the browser
+// build, whose standard library has no floating-point from_chars).
+std::optional<double> parseNumber(std::string_view cell) { return chartoon::parseNumber(cell); }
 
-void appendNumber(std::string& out, double v) {
-    char buf[32];
-    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    out.append(buf, ec == std::errc() ? p : buf);
-}
+void appendNumber(std::string& out, double v) { out += formatNumber(v); }
 
 bool isChannelName(std::string_view name) {
     if (name.empty() || name.size() > maxNameLength || name.front() == '#') return false;

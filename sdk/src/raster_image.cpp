@@ -29,9 +29,6 @@ bool pngHeaderSize(const std::filesystem::path& file, int& w, int& h) {
 
 } // namespace
 
-RasterImage::RasterImage(int width, int height)
-    : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0u) {}
-
 std::shared_ptr<const RasterImage> RasterImage::load(const std::filesystem::path& file) {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) throw Error("image file not found", file.string());

@@ -2,6 +2,8 @@
 #include <chartoon/output_file.hpp>
 #include <chartoon/xml.hpp>
 
+#include "number_chars.hpp"
+
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
@@ -354,14 +356,12 @@ bool XmlReader::boolean(const XmlElement& e, std::string_view key, bool fallback
 
 std::string formatNumber(double v) {
     if (v == 0) return "0"; // also folds -0
-    char buf[32];
     // The shortest digits that read back the same, as people write numbers (1000000, 0.25),
     // but never hundreds of digits: very large and very small magnitudes are written in
     // scientific form (1.7976931348623157e+308, 1e-07).
     const double a = std::abs(v);
     const bool fixed = std::isfinite(v) && a >= 1e-6 && a < 1e16;
-    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, fixed ? std::chars_format::fixed : std::chars_format::scientific);
-    return std::string(buf, p);
+    return detail::shortestDigits(v, fixed);
 }
 
 std::optional<double> parseNumber(std::string_view s) {
@@ -370,8 +370,7 @@ std::optional<double> parseNumber(std::string_view s) {
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
     if (s.empty()) return std::nullopt;
     double d = 0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
-    if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(d)) return std::nullopt;
+    if (!detail::readDouble(s, d) || !std::isfinite(d)) return std::nullopt;
     return d;
 }
 

@@ -7,7 +7,9 @@
 
 #include <chartoon/registry.hpp>
 
+#if !defined(CHARTOON_STATIC_PLUGINS)
 #include <boost/dll/alias.hpp>
+#endif
 
 #include <cstdint>
 
@@ -29,11 +31,26 @@ struct PluginManifest {
 
 using PluginEntry = const PluginManifest*();
 
+// Where nothing can be loaded at run time (the browser build), plugins are compiled with
+// CHARTOON_STATIC_PLUGINS and linked in, and each hands its manifest over here as the program
+// starts; loadBuiltinPlugins() registers them with loadPlugin()'s checks
+// (chartoon/builtin_plugins.hpp).
+CHARTOON_API bool addBuiltinPlugin(const PluginManifest* manifest);
+
 } // namespace chartoon
 
 // The name of the exported alias, as the host looks it up.
 #define CHARTOON_PLUGIN_ENTRY "chartoon_plugin_manifest"
 
+#if defined(CHARTOON_STATIC_PLUGINS)
+#define CHARTOON_PLUGIN(ID, VERSION, REGISTER)                                                  \
+    namespace {                                                                                 \
+    const ::chartoon::PluginManifest chartoonPluginManifest{                                    \
+        CHARTOON_ABI_MAJOR, CHARTOON_ABI_MINOR,                                                 \
+        static_cast<std::uint32_t>(sizeof(::chartoon::PluginManifest)), ID, VERSION, REGISTER}; \
+    [[maybe_unused]] const bool chartoonPluginAdded = ::chartoon::addBuiltinPlugin(&chartoonPluginManifest); \
+    }
+#else
 #define CHARTOON_PLUGIN(ID, VERSION, REGISTER)                                                  \
     namespace {                                                                                 \
     const ::chartoon::PluginManifest chartoonPluginManifest{                                    \
@@ -42,3 +59,4 @@ using PluginEntry = const PluginManifest*();
     const ::chartoon::PluginManifest* chartoonPluginEntry() { return &chartoonPluginManifest; } \
     }                                                                                           \
     BOOST_DLL_ALIAS(chartoonPluginEntry, chartoon_plugin_manifest)
+#endif

@@ -1,0 +1,473 @@
+// The CharToon web player: a face and its motion posed by the SDK compiled to WebAssembly
+// (chartoon-engine.mjs) and drawn on a canvas. Two ways to use it (docs/web.md):
+//
+//   import { ChartoonPlayer } from './chartoon-player.js';
+//   const player = await ChartoonPlayer.create(canvas);
+//   await player.loadFace('face/default.ctface');
+//   await player.loadMotion('default.ctanim');
+//   player.play();  player.set('mouth.smile', 0.8);  player.fps;
+//
+//   <chartoon-player face="face/default.ctface" animation="default.ctanim" autoplay loop controls>
+//
+// Only text is fetched: the face, its pictures and the animation or movie script. Everything
+// is posed by the same C++ as the desktop's; this file fetches, times and replays.
+
+import createChartoonModule from './chartoon-engine.mjs';
+import { replay } from './canvas-replay.js';
+
+// Files live in the module's file system under this folder, at their URL's path, so that a
+// face's relative picture names resolve there as they do beside the file on a desktop.
+const SITE = '/site';
+
+let modulePromise = null;
+function engineModule() {
+  if (!modulePromise) modulePromise = createChartoonModule();
+  return modulePromise;
+}
+
+function mkdirs(FS, dir) {
+  let at = '';
+  for (const part of dir.split('/').filter(Boolean)) {
+    at += '/' + part;
+    try { FS.mkdir(at); } catch (e) { /* already there */ }
+  }
+}
+
+async function fetchBytes(url) {
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    throw new Error(`${url}: cannot be fetched (${e.message})`);
+  }
+  if (!response.ok) throw new Error(`${url}: the server answered ${response.status} ${response.statusText}`);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+// A picture's straight RGBA pixels, decoded by the browser.
+async function decodePicture(bytes) {
+  const bitmap = await createImageBitmap(new Blob([bytes]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+  const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+  const ctx = canvas.getContext('2d');
+  ctx.drawImage(bitmap, 0, 0);
+  const data = ctx.getImageData(0, 0, bitmap.width, bitmap.height).data;
+  return { width: bitmap.width, height: bitmap.height, data };
+}
+
+export class ChartoonPlayer extends EventTarget {
+  // `canvas`: the HTML canvas to draw on; its CSS size is the player's, drawn at the screen's
+  // pixel density.
+  static async create(canvas) {
+    const M = await engineModule();
+    return new ChartoonPlayer(canvas, M);
+  }
+
+  constructor(canvas, M) {
+    super();
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+    this.M = M;
+    this.engine = new M.Engine();
+    this.loop = false;
+    this.rate = 1;
+    this._time = 0;         // seconds into the motion, where the clock stands
+    this._playing = false;
+    this._startWall = 0;    // performance.now() when play() last started the clock
+    this._startTime = 0;
+    this._frames = [];      // times of the frames drawn in the last second
+    this._images = [];      // bitmaps of the engine's images, by index
+    this._imagesFor = null; // the face they belong to
+    this._raf = 0;
+    this._socket = null;
+    this._faceUrl = null;
+    this.lastError = '';
+    this._resize = new ResizeObserver(() => this._fitCanvas() && this._drawNow());
+    this._resize.observe(canvas);
+    this._fitCanvas();
+  }
+
+  // --- loading -------------------------------------------------------------------------
+
+  // A face by URL (its pictures are fetched beside it), or {text, name} for a face made in
+  // the page (pictures, if any, are looked for beside `name`, relative to the page).
+  async loadFace(source) {
+    let url, bytes;
+    try {
+      ({ url, bytes } = await this._read(source, 'face.ctface'));
+    } catch (e) {
+      return this._fail(e.message);
+    }
+    const path = this._write(url, bytes);
+    // The pictures it names, before the face is read: the engine has no decoder of its own.
+    const text = new TextDecoder().decode(bytes);
+    for (const src of pictureNames(text)) {
+      const pictureUrl = new URL(src, url).href;
+      try {
+        const picture = await fetchBytes(pictureUrl);
+        const picturePath = this._write(pictureUrl, picture);
+        const { width, height, data } = await decodePicture(picture);
+        const problem = this.M.provideImage(picturePath, width, height, data);
+        if (problem) throw new Error(problem);
+      } catch (e) {
+        // Left out, the engine draws its placeholder and warns, as the desktop does.
+        console.warn(`CharToon: ${e.message}`);
+      }
+    }
+    const problem = this.engine.loadFace(path);
+    if (problem) return this._fail(siteless(problem));
+    this._faceUrl = url;
+    this._images = [];
+    this._time = 0;
+    this._warn();
+    this._drawNow();
+    this.dispatchEvent(new CustomEvent('load', { detail: { what: 'face', url } }));
+    return this;
+  }
+
+  // An animation (.ctanim) or a movie script (.ctmovie) by URL, or {text, name}.
+  async loadMotion(source) {
+    let url, bytes;
+    try {
+      ({ url, bytes } = await this._read(source, 'motion.ctanim'));
+    } catch (e) {
+      return this._fail(e.message);
+    }
+    const problem = this.engine.loadMotion(this._write(url, bytes));
+    if (problem) return this._fail(siteless(problem));
+    this._warn();
+    this.seek(0);
+    this.dispatchEvent(new CustomEvent('load', { detail: { what: 'motion', url } }));
+    return this;
+  }
+
+  clearMotion() {
+    this.engine.clearMotion();
+    this.seek(0);
+  }
+
+  // --- the clock -------------------------------------------------------------------------
+
+  get duration() { return this.engine.duration(); }
+  get playing() { return this._playing; }
+  get time() { return this._playing ? this._clock() : this._time; }
+
+  play() {
+    if (this._playing) return;
+    if (!this.loop && this.duration > 0 && this._time >= this.duration) this._time = 0;
+    this._playing = true;
+    this._startWall = performance.now();
+    this._startTime = this._time;
+    this._schedule();
+    this.dispatchEvent(new Event('play'));
+  }
+
+  pause() {
+    if (!this._playing) return;
+    this._time = this._clock();
+    this._playing = false;
+    cancelAnimationFrame(this._raf);
+    this._drawNow();
+    this.dispatchEvent(new Event('pause'));
+  }
+
+  // Jumps to t seconds (clamped to the motion) and draws that frame at once.
+  seek(t) {
+    const d = this.duration;
+    t = Number(t);
+    if (!Number.isFinite(t)) throw new TypeError('seek() takes a time in seconds');
+    this._time = Math.max(0, d > 0 ? Math.min(t, d) : 0);
+    this._startWall = performance.now();
+    this._startTime = this._time;
+    this._drawNow();
+  }
+
+  // Frames drawn in the last second.
+  get fps() {
+    const now = performance.now();
+    while (this._frames.length && now - this._frames[0] > 1000) this._frames.shift();
+    return this._frames.length;
+  }
+
+  _clock() {
+    const d = this.duration;
+    let t = this._startTime + ((performance.now() - this._startWall) / 1000) * this.rate;
+    if (d > 0 && t > d) t = this.loop ? t % d : d;
+    return t;
+  }
+
+  _schedule() {
+    this._raf = requestAnimationFrame(() => {
+      if (!this._playing) return;
+      const t = this._clock();
+      this._time = t;
+      this._drawNow();
+      const d = this.duration;
+      if (!this.loop && d > 0 && t >= d && !this._socket) {
+        this._playing = false;
+        this.dispatchEvent(new Event('ended'));
+        return;
+      }
+      this._schedule();
+    });
+  }
+
+  // --- parameters ------------------------------------------------------------------------
+
+  // The face's parameters: [{id, min, max, neutral}].
+  get parameters() {
+    const out = [];
+    for (let i = 0; i < this.engine.parameterCount(); ++i)
+      out.push({ id: this.engine.parameterId(i), min: this.engine.parameterMin(i), max: this.engine.parameterMax(i),
+                 neutral: this.engine.parameterNeutral(i) });
+    return out;
+  }
+
+  // Holds a parameter at a value, over the animation and live data, until unset().
+  set(id, value) {
+    const problem = this.engine.set(String(id), Number(value));
+    if (problem) throw new Error(problem);
+    if (!this._playing) this._drawNow();
+  }
+
+  unset(id) {
+    if (id === undefined) this.engine.unsetAll();
+    else this.engine.unset(String(id));
+    if (!this._playing) this._drawNow();
+  }
+
+  // The value the last frame drew.
+  value(id) { return this.engine.value(String(id)); }
+
+  // --- live ------------------------------------------------------------------------------
+
+  // Plays what a desktop sends: the ascii protocol (docs/live-protocol.md) over a WebSocket,
+  // as `chartoon play … --serve-ws PORT` serves it. Resolves once connected.
+  connect(url) {
+    this.disconnect();
+    this.engine.liveStart();
+    this.live = { url, frames: 0, refused: 0, lastProblem: '', open: false };
+    return new Promise((resolve, reject) => {
+      const socket = new WebSocket(url);
+      this._socket = socket;
+      socket.onopen = () => {
+        this.live.open = true;
+        if (!this._playing) this.play();
+        this.dispatchEvent(new Event('connect'));
+        resolve(this);
+      };
+      socket.onmessage = (m) => {
+        if (typeof m.data !== 'string') return;
+        const r = this.engine.liveReceive(m.data);
+        this.live.frames = this.engine.liveFrames();
+        this.live.refused = this.engine.liveRefused();
+        if (r >= 2) this.live.lastProblem = this.engine.lastProblem();
+      };
+      socket.onerror = () => {
+        if (!this.live.open) {
+          const e = new Error(`${url}: cannot connect (is \`chartoon play … --serve-ws\` running?)`);
+          this._fail(e.message, false);
+          reject(e);
+        }
+      };
+      socket.onclose = () => {
+        if (this._socket === socket) this._socket = null;
+        if (this.live) this.live.open = false;
+        this.dispatchEvent(new Event('disconnect'));
+      };
+    });
+  }
+
+  disconnect() {
+    if (this._socket) {
+      const s = this._socket;
+      this._socket = null;
+      s.close();
+    }
+    this.engine.liveStop();
+  }
+
+  // --- drawing ---------------------------------------------------------------------------
+
+  // The canvas's pixels follow its CSS size times the screen's density: crisp on high-DPI
+  // screens. Returns whether they changed.
+  _fitCanvas() {
+    const ratio = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * ratio));
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * ratio));
+    if (this.canvas.clientWidth === 0 || (this.canvas.width === w && this.canvas.height === h)) return false;
+    this.canvas.width = w;
+    this.canvas.height = h;
+    return true;
+  }
+
+  _drawNow() {
+    if (!this.engine.hasFace()) return;
+    this.engine.draw(this.time, this.canvas.width, this.canvas.height);
+    // Bitmaps of the frame's pictures, made once per face.
+    const n = this.engine.imageCount();
+    for (let i = this._images.length; i < n; ++i) {
+      const w = this.engine.imageWidth(i), h = this.engine.imageHeight(i);
+      const c = new OffscreenCanvas(w, h);
+      c.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(this.engine.imageRgba(i)), w, h), 0, 0);
+      this._images.push(c);
+    }
+    replay(this.ctx, this.engine.commandList(), this._images);
+    this._frames.push(performance.now());
+    if (this._frames.length > 600) this._frames.splice(0, this._frames.length - 600);
+  }
+
+  // --- files -----------------------------------------------------------------------------
+
+  async _read(source, defaultName) {
+    if (typeof source === 'string' || source instanceof URL) {
+      const url = new URL(source, document.baseURI).href;
+      return { url, bytes: await fetchBytes(url) };
+    }
+    if (source && typeof source.text === 'string') {
+      const url = new URL(source.name || defaultName, document.baseURI).href;
+      return { url, bytes: new TextEncoder().encode(source.text) };
+    }
+    throw new TypeError('give a URL, or {text, name}');
+  }
+
+  _write(url, bytes) {
+    const { FS } = this.M;
+    const u = new URL(url);
+    const path = SITE + '/' + u.host.replace(/[^A-Za-z0-9._-]/g, '_') + decodeURIComponent(u.pathname);
+    mkdirs(FS, path.slice(0, path.lastIndexOf('/')));
+    FS.writeFile(path, bytes);
+    return path;
+  }
+
+  _warn() {
+    const w = this.engine.warnings();
+    if (w) for (const line of w.trim().split('\n')) console.warn(`CharToon: ${siteless(line)}`);
+  }
+
+  _fail(message, doThrow = true) {
+    this.lastError = message;
+    this.dispatchEvent(new CustomEvent('error', { detail: { message } }));
+    if (doThrow) throw new Error(message);
+  }
+}
+
+// The module's folder names are the player's business: messages name files by their path on
+// the site.
+function siteless(message) {
+  return message.replace(/\/site\/[^/\s]+/g, '');
+}
+// The pictures a face names (each `src` of its image components), before the engine reads it.
+function pictureNames(text) {
+  const names = new Set();
+  const doc = new DOMParser().parseFromString(text, 'application/xml');
+  if (doc.getElementsByTagName('parsererror').length) return names; // the engine says what is wrong
+  for (const el of doc.querySelectorAll('[src]')) names.add(el.getAttribute('src'));
+  return names;
+}
+
+
+// <chartoon-player face="…" animation="…" autoplay loop controls live="ws://…">: a canvas that
+// fills the element, an optional bar of controls, and any error written where the face would be.
+class ChartoonPlayerElement extends HTMLElement {
+  static get observedAttributes() { return ['face', 'animation', 'live', 'loop']; }
+
+  connectedCallback() {
+    if (this._built) return;
+    this._built = true;
+    if (!this.style.display) this.style.display = 'block';
+    this.innerHTML = '';
+    this.canvasElement = document.createElement('canvas');
+    this.canvasElement.style.cssText = 'display:block;width:100%;height:100%';
+    this.stage = document.createElement('div');
+    this.stage.style.cssText = 'position:relative;width:100%;height:' + (this.hasAttribute('controls') ? 'calc(100% - 2.2em)' : '100%');
+    this.errorBox = document.createElement('pre');
+    this.errorBox.className = 'chartoon-error';
+    this.errorBox.setAttribute('role', 'alert');
+    this.errorBox.style.cssText = 'display:none;position:absolute;inset:0;margin:0;padding:1em;overflow:auto;white-space:pre-wrap;' +
+      'font:14px/1.4 sans-serif;background:#fff4f4;color:#8a1010;border:2px solid #d33';
+    this.stage.append(this.canvasElement, this.errorBox);
+    this.append(this.stage);
+    if (this.hasAttribute('controls')) this._buildControls();
+    this.dataset.state = 'loading';
+    this.ready = this._start();
+  }
+
+  async _start() {
+    try {
+      this.player = await ChartoonPlayer.create(this.canvasElement);
+      this.player.loop = this.hasAttribute('loop');
+      this.player.addEventListener('error', (e) => this._showError(e.detail.message));
+      const face = this.getAttribute('face');
+      if (!face) throw new Error('<chartoon-player> needs a face="…" attribute');
+      await this.player.loadFace(face);
+      const motion = this.getAttribute('animation');
+      if (motion) await this.player.loadMotion(motion);
+      const live = this.getAttribute('live');
+      if (live) await this.player.connect(live);
+      if (this.hasAttribute('autoplay') || live) this.player.play();
+      this.dataset.state = 'ready';
+      this.dispatchEvent(new Event('ready'));
+    } catch (e) {
+      this._showError(e.message);
+      this.dataset.state = 'error';
+      this.dispatchEvent(new CustomEvent('error', { detail: { message: e.message } }));
+    }
+    return this.player;
+  }
+
+  attributeChangedCallback(name, before, after) {
+    if (!this.player || before === after) return;
+    if (name === 'loop') this.player.loop = after !== null;
+    else if (name === 'face' && after) this.player.loadFace(after).catch((e) => this._showError(e.message));
+    else if (name === 'animation' && after) this.player.loadMotion(after).catch((e) => this._showError(e.message));
+    else if (name === 'live' && after) this.player.connect(after).catch((e) => this._showError(e.message));
+  }
+
+  _showError(message) {
+    this.errorBox.textContent = 'CharToon could not play this face.\n\n' + message;
+    this.errorBox.style.display = 'block';
+    this.dataset.state = 'error';
+  }
+
+  _buildControls() {
+    const bar = document.createElement('div');
+    bar.className = 'chartoon-controls';
+    bar.style.cssText = 'display:flex;gap:.5em;align-items:center;height:2.2em;font:13px sans-serif';
+    const button = document.createElement('button');
+    button.textContent = '▶';
+    button.title = 'Play / pause (space)';
+    const slider = document.createElement('input');
+    slider.type = 'range';
+    slider.min = 0;
+    slider.step = 0.001;
+    slider.style.flex = '1';
+    slider.setAttribute('aria-label', 'time');
+    const clock = document.createElement('span');
+    clock.style.fontVariantNumeric = 'tabular-nums';
+    const fps = document.createElement('span');
+    fps.style.cssText = 'color:#777;min-width:4.5em;text-align:right';
+    bar.append(button, slider, clock, fps);
+    this.append(bar);
+    const toggle = () => { if (!this.player) return; this.player.playing ? this.player.pause() : this.player.play(); };
+    button.onclick = toggle;
+    this.tabIndex = 0;
+    this.addEventListener('keydown', (e) => { if (e.key === ' ') { e.preventDefault(); toggle(); } });
+    slider.oninput = () => this.player && this.player.seek(Number(slider.value));
+    const tick = () => {
+      if (this.player) {
+        const d = this.player.duration;
+        slider.max = d;
+        slider.disabled = !(d > 0);
+        if (document.activeElement !== slider) slider.value = this.player.time;
+        button.textContent = this.player.playing ? '❚❚' : '▶';
+        clock.textContent = `${this.player.time.toFixed(2)} / ${d.toFixed(2)} s`;
+        fps.textContent = this.player.playing ? `${this.player.fps} fps` : '';
+      }
+      requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  }
+}
+
+if (typeof customElements !== 'undefined' && !customElements.get('chartoon-player'))
+  customElements.define('chartoon-player', ChartoonPlayerElement);

@@ -1,0 +1,139 @@
+// What the browser tests share: a static web server on loopback, Debian's chromium headless
+// through puppeteer-core (no browser is downloaded), the chartoon command, and comparing a
+// canvas with a PNG the desktop drew, in the page itself (docs/web.md, "Tests").
+import puppeteer from 'puppeteer-core';
+import { execFileSync, spawn } from 'node:child_process';
+import fs from 'node:fs';
+import http from 'node:http';
+import os from 'node:os';
+import path from 'node:path';
+
+export function args() {
+  const out = {};
+  const argv = process.argv.slice(2);
+  for (let i = 0; i < argv.length; ++i) {
+    if (!argv[i].startsWith('--')) throw new Error(`unexpected argument ${argv[i]}`);
+    out[argv[i].slice(2)] = argv[i + 1];
+    ++i;
+  }
+  return out;
+}
+
+export function need(a, ...names) {
+  for (const n of names) if (!a[n]) throw new Error(`--${n} is required`);
+}
+
+export function freshDir(dir) {
+  fs.rmSync(dir, { recursive: true, force: true });
+  fs.mkdirSync(dir, { recursive: true });
+  return dir;
+}
+
+export function chartoon(bin, ...argv) {
+  return execFileSync(bin, argv, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+}
+
+// A long-running chartoon (play --serve-ws): resolves once its stderr has said `ready`.
+export function startChartoon(bin, argv, ready) {
+  const child = spawn(bin, argv, { stdio: ['ignore', 'pipe', 'pipe'] });
+  let err = '';
+  const started = new Promise((resolve, reject) => {
+    child.stderr.on('data', (d) => {
+      err += d;
+      if (ready.test(err)) resolve(child);
+    });
+    child.on('exit', (code) => reject(new Error(`chartoon ${argv.join(' ')} ended (${code}) before it was ready:\n${err}`)));
+  });
+  return { child, started, stderr: () => err };
+}
+
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm',
+                '.png': 'image/png', '.jpg': 'image/jpeg', '.gif': 'image/gif', '.ctface': 'application/xml',
+                '.ctanim': 'application/xml', '.ctmovie': 'text/plain' };
+
+// Serves `root` on 127.0.0.1 at a port the system picks.
+export async function serve(root) {
+  const server = http.createServer((req, res) => {
+    const p = path.join(root, decodeURIComponent(new URL(req.url, 'http://x').pathname));
+    if (!p.startsWith(root) || !fs.existsSync(p) || !fs.statSync(p).isFile()) {
+      res.writeHead(404);
+      return res.end();
+    }
+    res.writeHead(200, { 'Content-Type': types[path.extname(p)] || 'application/octet-stream', 'Cache-Control': 'no-store' });
+    fs.createReadStream(p).pipe(res);
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  return { url: `http://127.0.0.1:${server.address().port}`, close: () => new Promise((r) => server.close(r)) };
+}
+
+export async function browser(chromium = '/usr/bin/chromium') {
+  if (!fs.existsSync(chromium)) throw new Error(`${chromium} is not there: scripts/setup.sh installs Debian's chromium`);
+  return puppeteer.launch({
+    executablePath: chromium,
+    headless: true,
+    userDataDir: fs.mkdtempSync(path.join(os.tmpdir(), 'chartoon-chromium-')),
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+           '--disable-component-update', '--disable-sync', '--hide-scrollbars', '--force-color-profile=srgb'],
+  });
+}
+
+// Page messages go to the test's output; page errors fail the test.
+export function watch(page, errors) {
+  page.on('console', (m) => console.log(`page: ${m.text()}`));
+  page.on('pageerror', (e) => errors.push(e.message));
+}
+
+// In the page: the canvas against a PNG (a URL on the same server). Returns the largest
+// difference of any channel of any pixel, the mean, and the share of pixels differing by more
+// than `loose`, and writes a diff image (red where they differ) when asked.
+export async function compareCanvas(page, canvasSelector, pngUrl, loose = 48) {
+  return page.evaluate(async (sel, url, looseBy) => {
+    const canvas = document.querySelector(sel);
+    const w = canvas.width, h = canvas.height;
+    const got = canvas.getContext('2d').getImageData(0, 0, w, h).data;
+    const bitmap = await createImageBitmap(await (await fetch(url)).blob(), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+    if (bitmap.width !== w || bitmap.height !== h) return { error: `the canvas is ${w}x${h}, the PNG ${bitmap.width}x${bitmap.height}` };
+    const c = new OffscreenCanvas(w, h);
+    const cx = c.getContext('2d');
+    cx.drawImage(bitmap, 0, 0);
+    const want = cx.getImageData(0, 0, w, h).data;
+    const diff = cx.createImageData(w, h);
+    let max = 0, sum = 0, far = 0;
+    for (let i = 0; i < got.length; i += 4) {
+      let d = 0;
+      for (let k = 0; k < 4; ++k) d = Math.max(d, Math.abs(got[i + k] - want[i + k]));
+      max = Math.max(max, d);
+      sum += d;
+      if (d > looseBy) ++far;
+      const shade = 255 - Math.min(255, d * 4);
+      diff.data.set(d ? [255, shade, shade, 255] : [want[i] / 3 + 170, want[i + 1] / 3 + 170, want[i + 2] / 3 + 170, 255], i);
+    }
+    cx.putImageData(diff, 0, 0);
+    const blob = await c.convertToBlob({ type: 'image/png' });
+    const bytes = new Uint8Array(await blob.arrayBuffer());
+    let s = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return { max, mean: sum / (got.length / 4), farShare: far / (got.length / 4), diffPng: btoa(s) };
+  }, canvasSelector, pngUrl, loose);
+}
+
+// The canvas as a PNG file.
+export async function saveCanvas(page, canvasSelector, file) {
+  const data = await page.evaluate((sel) => document.querySelector(sel).toDataURL('image/png'), canvasSelector);
+  fs.writeFileSync(file, Buffer.from(data.split(',')[1], 'base64'));
+}
+
+export function check(ok, message) {
+  if (!ok) throw new Error(message);
+  console.log(`ok: ${message}`);
+}
+
+export async function main(run) {
+  try {
+    await run();
+    process.exit(0);
+  } catch (e) {
+    console.error(`FAILED: ${e.message}`);
+    process.exit(1);
+  }
+}
