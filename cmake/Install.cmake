@@ -13,3 +13,7 @@ install(FILES ${CMAKE_BINARY_DIR}/CharToonConfig.cmake ${CMAKE_BINARY_DIR}/CharT
 # The repertoire (features, faces) for the part library of an installed CharToon.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/repertoire/ DESTINATION ${CMAKE_INSTALL_DATADIR}/chartoon/repertoire
   PATTERN "*.sh" EXCLUDE)
+
+# The web player for `chartoon export-web` of an installed CharToon (share/chartoon/web), when
+# the browser build is there (scripts/build-web.sh; docs/web.md).
+install(DIRECTORY ${CHARTOON_WEB_DIST_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/chartoon/web OPTIONAL)

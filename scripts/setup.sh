@@ -16,6 +16,8 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libswresample-dev libavutil-dev libavfilter-dev
   # lip-sync from the sound alone: PocketSphinx and its US English model, speech resampled to 16 kHz
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libsamplerate0-dev
+  # the web player: WebAssembly from the same C++ (emscripten), and the browser its tests drive
+  emscripten nodejs chromium
   # the studio
   libwxgtk3.2-dev
   # the score's text, the same glyphs on every machine (its golden picture depends on them)
@@ -35,4 +37,19 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# npm comes with Debian's nodejs as a package of its own, and inside a nodejs from elsewhere.
+if ! command -v npm >/dev/null; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends npm
+fi
+
+# The browser tests' one npm package, puppeteer-core (it drives Debian's chromium and downloads
+# no browser), at the version the lock file names; again only when the lock file changed.
+cd "$(dirname "$0")/../web/tests"
+if ! cmp -s package-lock.json node_modules/.chartoon-installed-lock 2>/dev/null; then
+  npm ci --no-audit --no-fund --loglevel=error
+  cp package-lock.json node_modules/.chartoon-installed-lock
 fi

@@ -29,7 +29,8 @@ chartoon_add_test_suite(sdk-tests
   unit/geometry_tests.cpp
   unit/parameter_tests.cpp
   unit/contour_tests.cpp
-  unit/xml_tests.cpp)
+  unit/xml_tests.cpp
+  unit/number_chars_tests.cpp)
 
 chartoon_add_test_suite(model-tests
   unit/point_kind_tests.cpp
@@ -97,8 +98,11 @@ chartoon_add_test_suite(render-tests
   unit/golden_tests.cpp
   unit/svg_tests.cpp)
 
-chartoon_add_test_suite(plugin-tests unit/plugin_loading_tests.cpp)
+chartoon_add_test_suite(plugin-tests unit/plugin_loading_tests.cpp unit/builtin_plugin_tests.cpp
+  plugins/builtin_good.cpp plugins/builtin_bad.cpp)
 add_dependencies(plugin-tests chartoon-test-plugins)
+# Linked in, as the browser build links its plugins (chartoon/plugin.hpp).
+set_source_files_properties(plugins/builtin_good.cpp plugins/builtin_bad.cpp PROPERTIES COMPILE_DEFINITIONS CHARTOON_STATIC_PLUGINS)
 
 chartoon_add_test_suite(cli-tests unit/cli_tests.cpp unit/limits_tests.cpp)
 target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json chartoon-player)
@@ -149,3 +153,19 @@ add_test(NAME player-gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TAR
 set_tests_properties(player-gui PROPERTIES TIMEOUT 300
   ENVIRONMENT "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/config;NO_AT_BRIDGE=1")
 add_subdirectory(fuzz)
+
+# The web player (docs/web.md, "Tests"): the browser build (build-web/dist, from
+# scripts/build-web.sh) under Node and in Debian's chromium, exported and compared by this
+# build's chartoon. Without the web build, node or chromium, these fail and say which.
+find_program(NODE node REQUIRED)
+set(web_tests ${PROJECT_SOURCE_DIR}/web/tests)
+set(web_face ${PROJECT_SOURCE_DIR}/repertoire/faces/default.ctface)
+set(web_motion ${PROJECT_SOURCE_DIR}/repertoire/animations/default.ctanim)
+add_test(NAME web-engine COMMAND ${NODE} ${web_tests}/engine.mjs --dist ${CHARTOON_WEB_DIST_DIR}
+  --chartoon $<TARGET_FILE:chartoon> --repertoire ${PROJECT_SOURCE_DIR}/repertoire)
+foreach(t frames live broken)
+  add_test(NAME web-${t} COMMAND ${NODE} ${web_tests}/${t}.mjs --chartoon $<TARGET_FILE:chartoon>
+    --face ${web_face} --motion ${web_motion} --work ${CMAKE_CURRENT_BINARY_DIR}/output/web-${t})
+endforeach()
+set_tests_properties(web-engine web-frames web-live web-broken PROPERTIES TIMEOUT 240
+  ENVIRONMENT "CHARTOON_WEB_DIR=${CHARTOON_WEB_DIST_DIR};HOME=${CMAKE_CURRENT_BINARY_DIR}/web-home")

@@ -9,6 +9,7 @@
 #include <chartoon/core/document.hpp>
 #include <chartoon/core/part_library.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/movie_script.hpp>
 #include <chartoon/mapping/mapper.hpp>
 #include <chartoon/player/frame_export.hpp>
 #include <chartoon/player/video_probe.hpp>
@@ -324,6 +325,7 @@ Action addBenchCommand(CLI::App& app) {
         std::string exportSize = "1280x720";
         bool exportThreads = false, exportOnly = false, liveOnly = false, scoreOnly = false;
         double liveSeconds = 5;
+        std::string writeSynthetic;
     };
     auto a = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("bench", "Measure posing, playing and export speed (never part of the tests)");
@@ -336,8 +338,30 @@ Action addBenchCommand(CLI::App& app) {
     cmd->add_flag("--live-only", a->liveOnly, "Only the live player's figures (latency, avatars)");
     cmd->add_flag("--score-only", a->scoreOnly, "Only the Animation Editor's figures (score redraw, cursor drag)");
     cmd->add_option("--live-seconds", a->liveSeconds, "Seconds of each live player run (default 5)");
+    cmd->add_option("--write-synthetic", a->writeSynthetic, "Only write the 100-parameter synthetic face to FILE.ctface, and a 10 s movie script moving every parameter beside it (FILE.ctmovie), for other benchmarks (scripts/bench-web.sh)")->type_name("FILE.ctface");
     return [a] {
         namespace fs = std::filesystem;
+        if (!a->writeSynthetic.empty()) {
+            fs::path out(a->writeSynthetic);
+            if (out.extension() != ".ctface") throw UserError("--write-synthetic names a .ctface");
+            const Face face = syntheticFace();
+            saveFace(face, out);
+            // Every parameter on a sine of its own phase, 60 frames a second.
+            MovieScript m;
+            m.fps = 60;
+            for (const auto& p : face.profile.parameters()) m.columns.push_back(p.id);
+            for (int f = 0; f < 600; ++f) {
+                std::vector<double> row;
+                for (std::size_t k = 0; k < m.columns.size(); ++k)
+                    row.push_back(std::round(1000 * std::sin(2 * std::acos(-1.0) * (f / 60.0 + static_cast<double>(k) / 100))) / 1000);
+                m.rows.push_back(std::move(row));
+            }
+            fs::path movie = out;
+            movie.replace_extension(".ctmovie");
+            saveMovieScript(m, movie);
+            std::cout << "wrote " << out.string() << " and " << movie.string() << "\n";
+            return 0;
+        }
         fs::path dir = a->faces.empty() ? core::PartLibrary::bundledRepertoire() / "faces" : fs::path(a->faces);
         std::vector<Face> faces;
         std::vector<fs::path> files;

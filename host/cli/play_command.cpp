@@ -217,8 +217,9 @@ Action addPlayCommand(CLI::App& app) {
         if (clock) lo.time = [&] { return clock->time(); };
         lo.stop = &stopRequested;
         if (!movies.empty() || web)
-            lo.onTick = [&](const player::ScenePlayer& pl, std::size_t, double time, bool dropped) {
-                if (web && !dropped) serveFrame(pl, time);
+            lo.onTick = [&](const player::ScenePlayer& pl, std::size_t, double time, bool) {
+                // Late ticks too: a page draws on its own clock, and the last values must reach it.
+                if (web) serveFrame(pl, time);
                 for (std::size_t i = 0; i < movies.size(); ++i) {
                     const auto& v = pl.values(i);
                     std::vector<double> row(v.size());

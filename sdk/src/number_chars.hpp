@@ -8,34 +8,18 @@
 #include <string>
 #include <string_view>
 
-#if defined(__EMSCRIPTEN__)
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#endif
 
 namespace chartoon::detail {
 
-#if !defined(__EMSCRIPTEN__)
-
-inline std::string shortestDigits(double v, bool fixed) {
-    char buf[32];
-    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, fixed ? std::chars_format::fixed : std::chars_format::scientific);
-    return std::string(buf, p);
-}
-
-// The whole of `s` is a number (from_chars' rules: no '+', no spaces, no hex).
-inline bool readDouble(std::string_view s, double& out) {
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-    return ec == std::errc() && p == s.data() + s.size();
-}
-
-#else
-
+// The fallback, compiled everywhere so that the native tests hold it to the standard
+// functions (tests/unit/number_chars_tests.cpp).
 // The fewest significant digits that read back as v (as to_chars finds them), then written in
 // fixed notation when asked.
-inline std::string shortestDigits(double v, bool fixed) {
+inline std::string fallbackShortestDigits(double v, bool fixed) {
     char buf[64];
     if (!std::isfinite(v)) {
         std::snprintf(buf, sizeof buf, "%e", v);
@@ -64,7 +48,7 @@ inline std::string shortestDigits(double v, bool fixed) {
     return negative ? "-" + out : out;
 }
 
-inline bool readDouble(std::string_view s, double& out) {
+inline bool fallbackReadDouble(std::string_view s, double& out) {
     if (s.empty() || s[0] == '+') return false;
     for (char c : s)
         if (!((c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+')) return false;
@@ -78,6 +62,28 @@ inline bool readDouble(std::string_view s, double& out) {
     out = d;
     return true;
 }
+
+#if !defined(__EMSCRIPTEN__)
+
+inline std::string standardShortestDigits(double v, bool fixed) {
+    char buf[32];
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, fixed ? std::chars_format::fixed : std::chars_format::scientific);
+    return std::string(buf, p);
+}
+
+// The whole of `s` is a number (from_chars' rules: no '+', no spaces, no hex).
+inline bool standardReadDouble(std::string_view s, double& out) {
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && p == s.data() + s.size();
+}
+
+inline std::string shortestDigits(double v, bool fixed) { return standardShortestDigits(v, fixed); }
+inline bool readDouble(std::string_view s, double& out) { return standardReadDouble(s, out); }
+
+#else
+
+inline std::string shortestDigits(double v, bool fixed) { return fallbackShortestDigits(v, fixed); }
+inline bool readDouble(std::string_view s, double& out) { return fallbackReadDouble(s, out); }
 
 #endif
 

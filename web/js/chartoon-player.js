@@ -83,6 +83,10 @@ export class ChartoonPlayer extends EventTarget {
     this.lastError = '';
     this._resize = new ResizeObserver(() => this._fitCanvas() && this._drawNow());
     this._resize.observe(canvas);
+    // Dragged to a screen of another density, the canvas is drawn again at that density.
+    const watchDensity = () => matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`)
+      .addEventListener('change', () => { this._drawNow(); watchDensity(); }, { once: true });
+    watchDensity();
     this._fitCanvas();
   }
 
@@ -302,6 +306,7 @@ export class ChartoonPlayer extends EventTarget {
 
   _drawNow() {
     if (!this.engine.hasFace()) return;
+    this._fitCanvas();
     this.engine.draw(this.time, this.canvas.width, this.canvas.height);
     // Bitmaps of the frame's pictures, made once per face.
     const n = this.engine.imageCount();

@@ -85,9 +85,12 @@ std::string WebPlayer::loadMotion(const std::string& path) {
         } else {
             MovieReadOptions o;
             o.profile = &face_->profile;
-            MovieScript m = loadMovieScript(path, o);
+            MovieReadReport report;
+            MovieScript m = loadMovieScript(path, o, &report);
             animation_.reset();
             movie_ = std::move(m);
+            for (const auto& c : report.unknownColumns)
+                d.warn(Error("column '" + c + "' is not a parameter of the face; ignored", path));
         }
         warnings_ = lines(d.warnings());
         return "";

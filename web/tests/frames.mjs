@@ -1,7 +1,7 @@
 // The exported page loads and plays, and its canvas at chosen times matches `chartoon render`
 // of the same frames, at 1 and 2 device pixels per CSS pixel.
 //   node frames.mjs --chartoon build/bin/chartoon --face F.ctface --motion A.ctanim --work DIR
-//                   [--times 0.5,1.7,3.1] [--mean 2] [--far 0.01]
+//                   [--times 0.5,1.7,3.1] [--set ID=V,…] [--mean 1] [--far 0.001]
 import fs from 'node:fs';
 import path from 'node:path';
 import { args, need, freshDir, chartoon, serve, browser, watch, compareCanvas, saveCanvas, check, main } from './harness.mjs';
@@ -11,8 +11,8 @@ need(a, 'chartoon', 'face', 'motion', 'work');
 const times = (a.times || '0.5,1.7,3.1').split(',').map(Number);
 // Skia (the browser) and Cairo smooth edges differently: a pixel on an edge may differ a lot,
 // the picture as a whole very little. Measured on the default face: see docs/web.md.
-const meanLimit = Number(a.mean || 2);
-const farLimit = Number(a.far || 0.01);
+const meanLimit = Number(a.mean || 1);
+const farLimit = Number(a.far || 0.001);
 
 await main(async () => {
   const work = freshDir(path.resolve(a.work));
@@ -26,6 +26,10 @@ await main(async () => {
   for (const scale of [1, 2])
     times.forEach((t, i) => chartoon(a.chartoon, 'render', a.face, '-a', a.motion, '--from', String(t), '--to', String(t),
       '--size', `${W * scale}x${H * scale}`, '-o', path.join(site, 'native', `x${scale}-${i}`, 'frame_%04d.png')));
+
+  // Parameters set by hand, without the motion (as `player.set("mouth.smile", 0.8)`).
+  const sets = (a.set || 'mouth.smile=0.8,mouth.open=0.6').split(',');
+  chartoon(a.chartoon, 'render', a.face, ...sets.flatMap((s) => ['--set', s]), '-o', path.join(site, 'native', 'set.png'));
 
   const server = await serve(site);
   const chromium = await browser();
@@ -76,6 +80,27 @@ await main(async () => {
               `${(100 * r.farShare).toFixed(3)} % ≤ ${100 * farLimit} % far off (diff: ${path.join(work, `diff-${name}.png`)})`);
       }
     }
+    // The comparison tells frames apart: the last frame is not the first.
+    const apart = await compareCanvas(page, '#probe', `native/x2-0/frame_0000.png`);
+    check(apart.mean > meanLimit || apart.farShare > farLimit,
+          `the frame at ${times.at(-1)} s does not pass for the one at ${times[0]} s (mean ${apart.mean.toFixed(3)}, ${(100 * apart.farShare).toFixed(3)} % far off)`);
+
+    await page.setViewport({ width: 900, height: 1200, deviceScaleFactor: 1 });
+    const held = await page.evaluate((list) => {
+      window.probe.clearMotion();
+      for (const s of list) { const [id, v] = s.split('='); window.probe.set(id, Number(v)); }
+      return list.map((s) => window.probe.value(s.split('=')[0]));
+    }, sets);
+    const back = await page.evaluate(() => document.getElementById('probe').width);
+    check(back === W, `back at 1 device pixel per CSS pixel, the next frame is drawn at ${back} pixels wide`);
+    check(held.every((v, i) => Math.abs(v - Number(sets[i].split('=')[1])) < 1e-12), `set() holds ${sets.join(', ')} (the engine drew ${held.join(', ')})`);
+    const r = await compareCanvas(page, '#probe', 'native/set.png');
+    if (r.error) throw new Error(r.error);
+    fs.writeFileSync(path.join(work, 'diff-set.png'), Buffer.from(r.diffPng, 'base64'));
+    check(r.mean <= meanLimit && r.farShare <= farLimit, `the face as set matches chartoon render --set (mean ${r.mean.toFixed(3)}, ${(100 * r.farShare).toFixed(3)} % far off)`);
+    const refused = await page.evaluate(() => { try { window.probe.set('no.such.parameter', 1); return ''; } catch (e) { return e.message; } });
+    check(/no parameter 'no.such.parameter'/.test(refused), `set() of an unknown parameter is refused: "${refused}"`);
+
     check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   } finally {
     await chromium.close();
