@@ -4,7 +4,7 @@
 //                   [--times 0.5,1.7,3.1] [--set ID=V,…] [--mean 1] [--far 0.001]
 import fs from 'node:fs';
 import path from 'node:path';
-import { args, need, freshDir, chartoon, serve, browser, watch, compareCanvas, saveCanvas, check, main } from './harness.mjs';
+import { args, need, freshDir, chartoon, serve, browser, watch, compareCanvas, saveCanvas, check, main, faceSize, openProbe } from './harness.mjs';
 
 const a = args();
 need(a, 'chartoon', 'face', 'motion', 'work');
@@ -18,8 +18,7 @@ await main(async () => {
   const work = freshDir(path.resolve(a.work));
   const site = path.join(work, 'site');
   console.log(chartoon(a.chartoon, 'export-web', a.face, a.motion, '-o', site).trim());
-  const face = fs.readFileSync(a.face, 'utf8');
-  const W = Number(/<chartoon-face[^>]*\swidth="([\d.]+)"/.exec(face)[1]), H = Number(/<chartoon-face[^>]*\sheight="([\d.]+)"/.exec(face)[1]);
+  const [W, H] = faceSize(a.face);
   const faceFile = fs.readdirSync(path.join(site, 'face')).find((f) => f.endsWith('.ctface'));
   const motionFile = fs.readdirSync(site).find((f) => f.endsWith('.ctanim') || f.endsWith('.ctmovie'));
   // The desktop's frames, at the face's size and at twice it.
@@ -52,17 +51,7 @@ await main(async () => {
     for (const scale of [1, 2]) {
       await page.setViewport({ width: 900, height: 1200, deviceScaleFactor: scale });
       // A canvas of exactly the face's size beside the page's own player, with the same files.
-      await page.evaluate(async (w, h, faceUrl, motionUrl) => {
-        document.getElementById('probe')?.remove();
-        const c = document.createElement('canvas');
-        c.id = 'probe';
-        c.style.cssText = `width:${w}px;height:${h}px;position:absolute;left:0;top:0`;
-        document.body.append(c);
-        const { ChartoonPlayer } = await import('./chartoon-player.js');
-        window.probe = await ChartoonPlayer.create(c);
-        await window.probe.loadFace(faceUrl);
-        await window.probe.loadMotion(motionUrl);
-      }, W, H, `face/${faceFile}`, motionFile);
+      await openProbe(page, W, H, `face/${faceFile}`, motionFile);
       const size = await page.evaluate(() => [document.getElementById('probe').width, document.getElementById('probe').height]);
       check(size[0] === W * scale && size[1] === H * scale, `at ${scale} device pixels per CSS pixel the canvas has ${size.join('x')} pixels`);
       for (const [i, t] of times.entries()) {

@@ -117,6 +117,29 @@ export async function compareCanvas(page, canvasSelector, pngUrl, loose = 48) {
   }, canvasSelector, pngUrl, loose);
 }
 
+// The canvas size a face asks for (its <chartoon-face width height>), in CSS pixels.
+export function faceSize(file) {
+  const text = fs.readFileSync(file, 'utf8');
+  const attr = (n) => Number(new RegExp(`<chartoon-face[^>]*\\s${n}="([\\d.]+)"`).exec(text)[1]);
+  return [attr('width'), attr('height')];
+}
+
+// In the page: a second player, window.probe, on a canvas #probe of w × h CSS pixels at the
+// top left, with the face (and the motion, when given) loaded from the page's folder.
+export async function openProbe(page, w, h, faceUrl, motionUrl = null) {
+  await page.evaluate(async (cw, ch, f, m) => {
+    document.getElementById('probe')?.remove();
+    const c = document.createElement('canvas');
+    c.id = 'probe';
+    c.style.cssText = `width:${cw}px;height:${ch}px;position:absolute;left:0;top:0`;
+    document.body.append(c);
+    const { ChartoonPlayer } = await import('./chartoon-player.js');
+    window.probe = await ChartoonPlayer.create(c);
+    await window.probe.loadFace(f);
+    if (m) await window.probe.loadMotion(m);
+  }, w, h, faceUrl, motionUrl);
+}
+
 // The canvas as a PNG file.
 export async function saveCanvas(page, canvasSelector, file) {
   const data = await page.evaluate((sel) => document.querySelector(sel).toDataURL('image/png'), canvasSelector);

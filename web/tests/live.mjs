@@ -5,7 +5,7 @@
 //   node live.mjs --chartoon build/bin/chartoon --face F.ctface --motion A.ctanim --work DIR [--to 5]
 import fs from 'node:fs';
 import path from 'node:path';
-import { args, need, freshDir, chartoon, startChartoon, serve, browser, watch, compareCanvas, check, main } from './harness.mjs';
+import { args, need, freshDir, chartoon, startChartoon, serve, browser, watch, compareCanvas, check, main, faceSize, openProbe } from './harness.mjs';
 
 const a = args();
 need(a, 'chartoon', 'face', 'motion', 'work');
@@ -22,8 +22,7 @@ await main(async () => {
   const end = last[header.indexOf('time')];
   chartoon(a.chartoon, 'render', a.face, '-a', movie, '--from', String(end), '--to', String(end), '-o', path.join(site, 'native', 'end', 'frame_%04d.png'));
   chartoon(a.chartoon, 'render', a.face, '-o', path.join(site, 'native', 'rest.png'));
-  const face = fs.readFileSync(a.face, 'utf8');
-  const W = Number(/<chartoon-face[^>]*\swidth="([\d.]+)"/.exec(face)[1]), H = Number(/<chartoon-face[^>]*\sheight="([\d.]+)"/.exec(face)[1]);
+  const [W, H] = faceSize(a.face);
   const faceFile = fs.readdirSync(path.join(site, 'face')).find((f) => f.endsWith('.ctface'));
 
   const server = await serve(site);
@@ -36,19 +35,13 @@ await main(async () => {
     await page.setViewport({ width: 900, height: 1200, deviceScaleFactor: 1 });
     // The second player first, on a canvas of the face's size, ready before the stream starts.
     await page.goto(`${server.url}/index.html`);
-    await page.evaluate(async (w, h, faceUrl) => {
-      const c = document.createElement('canvas');
-      c.id = 'probe';
-      c.style.cssText = `width:${w}px;height:${h}px;position:absolute;left:0;top:0`;
-      document.body.append(c);
-      const { ChartoonPlayer } = await import('./chartoon-player.js');
-      window.probe = await ChartoonPlayer.create(c);
-      await window.probe.loadFace(faceUrl);
+    await openProbe(page, W, H, `face/${faceFile}`);
+    await page.evaluate(() => {
       // The protocol's refusals, straight to the engine: a row before any header.
       window.probe.engine.liveStart();
       window.refusal = [window.probe.engine.liveReceive('0.5 1\n'), window.probe.engine.lastProblem()];
       window.probe.engine.liveStop();
-    }, W, H, `face/${faceFile}`);
+    });
     const refusal = await page.evaluate(() => window.refusal);
     check(refusal[0] === 2 && refusal[1].length > 0, `a row before any header is refused as malformed: "${refusal[1]}"`);
 
