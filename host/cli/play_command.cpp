@@ -12,7 +12,7 @@
 #include <chartoon/player/play_options.hpp>
 #include <chartoon/player/playback_clock.hpp>
 #include <chartoon/player/scene_export.hpp>
-#include <chartoon/websocket/broadcaster.hpp>
+#include <chartoon/websocket/frame_server.hpp>
 #include <chartoon/xml.hpp>
 
 #include <unistd.h>
@@ -31,7 +31,7 @@ namespace {
 
 struct PlayOptions {
     player::PlayRequest request;
-    std::string record, serveWs;
+    std::string record;
     double duration = -1;
     bool headless = false, stats = false, onPacket = false, noPaint = false;
 };
@@ -94,14 +94,13 @@ Action addPlayCommand(CLI::App& app) {
     cmd->add_option("--record", o->record, "With --headless: write what was shown, every frame at the rate: OUT.ctmovie (one per face of a scene: OUT-<face>.ctmovie), or a video or image sequence any exporter writes (OUT.mp4, DIR/frame_%04d.png)");
     cmd->add_flag("--stats", o->stats, "With --headless: print frames, dropped frames, each input's packets and drops and latency at the end");
     cmd->add_flag("--on-packet", o->onPacket, "With --headless: draw a frame as soon as a live packet arrives, besides the frames at the rate (lowest latency)");
-    cmd->add_option("--serve-ws", o->serveWs, "With --headless: send the values of every frame (of the scene's first face) to web pages over a WebSocket, in the ascii protocol, for the web player's live mode; [ADDR:]PORT, on 127.0.0.1 unless ADDR says otherwise")->type_name("[ADDR:]PORT");
     cmd->add_flag("--no-draw", o->noPaint, "With --headless: pose without drawing (measures the sources and posing alone)");
     return [o, cmd] {
         // Given, it is checked (0 included: it is not "the default").
         if (cmd->count("--fps") > 0 || o->request.fps != 0) checkFrameRateOption(o->request.fps);
         if (!o->headless) {
-            if (!o->record.empty() || o->stats || o->duration != -1 || o->onPacket || o->noPaint || !o->serveWs.empty())
-                throw UserError("--record, --stats, --duration, --on-packet, --no-draw and --serve-ws are for --headless (the window shows its figures with O)");
+            if (!o->record.empty() || o->stats || o->duration != -1 || o->onPacket || o->noPaint)
+                throw UserError("--record, --stats, --duration, --on-packet and --no-draw are for --headless (the window shows its figures with O)");
             return openWindow(playArgc, playArgv);
         }
         if (o->duration < 0 && o->duration != -1) throw UserError("--duration is 0 or more seconds");
@@ -139,23 +138,6 @@ Action addPlayCommand(CLI::App& app) {
                 throw UserError(e.message());
             }
         }();
-        // The WebSocket's port first: a port that is taken is found before anything plays.
-        std::unique_ptr<websocket::Broadcaster> web;
-        if (!o->serveWs.empty()) {
-            std::string host = "127.0.0.1", port = o->serveWs;
-            if (const auto colon = o->serveWs.rfind(':'); colon != std::string::npos) {
-                host = o->serveWs.substr(0, colon);
-                port = o->serveWs.substr(colon + 1);
-                if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
-            }
-            const auto n = parseNumber(port);
-            if (!n || *n != std::floor(*n) || *n < 0 || *n > 65535) throw UserError("--serve-ws: '" + port + "' is not a port (0 to 65535)");
-            try {
-                web = std::make_unique<websocket::Broadcaster>(host, static_cast<unsigned short>(*n));
-            } catch (const Error& e) {
-                throw UserError("--serve-ws: " + e.message());
-            }
-        }
         const auto audio = player::audioFor(o->request, scene);
         Diagnostics warnings;
         player::ScenePlayer p(registry(), std::move(scene), po, &warnings);
@@ -163,33 +145,18 @@ Action addPlayCommand(CLI::App& app) {
         p.start();
         for (const auto& v : p.inputs())
             std::cerr << "listening for " << v.input->type().protocol << " on " << v.input->bound().text() << "\n";
-        // Frames for web pages: the ascii encoder `send` uses, one WebSocket message per frame.
-        std::unique_ptr<LiveEncoder> webEncoder;
-        if (web) {
-            const LiveSourceType* ascii = registry().liveSourceFor("ascii");
-            if (!ascii || !ascii->createEncoder) throw UserError("--serve-ws needs the ascii protocol's plugin (chartoon.live-ascii), which is not loaded");
-            std::vector<std::string> channels;
-            for (const auto& prm : p.face(0).profile.parameters()) channels.push_back(prm.id);
-            Diagnostics encodeWarnings;
-            webEncoder = ascii->createEncoder(channels, &encodeWarnings);
-            printWarnings(encodeWarnings);
-            std::cerr << "serving " << p.placement(0).id << "'s frames to web pages on ws://" << (o->serveWs.find(':') == std::string::npos ? "127.0.0.1:" + o->serveWs : o->serveWs)
-                      << (web->port() != 0 && o->serveWs.ends_with(":0") ? " (port " + std::to_string(web->port()) + ")" : "") << "/\n";
-        }
-        std::vector<std::vector<unsigned char>> webPackets;
-        std::vector<double> webRow;
-        auto serveFrame = [&](const player::ScenePlayer& pl, double time) {
-            const auto& v = pl.values(0);
-            webRow.resize(v.size());
-            for (std::size_t k = 0; k < v.size(); ++k) webRow[k] = v.at(k);
-            webEncoder->encode(time, webRow, webPackets);
-            for (const auto& packet : webPackets) {
-                std::string text(packet.begin(), packet.end());
-                // A packet with the header (the first, then one a second) greets pages that join.
-                if (std::count(text.begin(), text.end(), '\n') > 1) web->setGreeting(text);
-                web->broadcast(std::move(text));
+        // Web pages' frames (docs/web.md): the port is taken before anything plays.
+        std::unique_ptr<websocket::FrameServer> web;
+        if (!o->request.serveWs.empty()) {
+            Diagnostics serveWarnings;
+            try {
+                web = std::make_unique<websocket::FrameServer>(registry(), p.face(0).profile, o->request.serveWs, &serveWarnings);
+            } catch (const Error& e) {
+                throw UserError("--serve-ws: " + e.message());
             }
-        };
+            printWarnings(serveWarnings);
+            std::cerr << "serving " << p.placement(0).id << "'s frames to web pages on " << web->url() << "\n";
+        }
 
         // One movie per face: the values every tick.
         std::vector<MovieScript> movies(o->record.empty() ? 0 : p.faces());
@@ -219,7 +186,7 @@ Action addPlayCommand(CLI::App& app) {
         if (!movies.empty() || web)
             lo.onTick = [&](const player::ScenePlayer& pl, std::size_t, double time, bool) {
                 // Late ticks too: a page draws on its own clock, and the last values must reach it.
-                if (web) serveFrame(pl, time);
+                if (web) web->frame(time, pl.values(0));
                 for (std::size_t i = 0; i < movies.size(); ++i) {
                     const auto& v = pl.values(i);
                     std::vector<double> row(v.size());

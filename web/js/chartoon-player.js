@@ -245,43 +245,58 @@ export class ChartoonPlayer extends EventTarget {
   // --- live ------------------------------------------------------------------------------
 
   // Plays what a desktop sends: the ascii protocol (docs/live-protocol.md) over a WebSocket,
-  // as `chartoon play … --serve-ws PORT` serves it. Resolves once connected.
-  connect(url) {
+  // as `chartoon play … --serve-ws PORT` serves it. Resolves once connected. With
+  // {reconnect: true} a stream that ends or is not there yet is waited for, tried again every
+  // two seconds, and the face holds its last values meanwhile.
+  connect(url, { reconnect = false } = {}) {
     this.disconnect();
     this.engine.liveStart();
-    this.live = { url, frames: 0, refused: 0, lastProblem: '', open: false };
-    return new Promise((resolve, reject) => {
-      const socket = new WebSocket(url);
-      this._socket = socket;
-      socket.onopen = () => {
-        this.live.open = true;
-        if (!this._playing) this.play();
-        this.dispatchEvent(new Event('connect'));
-        resolve(this);
-      };
-      socket.onmessage = (m) => {
-        if (typeof m.data !== 'string') return;
-        const r = this.engine.liveReceive(m.data);
-        this.live.frames = this.engine.liveFrames();
-        this.live.refused = this.engine.liveRefused();
-        if (r >= 2) this.live.lastProblem = this.engine.lastProblem();
-      };
-      socket.onerror = () => {
-        if (!this.live.open) {
-          const e = new Error(`${url}: cannot connect (is \`chartoon play … --serve-ws\` running?)`);
-          this._fail(e.message, false);
-          reject(e);
-        }
-      };
-      socket.onclose = () => {
-        if (this._socket === socket) this._socket = null;
-        if (this.live) this.live.open = false;
-        this.dispatchEvent(new Event('disconnect'));
-      };
-    });
+    this.live = { url, frames: 0, refused: 0, lastProblem: '', open: false, waiting: false };
+    this._liveWanted = true;
+    return new Promise((resolve, reject) => this._open(url, reconnect, resolve, reject));
+  }
+
+  _open(url, reconnect, resolve, reject) {
+    const socket = new WebSocket(url);
+    this._socket = socket;
+    const retry = () => {
+      if (!this._liveWanted || this._socket !== socket) return;
+      this.live.waiting = true;
+      setTimeout(() => { if (this._liveWanted && this._socket === socket) this._open(url, reconnect, resolve, reject); }, 2000);
+    };
+    socket.onopen = () => {
+      this.live.open = true;
+      this.live.waiting = false;
+      if (!this._playing) this.play();
+      this.dispatchEvent(new Event('connect'));
+      if (resolve) resolve(this);
+      resolve = reject = null;
+    };
+    socket.onmessage = (m) => {
+      if (typeof m.data !== 'string') return;
+      const r = this.engine.liveReceive(m.data);
+      this.live.frames = this.engine.liveFrames();
+      this.live.refused = this.engine.liveRefused();
+      if (r >= 2) this.live.lastProblem = this.engine.lastProblem();
+    };
+    socket.onerror = () => {
+      if (this.live.open || reconnect || !reject) return;
+      const e = new Error(`${url}: cannot connect (is \`chartoon play … --serve-ws\` running?)`);
+      this._fail(e.message, false);
+      reject(e);
+      resolve = reject = null;
+    };
+    socket.onclose = () => {
+      const was = this.live.open;
+      this.live.open = false;
+      if (was) this.dispatchEvent(new Event('disconnect'));
+      if (reconnect) retry();
+      else if (this._socket === socket) this._socket = null;
+    };
   }
 
   disconnect() {
+    this._liveWanted = false;
     if (this._socket) {
       const s = this._socket;
       this._socket = null;
@@ -407,8 +422,9 @@ class ChartoonPlayerElement extends HTMLElement {
       await this.player.loadFace(face);
       const motion = this.getAttribute('animation');
       if (motion) await this.player.loadMotion(motion);
+      // Live, the page waits for its performer, and for them again after a break.
       const live = this.getAttribute('live');
-      if (live) await this.player.connect(live);
+      if (live) this.player.connect(live, { reconnect: true });
       if (this.hasAttribute('autoplay') || live) this.player.play();
       this.dataset.state = 'ready';
       this.dispatchEvent(new Event('ready'));
@@ -425,7 +441,7 @@ class ChartoonPlayerElement extends HTMLElement {
     if (name === 'loop') this.player.loop = after !== null;
     else if (name === 'face' && after) this.player.loadFace(after).catch((e) => this._showError(e.message));
     else if (name === 'animation' && after) this.player.loadMotion(after).catch((e) => this._showError(e.message));
-    else if (name === 'live' && after) this.player.connect(after).catch((e) => this._showError(e.message));
+    else if (name === 'live' && after) this.player.connect(after, { reconnect: true });
   }
 
   _showError(message) {
@@ -465,7 +481,10 @@ class ChartoonPlayerElement extends HTMLElement {
         slider.disabled = !(d > 0);
         if (document.activeElement !== slider) slider.value = this.player.time;
         button.textContent = this.player.playing ? '❚❚' : '▶';
-        clock.textContent = `${this.player.time.toFixed(2)} / ${d.toFixed(2)} s`;
+        const live = this.player.live;
+        if (live && this.player._liveWanted)
+          clock.textContent = live.open ? `live: ${live.frames} frames` : `waiting for ${live.url}`;
+        else clock.textContent = `${this.player.time.toFixed(2)} / ${d.toFixed(2)} s`;
         fps.textContent = this.player.playing ? `${this.player.fps} fps` : '';
       }
       requestAnimationFrame(tick);

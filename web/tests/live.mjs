@@ -45,9 +45,10 @@ await main(async () => {
     const refusal = await page.evaluate(() => window.refusal);
     check(refusal[0] === 2 && refusal[1].length > 0, `a row before any header is refused as malformed: "${refusal[1]}"`);
 
-    player = startChartoon(a.chartoon, ['play', a.face, movie, '--headless', '--serve-ws', '127.0.0.1:0'], /port (\d+)\)/);
+    const serving = /web pages on ws:\/\/127\.0\.0\.1:(\d+)\//;
+    player = startChartoon(a.chartoon, ['play', a.face, movie, '--headless', '--serve-ws', '127.0.0.1:0'], serving);
     await player.started;
-    const port = /port (\d+)\)/.exec(player.stderr())[1];
+    const port = serving.exec(player.stderr())[1];
     const url = `ws://127.0.0.1:${port}/`;
     const connected = Date.now();
     await page.evaluate((u) => {
@@ -82,6 +83,17 @@ await main(async () => {
     check(rest.mean > 1 || rest.farShare > 0.001, `and it is not the face at rest (mean ${rest.mean.toFixed(3)}, ${(100 * rest.farShare).toFixed(2)} % far off)`);
     const code = await new Promise((r) => (player.child.exitCode !== null ? r(player.child.exitCode) : player.child.on('exit', r)));
     check(code === 0, `chartoon play ended cleanly (${code}): ${player.stderr().trim().split('\n').at(-2)}`);
+
+    // The visitor's page waits for the performer to come back, and plays them when they do.
+    await visitor.waitForFunction(() => document.querySelector('chartoon-player').player.live.waiting, { timeout: 5000 });
+    const waiting = await visitor.evaluate(() => document.querySelector('.chartoon-controls').textContent);
+    check(/waiting for ws:/.test(waiting), `with the stream over, the page says "${waiting.replace(/\s+/g, ' ').trim()}"`);
+    const before = await visitor.evaluate(() => document.querySelector('chartoon-player').player.live.frames);
+    player = startChartoon(a.chartoon, ['play', a.face, movie, '--headless', '--serve-ws', `127.0.0.1:${port}`, '--duration', '3'], serving);
+    await player.started;
+    await visitor.waitForFunction((n) => { const l = document.querySelector('chartoon-player').player.live; return l.open && l.frames > n + 30; },
+                                  { timeout: 10000 }, before);
+    check(true, 'a second stream on the same port reaches the waiting page without reloading it');
     check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   } finally {
     if (player && player.child.exitCode === null) player.child.kill();

@@ -188,6 +188,7 @@ void PlayerFrame::draw(double t) {
     const auto box = wx::letterbox(scene.width, scene.height, s.x, s.y);
     if (canvas_.width() != box.width || canvas_.height() != box.height) canvas_ = RasterCanvas(box.width, box.height);
     player_->update(t);
+    if (web_) web_->frame(t, player_->values(0));
     player_->paint(canvas_, box.scale);
     const auto now = player::LiveClock::now();
     recent_.push_back(now);

@@ -8,6 +8,7 @@
 
 #include <chartoon/player/playback_clock.hpp>
 #include <chartoon/player/scene_player.hpp>
+#include <chartoon/websocket/frame_server.hpp>
 
 #include <wx/frame.h>
 #include <wx/slider.h>
@@ -32,6 +33,9 @@ public:
     void setRate(double rate);
     void setOverlay(bool on);
     void toggleFullScreen();
+    // From now on, each frame shown is also sent to web pages (--serve-ws).
+    void serveTo(std::unique_ptr<websocket::FrameServer> server) { web_ = std::move(server); }
+    websocket::FrameServer* webServer() { return web_.get(); }
     bool overlayShown() const { return overlay_; }
     // The plain keys: Space, ←, →, Home, L, O, F, 1–3, Esc; whether it was one.
     bool key(int code, int modifiers);
@@ -65,6 +69,7 @@ private:
     std::size_t shown_ = 0, dropped_ = 0;
     std::vector<player::LiveClock::time_point> recent_; // when the last frames were shown, for fps
     bool sliding_ = false;
+    std::unique_ptr<websocket::FrameServer> web_;
 };
 
 } // namespace chartoon::playerui

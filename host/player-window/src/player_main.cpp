@@ -40,6 +40,17 @@ public:
             const auto audio = chartoon::player::audioFor(request, scene);
             auto* frame = new chartoon::playerui::PlayerFrame(registry_, std::move(scene), std::move(options), audio, request.loop);
             frame->setOverlay(request.overlay);
+            if (!request.serveWs.empty()) {
+                chartoon::Diagnostics serveWarnings;
+                try {
+                    frame->serveTo(std::make_unique<chartoon::websocket::FrameServer>(registry_, frame->player().face(0).profile, request.serveWs, &serveWarnings));
+                } catch (const chartoon::Error& e) {
+                    frame->Destroy();
+                    throw chartoon::Error("--serve-ws: " + e.message());
+                }
+                for (const auto& w : serveWarnings.warnings()) std::cerr << "chartoon-player: warning: " << w.what() << "\n";
+                std::cerr << "serving " << frame->player().placement(0).id << "'s frames to web pages on " << frame->webServer()->url() << "\n";
+            }
             frame->Show();
             if (request.fullScreen) frame->ShowFullScreen(true);
             for (const auto& v : frame->player().inputs())
