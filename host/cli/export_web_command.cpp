@@ -156,7 +156,9 @@ Action addExportWebCommand(CLI::App& app) {
     cmd->add_option("--web-dir", a->webDir, "Where the built web player is (default: found beside chartoon, or build-web/dist)");
     return [a] {
         const fs::path player = findWebPlayer(a->webDir);
-        const fs::path out(a->output);
+        std::string outName = a->output;
+        while (outName.size() > 1 && outName.back() == '/') outName.pop_back();
+        const fs::path out(outName);
         std::error_code ec;
         if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throw UserError("-o " + a->output + " is a file, not a folder");
 
@@ -167,11 +169,8 @@ Action addExportWebCommand(CLI::App& app) {
         std::string motionFile;
         if (!a->motion.empty()) {
             Diagnostics warnings;
-            try {
-                motion = registry().importFile(a->motion, &warnings);
-            } catch (const Error& e) {
-                throw UserError(e.what());
-            }
+            // A file that cannot be read is a problem with that file (exit 1), as for render.
+            motion = registry().importFile(a->motion, &warnings);
             printWarnings(warnings);
             std::size_t known = 0;
             const auto channels = motion->channelNames();

@@ -24,6 +24,7 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 namespace chartoon::cli {
@@ -90,7 +91,7 @@ Action addPlayCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("play", "Play a scene, or a face from a file or live sources, in real time (the Face Player; without --headless, in its window)");
     player::addPlayOptions(*cmd, o->request);
     cmd->add_flag("--headless", o->headless, "No window: play on the clock, count, record and report frames (tests, servers)");
-    cmd->add_option("--duration", o->duration, "With --headless: seconds to play (default: the files' length; with live sources, until Ctrl-C)");
+    cmd->add_option("--duration", o->duration, "With --headless: seconds to play (default: the files' length; with live sources or --loop, until Ctrl-C)");
     cmd->add_option("--record", o->record, "With --headless: write what was shown, every frame at the rate: OUT.ctmovie (one per face of a scene: OUT-<face>.ctmovie), or a video or image sequence any exporter writes (OUT.mp4, DIR/frame_%04d.png)");
     cmd->add_flag("--stats", o->stats, "With --headless: print frames, dropped frames, each input's packets and drops and latency at the end");
     cmd->add_flag("--on-packet", o->onPacket, "With --headless: draw a frame as soon as a live packet arrives, besides the frames at the rate (lowest latency)");
@@ -170,6 +171,11 @@ Action addPlayCommand(CLI::App& app) {
             clock.emplace(p.duration(), std::move(sound));
             clock->setLoop(o->request.loop);
             clock->play();
+        } else if (o->request.loop && p.duration() > 0) {
+            // Looping, the files start again at their end: the wall clock, wrapped.
+            clock.emplace(p.duration(), nullptr);
+            clock->setLoop(true);
+            clock->play();
         }
         for (std::size_t i = 0; i < movies.size(); ++i) {
             movies[i].fps = fps;
@@ -178,7 +184,8 @@ Action addPlayCommand(CLI::App& app) {
         }
         player::PlayLoopOptions lo;
         lo.fps = fps;
-        lo.duration = o->duration;
+        // Looping plays until stopped (Ctrl-C), unless --duration says how long.
+        lo.duration = o->duration == -1 && o->request.loop ? std::numeric_limits<double>::infinity() : o->duration;
         lo.paint = !o->noPaint;
         lo.onPacket = o->onPacket;
         if (clock) lo.time = [&] { return clock->time(); };

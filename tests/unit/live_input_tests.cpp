@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -351,6 +353,10 @@ TEST_CASE("play and send: a protocol, a listening address, an input or a rate th
         // A rate of 0 is a rate asked for, not the default: refused.
         {"play " + face + " --live ascii --headless --duration 0 --fps 0", "--fps must be from 0.001 to 1000"},
         {"send " + src + "/repertoire/animations/default.ctanim --to udp://127.0.0.1:9 --rate 0", "--rate must be from 0.001 to 1000 frames a second"},
+        // Web pages: a port that is none, an address that is not this machine's.
+        {"play " + face + " --headless --duration 0 --serve-ws 70000", "--serve-ws: '70000' is not a port (0 to 65535)"},
+        {"play " + face + " --headless --duration 0 --serve-ws 192.0.2.1:9000", "--serve-ws: cannot listen for web pages on 192.0.2.1:9000"},
+        {"play " + face + " --headless --duration 0 --serve-ws ws://127.0.0.1:x/", "--serve-ws: 'x' is not a port"},
     };
     for (const auto& c : cases) {
         INFO(c.args);
@@ -359,4 +365,31 @@ TEST_CASE("play and send: a protocol, a listening address, an input or a rate th
         CHECK_THAT(r.err, Catch::Contains(c.says));
         CHECK(r.err.find("listening for") == std::string::npos); // refused before anything listens
     }
+}
+
+TEST_CASE("play --headless --loop plays its files again from the start until its --duration") {
+    // A ramp of one second: 0 at the start, 1 at its end, held there when it is not looped.
+    const fs::path dir = test::outputDir() / "play-loop";
+    fs::create_directories(dir);
+    const fs::path ramp = dir / "ramp.ctmovie", recorded = dir / "recorded.ctmovie";
+    std::string text = "# fps 10\nframe\ttime\tmouth.open\n";
+    for (int i = 0; i <= 10; ++i) text += std::to_string(i) + "\t" + std::to_string(i / 10.0) + "\t" + std::to_string(i / 10.0) + "\n";
+    { std::ofstream(ramp) << text; }
+    const std::string face = std::string(CHARTOON_SOURCE_DIR) + "/repertoire/faces/default.ctface";
+    const auto r = test::runChartoon("play " + face + " " + ramp.string() + " --headless --loop --fps 10 --duration 2.5 --record " + recorded.string());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const MovieScript m = loadMovieScript(recorded);
+    const int c = m.column("mouth.open");
+    REQUIRE(c >= 0);
+    REQUIRE(m.frames() >= 20);
+    // Past the first second, the ramp has started again: a low value after a high one.
+    bool restarted = false;
+    for (std::size_t i = 12; i < m.frames(); ++i)
+        restarted = restarted || (m.rows[i][static_cast<std::size_t>(c)] < 0.5 && m.rows[i - 1][static_cast<std::size_t>(c)] > 0.5);
+    CHECK(restarted);
+    // Without --loop it ends with the file.
+    const auto once = test::runChartoon("play " + face + " " + ramp.string() + " --headless --fps 10 --record " + recorded.string());
+    REQUIRE(once.status == 0);
+    CHECK(loadMovieScript(recorded).frames() <= 12);
 }

@@ -69,7 +69,7 @@ export class ChartoonPlayer extends EventTarget {
     this.M = M;
     this.engine = new M.Engine();
     this.loop = false;
-    this.rate = 1;
+    this._rate = 1;
     this._time = 0;         // seconds into the motion, where the clock stands
     this._playing = false;
     this._startWall = 0;    // performance.now() when play() last started the clock
@@ -152,6 +152,18 @@ export class ChartoonPlayer extends EventTarget {
   // --- the clock -------------------------------------------------------------------------
 
   get duration() { return this.engine.duration(); }
+
+  // Seconds of motion per second of wall time: 1 normal, 0.5 slow, 0 frozen; never backwards.
+  get rate() { return this._rate; }
+  set rate(r) {
+    r = Number(r);
+    if (!Number.isFinite(r) || r < 0) throw new RangeError(`rate is 0 or more (1 plays at normal speed), not ${r}`);
+    // The clock goes on from where it is now, at the new rate.
+    this._time = this.time;
+    this._startWall = performance.now();
+    this._startTime = this._time;
+    this._rate = r;
+  }
   get playing() { return this._playing; }
   get time() { return this._playing ? this._clock() : this._time; }
 
@@ -194,7 +206,8 @@ export class ChartoonPlayer extends EventTarget {
 
   _clock() {
     const d = this.duration;
-    let t = this._startTime + ((performance.now() - this._startWall) / 1000) * this.rate;
+    if (d <= 0) return 0; // nothing to play through: a face held, set or live
+    let t = this._startTime + ((performance.now() - this._startWall) / 1000) * this._rate;
     if (d > 0 && t > d) t = this.loop ? t % d : d;
     return t;
   }
@@ -228,8 +241,12 @@ export class ChartoonPlayer extends EventTarget {
 
   // Holds a parameter at a value, over the animation and live data, until unset().
   set(id, value) {
-    const problem = this.engine.set(String(id), Number(value));
+    const v = typeof value === 'number' ? value : typeof value === 'string' && value.trim() !== '' ? Number(value) : NaN;
+    if (!Number.isFinite(v)) throw new TypeError(`set('${id}', …) takes a number, not ${JSON.stringify(value)}`);
+    const problem = this.engine.set(String(id), v);
     if (problem) throw new Error(problem);
+    const p = this.parameters.find((x) => x.id === String(id));
+    if (v < p.min || v > p.max) console.warn(`CharToon: ${id} = ${v} is outside its range, ${p.min} to ${p.max}: it is drawn at the nearest end`);
     if (!this._playing) this._drawNow();
   }
 
@@ -239,7 +256,7 @@ export class ChartoonPlayer extends EventTarget {
     if (!this._playing) this._drawNow();
   }
 
-  // The value the last frame drew.
+  // The value the last frame drew (clamped to its range); NaN for an id the face does not have.
   value(id) { return this.engine.value(String(id)); }
 
   // --- live ------------------------------------------------------------------------------
@@ -249,6 +266,11 @@ export class ChartoonPlayer extends EventTarget {
   // {reconnect: true} a stream that ends or is not there yet is waited for, tried again every
   // two seconds, and the face holds its last values meanwhile.
   connect(url, { reconnect = false } = {}) {
+    if (!/^wss?:\/\/[^/\s]+/.test(String(url))) {
+      const e = new Error(`${url}: not a WebSocket address (ws://HOST:PORT/, as \`chartoon play … --serve-ws PORT\` prints it)`);
+      this._fail(e.message, false);
+      return Promise.reject(e);
+    }
     this.disconnect();
     this.engine.liveStart();
     this.live = { url, frames: 0, refused: 0, lastProblem: '', open: false, waiting: false };
@@ -387,14 +409,18 @@ function pictureNames(text) {
 
 
 // <chartoon-player face="…" animation="…" autoplay loop controls live="ws://…">: a canvas that
-// fills the element, an optional bar of controls, and any error written where the face would be.
+// fills the element, an optional bar of controls, and any error written where the face would
+// be. The player's events are dispatched on the element too; `ready` once it first plays.
+const FORWARDED = ['load', 'play', 'pause', 'ended', 'connect', 'disconnect'];
+
 class ChartoonPlayerElement extends HTMLElement {
   static get observedAttributes() { return ['face', 'animation', 'live', 'loop']; }
 
   connectedCallback() {
     if (this._built) return;
     this._built = true;
-    if (!this.style.display) this.style.display = 'block';
+    // An unknown element is inline; a stylesheet's own display is kept.
+    if (getComputedStyle(this).display === 'inline') this.style.display = 'block';
     this.innerHTML = '';
     this.canvasElement = document.createElement('canvas');
     this.canvasElement.style.cssText = 'display:block;width:100%;height:100%';
@@ -404,7 +430,7 @@ class ChartoonPlayerElement extends HTMLElement {
     this.errorBox.className = 'chartoon-error';
     this.errorBox.setAttribute('role', 'alert');
     this.errorBox.style.cssText = 'display:none;position:absolute;inset:0;margin:0;padding:1em;overflow:auto;white-space:pre-wrap;' +
-      'font:14px/1.4 sans-serif;background:#fff4f4;color:#8a1010;border:2px solid #d33';
+      'overflow-wrap:anywhere;font:14px/1.4 sans-serif;background:#fff4f4;color:#8a1010;border:2px solid #d33';
     this.stage.append(this.canvasElement, this.errorBox);
     this.append(this.stage);
     if (this.hasAttribute('controls')) this._buildControls();
@@ -417,20 +443,21 @@ class ChartoonPlayerElement extends HTMLElement {
       this.player = await ChartoonPlayer.create(this.canvasElement);
       this.player.loop = this.hasAttribute('loop');
       this.player.addEventListener('error', (e) => this._showError(e.detail.message));
+      // Whatever loads well takes an error's place.
+      this.player.addEventListener('load', () => this._clearError());
+      for (const type of FORWARDED) this.player.addEventListener(type, (e) => this.dispatchEvent(new CustomEvent(type, { detail: e.detail })));
       const face = this.getAttribute('face');
       if (!face) throw new Error('<chartoon-player> needs a face="…" attribute');
       await this.player.loadFace(face);
-      const motion = this.getAttribute('animation');
-      if (motion) await this.player.loadMotion(motion);
+      await this._loadMotionOnce();
       // Live, the page waits for its performer, and for them again after a break.
       const live = this.getAttribute('live');
-      if (live) this.player.connect(live, { reconnect: true });
+      if (live) this.player.connect(live, { reconnect: true }).catch((e) => this._showError(e.message));
       if (this.hasAttribute('autoplay') || live) this.player.play();
       this.dataset.state = 'ready';
       this.dispatchEvent(new Event('ready'));
     } catch (e) {
       this._showError(e.message);
-      this.dataset.state = 'error';
       this.dispatchEvent(new CustomEvent('error', { detail: { message: e.message } }));
     }
     return this.player;
@@ -438,53 +465,78 @@ class ChartoonPlayerElement extends HTMLElement {
 
   attributeChangedCallback(name, before, after) {
     if (!this.player || before === after) return;
+    const shown = (e) => this._showError(e.message);
     if (name === 'loop') this.player.loop = after !== null;
-    else if (name === 'face' && after) this.player.loadFace(after).catch((e) => this._showError(e.message));
-    else if (name === 'animation' && after) this.player.loadMotion(after).catch((e) => this._showError(e.message));
-    else if (name === 'live' && after) this.player.connect(after, { reconnect: true });
+    // A face that replaces a broken one also gets the animation the broken one never reached.
+    else if (name === 'face' && after) this.player.loadFace(after).then(() => this._loadMotionOnce()).then(() => {
+      if (this.hasAttribute('autoplay') && !this.player.playing) this.player.play();
+    }).catch(shown);
+    else if (name === 'animation' && after) this.player.loadMotion(after).then(() => { this._motionLoaded = after; }).catch(shown);
+    else if (name === 'animation') this.player.clearMotion();
+    else if (name === 'live' && after) this.player.connect(after, { reconnect: true }).catch(shown);
+    else if (name === 'live') this.player.disconnect();
+  }
+
+  async _loadMotionOnce() {
+    const motion = this.getAttribute('animation');
+    if (!motion || this._motionLoaded === motion) return;
+    await this.player.loadMotion(motion);
+    this._motionLoaded = motion;
   }
 
   _showError(message) {
-    this.errorBox.textContent = 'CharToon could not play this face.\n\n' + message;
+    this.errorBox.textContent = 'CharToon could not play this.\n\n' + message;
     this.errorBox.style.display = 'block';
+    if (this.controlBar) this.controlBar.style.visibility = 'hidden';
     this.dataset.state = 'error';
+  }
+
+  _clearError() {
+    if (this.dataset.state !== 'error') return;
+    this.errorBox.style.display = 'none';
+    if (this.controlBar) this.controlBar.style.visibility = '';
+    this.dataset.state = 'ready';
   }
 
   _buildControls() {
     const bar = document.createElement('div');
     bar.className = 'chartoon-controls';
-    bar.style.cssText = 'display:flex;gap:.5em;align-items:center;height:2.2em;font:13px sans-serif';
+    bar.style.cssText = 'display:flex;gap:.5em;align-items:center;height:2.2em;font:13px sans-serif;white-space:nowrap;overflow:hidden';
+    this.controlBar = bar;
     const button = document.createElement('button');
     button.textContent = '▶';
     button.title = 'Play / pause (space)';
     const slider = document.createElement('input');
     slider.type = 'range';
     slider.min = 0;
-    slider.step = 0.001;
-    slider.style.flex = '1';
+    slider.step = 0.01;
+    slider.style.cssText = 'flex:1;min-width:3em';
     slider.setAttribute('aria-label', 'time');
     const clock = document.createElement('span');
-    clock.style.fontVariantNumeric = 'tabular-nums';
+    clock.style.cssText = 'font-variant-numeric:tabular-nums;overflow:hidden;text-overflow:ellipsis';
     const fps = document.createElement('span');
-    fps.style.cssText = 'color:#777;min-width:4.5em;text-align:right';
+    fps.style.cssText = 'color:#777;text-align:right';
     bar.append(button, slider, clock, fps);
     this.append(bar);
     const toggle = () => { if (!this.player) return; this.player.playing ? this.player.pause() : this.player.play(); };
     button.onclick = toggle;
     this.tabIndex = 0;
-    this.addEventListener('keydown', (e) => { if (e.key === ' ') { e.preventDefault(); toggle(); } });
+    this.addEventListener('keydown', (e) => { if (e.key === ' ' && e.target !== button) { e.preventDefault(); toggle(); } });
+    // While the thumb is held it is the user's; otherwise it follows the clock (focused or not).
+    let dragging = false;
+    slider.addEventListener('pointerdown', () => { dragging = true; });
+    window.addEventListener('pointerup', () => { dragging = false; });
     slider.oninput = () => this.player && this.player.seek(Number(slider.value));
     const tick = () => {
       if (this.player) {
         const d = this.player.duration;
+        const live = this.player.live && this.player._liveWanted ? this.player.live : null;
         slider.max = d;
-        slider.disabled = !(d > 0);
-        if (document.activeElement !== slider) slider.value = this.player.time;
+        slider.disabled = !(d > 0) || !!live;
+        if (!dragging) slider.value = this.player.time;
         button.textContent = this.player.playing ? '❚❚' : '▶';
-        const live = this.player.live;
-        if (live && this.player._liveWanted)
-          clock.textContent = live.open ? `live: ${live.frames} frames` : `waiting for ${live.url}`;
-        else clock.textContent = `${this.player.time.toFixed(2)} / ${d.toFixed(2)} s`;
+        if (live) clock.textContent = live.open ? `live: ${live.frames} frames` : `waiting for ${live.url}`;
+        else clock.textContent = d > 0 ? `${this.player.time.toFixed(2)} / ${d.toFixed(2)} s` : '';
         fps.textContent = this.player.playing ? `${this.player.fps} fps` : '';
       }
       requestAnimationFrame(tick);

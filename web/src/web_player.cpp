@@ -58,9 +58,7 @@ std::string WebPlayer::loadFace(const std::string& path) {
         Diagnostics d;
         auto face = std::make_unique<Face>(chartoon::loadFace(path, registry_, &d));
         warnings_ = lines(d.warnings());
-        // A motion made for the face before may name parameters this one lacks: it goes.
-        animation_.reset();
-        movie_.reset();
+        // The motion stays: what it says of parameters this face lacks is not drawn.
         face_ = std::move(face);
         values_ = std::make_unique<ParameterValues>(face_->profile);
         held_.assign(face_->profile.size(), std::nullopt);
@@ -78,13 +76,17 @@ std::string WebPlayer::loadMotion(const std::string& path) {
     if (!face_) return path + ": load a face first";
     try {
         Diagnostics d;
-        if (std::filesystem::path(path).extension() == ".ctanim") {
+        const auto ext = std::filesystem::path(path).extension();
+        if (ext != ".ctanim" && ext != ".ctmovie")
+            return path + ": the web player plays animations (.ctanim) and movie scripts (.ctmovie); `chartoon export-web` turns the other files CharToon reads into one of them";
+        if (ext == ".ctanim") {
             Animation a = loadAnimationFile(path, &d).animation;
             movie_.reset();
             animation_ = std::move(a);
         } else {
             MovieReadOptions o;
             o.profile = &face_->profile;
+            o.keepUnknownColumns = true; // for a face loaded after it
             MovieReadReport report;
             MovieScript m = loadMovieScript(path, o, &report);
             animation_.reset();

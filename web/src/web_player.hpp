@@ -30,9 +30,9 @@ public:
 
     // Reads a face the page has written into the module's file system (with the pictures it
     // names). Returns "" or what is wrong, as the desktop says it ("file:line: message"); on
-    // failure the face shown before stays.
+    // failure the face shown before stays. The motion stays too, for the new face.
     std::string loadFace(const std::string& path);
-    // A .ctanim or a .ctmovie (any other name is read as a movie script), for the face loaded.
+    // A .ctanim or a .ctmovie (other names are refused), for the face loaded.
     std::string loadMotion(const std::string& path);
     void clearMotion();
     // What the last load warned about, one per line. (Not noexcept: embind binds no such member.)

@@ -48,6 +48,32 @@ await main(async () => {
       check(shown.state === 'error' && shown.visible && c.want.test(shown.text),
             `${c.name}: the page says ${JSON.stringify(shown.text.split('\n').filter(Boolean).at(-1))}`);
     }
+    // The element recovers: after the broken face, a good one takes the error's place, and the
+    // animation it was given stays on.
+    await tab.goto(`${server.url}/not-xml/index.html`);
+    await tab.waitForFunction(() => document.querySelector('chartoon-player').dataset.state === 'error', { timeout: 20000 });
+    await tab.evaluate((f) => document.querySelector('chartoon-player').setAttribute('face', `../face/${f}`), faceFile);
+    await tab.waitForFunction(() => { const e = document.querySelector('chartoon-player'); return e.dataset.state === 'ready' && e.player.duration > 0; },
+                              { timeout: 20000 }).catch(() => {});
+    const after = await tab.evaluate(() => ({ hidden: document.querySelector('.chartoon-error').offsetHeight === 0,
+                                               duration: document.querySelector('chartoon-player').player.duration }));
+    check(after.hidden && after.duration > 0, `a good face set after the broken one is shown, its error gone, with the animation (${after.duration} s)`);
+    // What the player API refuses, in words.
+    const refusals = await tab.evaluate(async (f) => {
+      const p = document.querySelector('chartoon-player').player;
+      const said = async (fn) => { try { await fn(); return ''; } catch (e) { return e.message; } };
+      return {
+        face: await said(() => p.loadMotion(`../face/${f}`)),
+        url: await said(() => p.connect('notaurl')),
+        rate: await said(() => { p.rate = -1; }),
+        value: await said(() => p.set('mouth.open', 'abc')),
+      };
+    }, faceFile);
+    check(/plays animations \(\.ctanim\) and movie scripts \(\.ctmovie\)/.test(refusals.face), `a face given as the motion: "${refusals.face}"`);
+    check(/not a WebSocket address/.test(refusals.url), `a live address that is none: "${refusals.url}"`);
+    check(/rate is 0 or more/.test(refusals.rate), `a negative rate: "${refusals.rate}"`);
+    check(/takes a number, not "abc"/.test(refusals.value), `a value that is no number: "${refusals.value}"`);
+
     check(errors.length === 0, `no uncaught page errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   } finally {
     await chromium.close();

@@ -90,6 +90,28 @@ await main(async () => {
     const refused = await page.evaluate(() => { try { window.probe.set('no.such.parameter', 1); return ''; } catch (e) { return e.message; } });
     check(/no parameter 'no.such.parameter'/.test(refused), `set() of an unknown parameter is refused: "${refused}"`);
 
+    // A new rate goes on from where the clock is, and 0 holds it.
+    const clock = await page.evaluate(async (m) => {
+      const p = window.probe;
+      await p.loadMotion(m);
+      p.unset();
+      p.seek(1);
+      p.play();
+      await new Promise((r) => setTimeout(r, 400));
+      const before = p.time;
+      p.rate = 0;
+      const at = p.time;
+      await new Promise((r) => setTimeout(r, 300));
+      const held = p.time;
+      p.rate = 2;
+      await new Promise((r) => setTimeout(r, 300));
+      const fast = p.time;
+      p.pause();
+      return { before, at, held, fast };
+    }, motionFile);
+    check(Math.abs(clock.at - clock.before) < 0.05 && clock.held === clock.at && clock.fast - clock.held > 0.45,
+          `rate: ${clock.before.toFixed(2)} s, held at ${clock.at.toFixed(2)} s by rate 0, then ${clock.fast.toFixed(2)} s after 0.3 s at rate 2`);
+
     check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   } finally {
     await chromium.close();

@@ -11,12 +11,17 @@
 namespace chartoon::websocket {
 
 FrameServer::FrameServer(const Registry& registry, const Profile& profile, const std::string& where, Diagnostics* warnings) {
-    std::string host = "127.0.0.1", port = where;
-    if (const auto colon = where.rfind(':'); colon != std::string::npos) {
-        host = where.substr(0, colon);
-        port = where.substr(colon + 1);
+    // The page's own URL is fine too: ws://ADDR:PORT/.
+    std::string at = where;
+    if (at.starts_with("ws://")) at = at.substr(5);
+    while (!at.empty() && at.back() == '/') at.pop_back();
+    std::string host = "127.0.0.1", port = at;
+    if (const auto colon = at.rfind(':'); colon != std::string::npos && at.find(']', colon) == std::string::npos) {
+        host = at.substr(0, colon);
+        port = at.substr(colon + 1);
         if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
     }
+    if (host == "localhost") host = "127.0.0.1";
     const auto n = parseNumber(port);
     if (port.empty() || !n || *n != std::floor(*n) || *n < 0 || *n > 65535) throw Error("'" + port + "' is not a port (0 to 65535)");
     const LiveSourceType* ascii = registry.liveSourceFor("ascii");

@@ -29,7 +29,7 @@ inline void addPlayOptions(CLI::App& cmd, PlayRequest& r) {
     cmd.add_flag("--full-screen", r.fullScreen, "In the window: start in full screen (F11 toggles it, Esc leaves it)");
     cmd.add_option("--serve-ws", r.serveWs,
                    "Send every frame's values (of the scene's first face) to web pages over a WebSocket, in the ascii protocol, for "
-                   "the web player's live mode: [ADDR:]PORT, on 127.0.0.1 unless ADDR says otherwise (docs/web.md)")
+                   "the web player's live mode: [ADDR:]PORT (or ws://ADDR:PORT/), on 127.0.0.1 unless ADDR says otherwise (docs/web.md)")
         ->type_name("[ADDR:]PORT");
     cmd.add_option("--hold", r.hold, "Seconds a silent live source holds its values before fading them to neutral (default: the scene's, 1; -1: never)");
 }
