@@ -167,5 +167,9 @@ foreach(t frames live broken)
   add_test(NAME web-${t} COMMAND ${NODE} ${web_tests}/${t}.mjs --chartoon $<TARGET_FILE:chartoon>
     --face ${web_face} --motion ${web_motion} --work ${CMAKE_CURRENT_BINARY_DIR}/output/web-${t})
 endforeach()
-set_tests_properties(web-engine web-frames web-live web-broken PROPERTIES TIMEOUT 240
+# A face lip-synced to Papagayo's example, with its sound (the real data beside the project).
+set(papagayo ${PROJECT_SOURCE_DIR}/../shared/realdata/papagayo-pgo)
+add_test(NAME web-sound COMMAND ${NODE} ${web_tests}/sound.mjs --chartoon $<TARGET_FILE:chartoon> --face ${web_face}
+  --labels ${papagayo}/example1.pgo --audio ${papagayo}/example1.wav --work ${CMAKE_CURRENT_BINARY_DIR}/output/web-sound)
+set_tests_properties(web-engine web-frames web-live web-broken web-sound PROPERTIES TIMEOUT 240
   ENVIRONMENT "CHARTOON_WEB_DIR=${CHARTOON_WEB_DIST_DIR};HOME=${CMAKE_CURRENT_BINARY_DIR}/web-home")

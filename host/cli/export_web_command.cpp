@@ -6,6 +6,7 @@
 #include "mapped_source.hpp"
 
 #include <chartoon/animation.hpp>
+#include <chartoon/animation_file.hpp>
 #include <chartoon/component.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
@@ -145,7 +146,8 @@ void gatherPictures(std::vector<ComponentPtr>& list, const fs::path& imagesDir, 
 
 Action addExportWebCommand(CLI::App& app) {
     struct Args {
-        std::string face, motion, output, webDir, title;
+        std::string face, motion, output, webDir, title, audio;
+        bool noAudio = false;
     };
     auto a = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand("export-web", "Write a folder that plays a face (and its animation or movie script) in a web browser");
@@ -153,6 +155,9 @@ Action addExportWebCommand(CLI::App& app) {
     cmd->add_option("MOTION", a->motion, "An animation, a movie script, or any file an importer reads (`chartoon formats`)")->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", a->output, "The folder to write (made if needed; files of other names in it are left alone)")->required();
     cmd->add_option("--title", a->title, "The page's title (default: the face's name)");
+    cmd->add_option("--audio", a->audio, "A sound the page plays along, its clock following it (WAV, OGG, MP3…; default: the sound a .ctanim was made to)")
+        ->check(CLI::ExistingFile);
+    cmd->add_flag("--no-audio", a->noAudio, "Leave the animation's sound out");
     cmd->add_option("--web-dir", a->webDir, "Where the built web player is (default: found beside chartoon, or build-web/dist)");
     return [a] {
         const fs::path player = findWebPlayer(a->webDir);
@@ -180,6 +185,17 @@ Action addExportWebCommand(CLI::App& app) {
                           << " channels is a parameter of the face, which will stay at rest (map it first: `chartoon map`)\n";
             motionFile = webName(fs::path(a->motion).stem().string()) + (motion->frames ? ".ctmovie" : ".ctanim");
         }
+        // The sound: --audio, else the one the animation was made to (the Animation Editor and
+        // `chartoon lipsync` keep it in the .ctanim), as `chartoon render` finds it.
+        if (a->noAudio && !a->audio.empty()) throw UserError("--audio and --no-audio say opposite things");
+        fs::path sound = a->audio;
+        if (sound.empty() && !a->noAudio && fs::path(a->motion).extension() == ".ctanim") {
+            const fs::path made = loadAnimationFile(a->motion).audio;
+            if (!made.empty() && fs::exists(made)) sound = made;
+            else if (!made.empty()) std::cerr << "chartoon: warning: " << a->motion << " was made to " << made.string() << ", which is not there; the page is silent\n";
+        }
+        if (!sound.empty() && a->motion.empty()) throw UserError("--audio plays along an animation: give MOTION too");
+        const std::string soundFile = sound.empty() ? std::string() : webName(sound.stem().string()) + sound.extension().string();
 
         fs::create_directories(out, ec);
         if (ec) throw UserError("cannot make the folder " + out.string() + ": " + ec.message());
@@ -196,12 +212,14 @@ Action addExportWebCommand(CLI::App& app) {
             if (motion->frames) saveMovieScript(*motion->frames, out / motionFile);
             else saveAnimation(motion->animation, out / motionFile);
         }
+        if (!sound.empty()) copyAtomically(sound, out / soundFile);
 
         const double aspect = face.height > 0 ? face.width / face.height : 1;
         std::string page = readText(player / "index.html");
         page = replaceAll(page, "{{TITLE}}", htmlEscape(a->title.empty() ? (face.name.empty() ? name : face.name) : a->title));
         page = replaceAll(page, "{{FACE}}", "face/" + name + ".ctface");
-        page = replaceAll(page, "{{MOTION}}", motion ? "animation=\"" + motionFile + "\"" : std::string());
+        page = replaceAll(page, "{{MOTION}}", (motion ? "animation=\"" + motionFile + "\"" : std::string()) +
+                                                  (sound.empty() ? std::string() : " audio=\"" + soundFile + "\""));
         page = replaceAll(page, "{{WIDTH}}", formatNumber(std::round(std::min(face.width, 1200.0))));
         page = replaceAll(page, "{{ASPECT}}", formatNumber(std::round(aspect * 10000) / 10000));
         writeAtomically(out / "index.html", page);
@@ -209,6 +227,7 @@ Action addExportWebCommand(CLI::App& app) {
         std::cout << "wrote " << out.string() << "/: index.html, the web player, face/" << name << ".ctface";
         if (!copied.empty()) std::cout << " with " << copied.size() << (copied.size() == 1 ? " picture" : " pictures");
         if (motion) std::cout << ", " << motionFile;
+        if (!sound.empty()) std::cout << " with its sound, " << soundFile;
         std::cout << "\nserve the folder from any web server, e.g. `python3 -m http.server -d " << out.string() << "`, and open index.html\n";
         return 0;
     };

@@ -80,6 +80,8 @@ export class ChartoonPlayer extends EventTarget {
     this._raf = 0;
     this._socket = null;
     this._faceUrl = null;
+    this._audio = null;
+    this.audioBlocked = false;
     this.lastError = '';
     this._resize = new ResizeObserver(() => this._fitCanvas() && this._drawNow());
     this._resize.observe(canvas);
@@ -149,9 +151,70 @@ export class ChartoonPlayer extends EventTarget {
     this.seek(0);
   }
 
+  // A sound played along (any the browser plays: WAV, OGG, MP3…). While it plays, the clock
+  // follows it, so what is seen belongs to what is heard, as in the desktop player.
+  async loadAudio(url) {
+    const href = new URL(url, document.baseURI).href;
+    const sound = new Audio();
+    sound.preload = 'auto';
+    try {
+      // Held whole in the page: a browser seeks in a sound only where the server answers
+      // range requests, which simple static servers (python3 -m http.server) do not.
+      const bytes = await fetchBytes(href);
+      sound.src = URL.createObjectURL(new Blob([bytes]));
+      await new Promise((resolve, reject) => {
+        sound.addEventListener('loadedmetadata', resolve, { once: true });
+        sound.addEventListener('error', () => reject(new Error(`${href}: the browser cannot play this sound`)), { once: true });
+      });
+    } catch (e) {
+      if (sound.src) URL.revokeObjectURL(sound.src);
+      return this._fail(e.message);
+    }
+    this.clearAudio();
+    this._audio = sound;
+    // At the sound's end the wall clock goes on from there (a motion may be longer).
+    sound.addEventListener('ended', () => { this._startTime = sound.duration; this._startWall = performance.now(); });
+    if (this._playing) this._startAudio();
+    this.dispatchEvent(new CustomEvent('load', { detail: { what: 'audio', url: href } }));
+    return this;
+  }
+
+  clearAudio() {
+    if (this._audio) {
+      this._audio.pause();
+      URL.revokeObjectURL(this._audio.src);
+    }
+    this._audio = null;
+    this.audioBlocked = false;
+  }
+
+  get audio() { return this._audio || null; }
+
+  // Browsers let a page make sound only after a click or a key: until then the motion plays
+  // silently and audioBlocked is true; call this from a click to start the sound.
+  enableSound() { this._startAudio(); }
+
+  _startAudio() {
+    const sound = this._audio;
+    if (!sound || !this._playing) return;
+    const t = this.time;
+    if (this._rate === 0 || !(t < sound.duration)) { sound.pause(); return; }
+    sound.playbackRate = this._rate;
+    if (Math.abs(sound.currentTime - t) > 0.05) sound.currentTime = t;
+    this._lastHeard = sound.currentTime;
+    sound.play().then(() => { this.audioBlocked = false; }, () => {
+      this.audioBlocked = true;
+      this.dispatchEvent(new Event('audioblocked'));
+    });
+  }
+
   // --- the clock -------------------------------------------------------------------------
 
-  get duration() { return this.engine.duration(); }
+  // The motion's length, or the sound's when that is longer (as `chartoon render` makes it).
+  get duration() {
+    const sound = this._audio && Number.isFinite(this._audio.duration) ? this._audio.duration : 0;
+    return Math.max(this.engine.duration(), sound);
+  }
 
   // Seconds of motion per second of wall time: 1 normal, 0.5 slow, 0 frozen; never backwards.
   get rate() { return this._rate; }
@@ -163,6 +226,7 @@ export class ChartoonPlayer extends EventTarget {
     this._startWall = performance.now();
     this._startTime = this._time;
     this._rate = r;
+    this._startAudio();
   }
   get playing() { return this._playing; }
   get time() { return this._playing ? this._clock() : this._time; }
@@ -173,6 +237,7 @@ export class ChartoonPlayer extends EventTarget {
     this._playing = true;
     this._startWall = performance.now();
     this._startTime = this._time;
+    this._startAudio();
     this._schedule();
     this.dispatchEvent(new Event('play'));
   }
@@ -181,6 +246,7 @@ export class ChartoonPlayer extends EventTarget {
     if (!this._playing) return;
     this._time = this._clock();
     this._playing = false;
+    if (this._audio) this._audio.pause();
     cancelAnimationFrame(this._raf);
     this._drawNow();
     this.dispatchEvent(new Event('pause'));
@@ -194,6 +260,10 @@ export class ChartoonPlayer extends EventTarget {
     this._time = Math.max(0, d > 0 ? Math.min(t, d) : 0);
     this._startWall = performance.now();
     this._startTime = this._time;
+    if (this._audio) {
+      if (this._time < this._audio.duration) this._audio.currentTime = this._time;
+      this._startAudio();
+    }
     this._drawNow();
   }
 
@@ -208,6 +278,23 @@ export class ChartoonPlayer extends EventTarget {
     const d = this.duration;
     if (d <= 0) return 0; // nothing to play through: a face held, set or live
     let t = this._startTime + ((performance.now() - this._startWall) / 1000) * this._rate;
+    // The sound keeps the time while it really plays (its time moves). Stalled — starting,
+    // seeking, waiting for data — it stands still and the wall clock goes on; a sound left
+    // behind that way is moved to the picture (in _schedule), never the picture back to it.
+    const sound = this._audio;
+    if (sound && this._playing && !sound.paused && !sound.ended && !sound.seeking && !this.audioBlocked) {
+      const heard = sound.currentTime;
+      if (heard !== this._lastHeard) {
+        this._lastHeard = heard;
+        if (Math.abs(heard - t) < 0.2) {
+          t = heard;
+          this._startTime = heard;
+          this._startWall = performance.now();
+        } else if (t < sound.duration) {
+          this._resyncSound = true;
+        }
+      }
+    }
     if (d > 0 && t > d) t = this.loop ? t % d : d;
     return t;
   }
@@ -216,7 +303,14 @@ export class ChartoonPlayer extends EventTarget {
     this._raf = requestAnimationFrame(() => {
       if (!this._playing) return;
       const t = this._clock();
+      // Looped back to the start: the sound starts again with the motion.
+      const wrapped = t < this._time - 1e-6;
       this._time = t;
+      if (wrapped) this._startAudio();
+      if (this._resyncSound && this._audio) {
+        this._resyncSound = false;
+        this._audio.currentTime = t;
+      }
       this._drawNow();
       const d = this.duration;
       if (!this.loop && d > 0 && t >= d && !this._socket) {
@@ -450,6 +544,9 @@ class ChartoonPlayerElement extends HTMLElement {
       if (!face) throw new Error('<chartoon-player> needs a face="…" attribute');
       await this.player.loadFace(face);
       await this._loadMotionOnce();
+      // A sound that cannot be played leaves the face playing, silently.
+      const audio = this.getAttribute('audio');
+      if (audio) await this.player.loadAudio(audio).catch((e) => { this._clearError(); console.warn(`CharToon: ${e.message}`); });
       // Live, the page waits for its performer, and for them again after a break.
       const live = this.getAttribute('live');
       if (live) this.player.connect(live, { reconnect: true }).catch((e) => this._showError(e.message));
@@ -516,7 +613,13 @@ class ChartoonPlayerElement extends HTMLElement {
     clock.style.cssText = 'font-variant-numeric:tabular-nums;overflow:hidden;text-overflow:ellipsis';
     const fps = document.createElement('span');
     fps.style.cssText = 'color:#777;text-align:right';
-    bar.append(button, slider, clock, fps);
+    // Shown while the browser holds the sound back until a click.
+    const sound = document.createElement('button');
+    sound.textContent = '🔇 sound';
+    sound.title = 'The browser waits for a click before it plays sound';
+    sound.style.display = 'none';
+    sound.onclick = () => this.player && this.player.enableSound();
+    bar.append(button, slider, clock, fps, sound);
     this.append(bar);
     const toggle = () => { if (!this.player) return; this.player.playing ? this.player.pause() : this.player.play(); };
     button.onclick = toggle;
@@ -538,6 +641,7 @@ class ChartoonPlayerElement extends HTMLElement {
         if (live) clock.textContent = live.open ? `live: ${live.frames} frames` : `waiting for ${live.url}`;
         else clock.textContent = d > 0 ? `${this.player.time.toFixed(2)} / ${d.toFixed(2)} s` : '';
         fps.textContent = this.player.playing ? `${this.player.fps} fps` : '';
+        sound.style.display = this.player.audioBlocked ? '' : 'none';
       }
       requestAnimationFrame(tick);
     };

@@ -66,14 +66,14 @@ export async function serve(root) {
   return { url: `http://127.0.0.1:${server.address().port}`, close: () => new Promise((r) => server.close(r)) };
 }
 
-export async function browser(chromium = '/usr/bin/chromium') {
+export async function browser(extraArgs = [], chromium = '/usr/bin/chromium') {
   if (!fs.existsSync(chromium)) throw new Error(`${chromium} is not there: scripts/setup.sh installs Debian's chromium`);
   return puppeteer.launch({
     executablePath: chromium,
     headless: true,
     userDataDir: fs.mkdtempSync(path.join(os.tmpdir(), 'chartoon-chromium-')),
     args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--hide-scrollbars', '--force-color-profile=srgb'],
+           '--disable-component-update', '--disable-sync', '--hide-scrollbars', '--force-color-profile=srgb', ...extraArgs],
   });
 }
 
