@@ -5,6 +5,7 @@
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -170,7 +171,8 @@ int WebPlayer::liveReceive(const std::string& text) {
         problem_ = "live mode is not started";
         return 2;
     }
-    // A WebSocket message may hold several lines; the decoder reads one line at a time.
+    // A WebSocket message may hold several lines; the decoder reads one line at a time. A
+    // line refused is counted and the next ones are still read.
     int result = 1;
     std::size_t start = 0;
     while (start < text.size()) {
@@ -182,9 +184,10 @@ int WebPlayer::liveReceive(const std::string& text) {
         if (d == LiveDecode::Malformed || d == LiveDecode::Truncated) {
             ++liveRefused_;
             problem_ = why;
-            return d == LiveDecode::Malformed ? 2 : 3;
+            result = std::max(result, d == LiveDecode::Malformed ? 2 : 3);
+        } else if (d == LiveDecode::Frames && result == 1) {
+            result = 0;
         }
-        if (d == LiveDecode::Frames) result = 0;
         start = end + 1;
     }
     return result;

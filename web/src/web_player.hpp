@@ -58,8 +58,9 @@ public:
     double value(const std::string& id) const;
 
     // Live mode: a fresh ascii decoder (the protocol of docs/live-protocol.md), fed one line
-    // or message at a time. Returns what became of it: 0 frames, 1 consumed, 2 malformed,
-    // 3 truncated; lastProblem() says why for 2 and 3. Channels named as parameters set them.
+    // or message at a time. Returns what became of it: 0 frames, 1 consumed, 2 a line
+    // malformed, 3 a line truncated (the other lines are still read); lastProblem() says why
+    // for 2 and 3. Channels named as parameters set them.
     void liveStart();
     int liveReceive(const std::string& text);
     void liveStop();
