@@ -168,7 +168,9 @@ export class ChartoonPlayer extends EventTarget {
       });
     } catch (e) {
       if (sound.src) URL.revokeObjectURL(sound.src);
-      return this._fail(e.message);
+      // No 'error' event: without its sound the face still plays.
+      this.lastError = e.message;
+      throw e;
     }
     this.clearAudio();
     this._audio = sound;
@@ -508,7 +510,7 @@ function pictureNames(text) {
 const FORWARDED = ['load', 'play', 'pause', 'ended', 'connect', 'disconnect'];
 
 class ChartoonPlayerElement extends HTMLElement {
-  static get observedAttributes() { return ['face', 'animation', 'live', 'loop']; }
+  static get observedAttributes() { return ['face', 'animation', 'audio', 'live', 'loop']; }
 
   connectedCallback() {
     if (this._built) return;
@@ -546,7 +548,7 @@ class ChartoonPlayerElement extends HTMLElement {
       await this._loadMotionOnce();
       // A sound that cannot be played leaves the face playing, silently.
       const audio = this.getAttribute('audio');
-      if (audio) await this.player.loadAudio(audio).catch((e) => { this._clearError(); console.warn(`CharToon: ${e.message}`); });
+      if (audio) await this.player.loadAudio(audio).catch((e) => console.warn(`CharToon: ${e.message}`));
       // Live, the page waits for its performer, and for them again after a break.
       const live = this.getAttribute('live');
       if (live) this.player.connect(live, { reconnect: true }).catch((e) => this._showError(e.message));
@@ -570,6 +572,8 @@ class ChartoonPlayerElement extends HTMLElement {
     }).catch(shown);
     else if (name === 'animation' && after) this.player.loadMotion(after).then(() => { this._motionLoaded = after; }).catch(shown);
     else if (name === 'animation') this.player.clearMotion();
+    else if (name === 'audio' && after) this.player.loadAudio(after).catch((e) => console.warn(`CharToon: ${e.message}`));
+    else if (name === 'audio') this.player.clearAudio();
     else if (name === 'live' && after) this.player.connect(after, { reconnect: true }).catch(shown);
     else if (name === 'live') this.player.disconnect();
   }
