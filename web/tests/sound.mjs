@@ -78,8 +78,16 @@ await main(async () => {
     check(silent.t > 0.4 && silent.offered, `without a click it plays silently (${silent.t.toFixed(2)} s) and offers the sound`);
     await quiet.click('.chartoon-controls button:last-child');
     await quiet.waitForFunction(() => { const p = document.querySelector('chartoon-player').player; return !p.audioBlocked && !p.audio.paused; }, { timeout: 5000 });
+    await new Promise((r) => setTimeout(r, 400)); // the sound has taken the clock
     const clicked = await quiet.evaluate(() => { const p = document.querySelector('chartoon-player').player; return { t: p.time, heard: p.audio.currentTime }; });
-    check(Math.abs(clicked.t - clicked.heard) < 0.05, `a click starts the sound where the motion is (${clicked.t.toFixed(3)} s, ${clicked.heard.toFixed(3)} s)`);
+    check(Math.abs(clicked.t - clicked.heard) < 0.05, `a click starts the sound where the motion is, and they go on together (${clicked.t.toFixed(3)} s, ${clicked.heard.toFixed(3)} s)`);
+    // A sound that is not there: a warning, and the face goes on playing.
+    await quiet.evaluate(() => document.querySelector('chartoon-player').setAttribute('audio', 'no-such-sound.wav'));
+    await new Promise((r) => setTimeout(r, 800));
+    const after = await quiet.evaluate(() => ({ state: document.querySelector('chartoon-player').dataset.state,
+                                                 shown: document.querySelector('.chartoon-error').offsetHeight > 0,
+                                                 playing: document.querySelector('chartoon-player').player.playing }));
+    check(after.state === 'ready' && !after.shown && after.playing, 'a sound that is not there leaves the face playing, with a warning');
     check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   } finally {
     await chromium.close();
