@@ -68,6 +68,10 @@ void copyAtomically(const fs::path& from, const fs::path& to) {
     std::error_code ec;
     fs::copy_file(from, out.path(), fs::copy_options::overwrite_existing, ec);
     if (ec) throw UserError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+    // A copy of a read-only file (the shared data, a system folder) is the export's own: it
+    // must be writable, or the next export into the folder could not replace it.
+    fs::permissions(out.path(), fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read,
+                    fs::perm_options::replace, ec);
     out.commit();
 }
 

@@ -232,7 +232,8 @@ Action addPlayCommand(CLI::App& app) {
         }
         if (web) {
             const auto ws = web->stats();
-            std::cerr << "web pages: " << ws.accepted << " connected, " << ws.sent << " messages sent, " << ws.dropped << " dropped for pages behind\n";
+            std::cerr << "web pages: " << ws.accepted << (ws.accepted == 1 ? " connection" : " connections") << " in all, " << ws.sent
+                      << " messages sent, " << ws.dropped << " dropped for pages behind\n";
         }
         if (o->stats) printStats(p, stats, std::cout);
         else std::cerr << stats.ticks << " frames, " << stats.dropped << " dropped\n";

@@ -18,6 +18,8 @@ import { replay } from './canvas-replay.js';
 // Files live in the module's file system under this folder, at their URL's path, so that a
 // face's relative picture names resolve there as they do beside the file on a desktop.
 const SITE = '/site';
+// Each site's folder there, and the origin it stands for: messages name files by their URL.
+const ORIGINS = new Map();
 
 let modulePromise = null;
 function engineModule() {
@@ -81,6 +83,7 @@ export class ChartoonPlayer extends EventTarget {
     this._socket = null;
     this._faceUrl = null;
     this._audio = null;
+    this._soundStarting = 0;
     this.audioBlocked = false;
     this.lastError = '';
     this._resize = new ResizeObserver(() => this._fitCanvas() && this._drawNow());
@@ -162,8 +165,10 @@ export class ChartoonPlayer extends EventTarget {
       // range requests, which simple static servers (python3 -m http.server) do not.
       const bytes = await fetchBytes(href);
       sound.src = URL.createObjectURL(new Blob([bytes]));
+      // Ready to play through (it is all in memory), so that the first play starts at once.
       await new Promise((resolve, reject) => {
-        sound.addEventListener('loadedmetadata', resolve, { once: true });
+        sound.addEventListener('canplaythrough', resolve, { once: true });
+        sound.addEventListener('loadedmetadata', () => setTimeout(resolve, 3000), { once: true });
         sound.addEventListener('error', () => reject(new Error(`${href}: the browser cannot play this sound`)), { once: true });
       });
     } catch (e) {
@@ -204,7 +209,18 @@ export class ChartoonPlayer extends EventTarget {
     sound.playbackRate = this._rate;
     if (Math.abs(sound.currentTime - t) > 0.05) sound.currentTime = t;
     this._lastHeard = sound.currentTime;
+    if (sound.paused) {
+      // Until it is heard, the picture waits for it.
+      this._soundStarting = performance.now();
+      sound.onplaying = () => {
+        if (!this._soundStarting) return;
+        this._soundStarting = 0;
+        this._startTime = sound.currentTime;
+        this._startWall = performance.now();
+      };
+    }
     sound.play().then(() => { this.audioBlocked = false; }, () => {
+      this._soundStarting = 0;
       this.audioBlocked = true;
       this.dispatchEvent(new Event('audioblocked'));
     });
@@ -248,6 +264,7 @@ export class ChartoonPlayer extends EventTarget {
     if (!this._playing) return;
     this._time = this._clock();
     this._playing = false;
+    this._soundStarting = 0;
     if (this._audio) this._audio.pause();
     cancelAnimationFrame(this._raf);
     this._drawNow();
@@ -279,10 +296,26 @@ export class ChartoonPlayer extends EventTarget {
   _clock() {
     const d = this.duration;
     if (d <= 0) return 0; // nothing to play through: a face held, set or live
-    let t = this._startTime + ((performance.now() - this._startWall) / 1000) * this._rate;
-    // The sound keeps the time while it really plays (its time moves). Stalled — starting,
-    // seeking, waiting for data — it stands still and the wall clock goes on; a sound left
-    // behind that way is moved to the picture (in _schedule), never the picture back to it.
+    const now = performance.now();
+    // Waiting for the sound to start (after play, a seek or a loop): the picture holds, so
+    // that the first syllable is seen with its sound. At most a second.
+    if (this._soundStarting) {
+      if (now - this._soundStarting < 1000) {
+        this._startWall = now;
+        return this._startTime;
+      }
+      this._soundStarting = 0;
+    }
+    let t = this._startTime + ((now - this._startWall) / 1000) * this._rate;
+    if (t > d) {
+      t = this.loop ? t % d : d;
+      // Counted from the start again, so that the sound's time compares with it.
+      this._startTime = t;
+      this._startWall = now;
+    }
+    // The sound keeps the time while it really plays (its time moves). Stalled — seeking,
+    // waiting for data — it stands still and the wall clock goes on; a sound left behind that
+    // way is moved to the picture (in _schedule), never the picture back to it.
     const sound = this._audio;
     if (sound && this._playing && !sound.paused && !sound.ended && !sound.seeking && !this.audioBlocked) {
       const heard = sound.currentTime;
@@ -291,13 +324,12 @@ export class ChartoonPlayer extends EventTarget {
         if (Math.abs(heard - t) < 0.2) {
           t = heard;
           this._startTime = heard;
-          this._startWall = performance.now();
+          this._startWall = now;
         } else if (t < sound.duration) {
           this._resyncSound = true;
         }
       }
     }
-    if (d > 0 && t > d) t = this.loop ? t % d : d;
     return t;
   }
 
@@ -338,7 +370,7 @@ export class ChartoonPlayer extends EventTarget {
   // Holds a parameter at a value, over the animation and live data, until unset().
   set(id, value) {
     const v = typeof value === 'number' ? value : typeof value === 'string' && value.trim() !== '' ? Number(value) : NaN;
-    if (!Number.isFinite(v)) throw new TypeError(`set('${id}', …) takes a number, not ${JSON.stringify(value)}`);
+    if (!Number.isFinite(v)) throw new TypeError(`set('${id}', …) takes a number, not ${typeof value === 'number' ? value : JSON.stringify(value)}`);
     const problem = this.engine.set(String(id), v);
     if (problem) throw new Error(problem);
     const p = this.parameters.find((x) => x.id === String(id));
@@ -415,6 +447,7 @@ export class ChartoonPlayer extends EventTarget {
 
   disconnect() {
     this._liveWanted = false;
+    if (this.live) Object.assign(this.live, { open: false, waiting: false });
     if (this._socket) {
       const s = this._socket;
       this._socket = null;
@@ -471,7 +504,9 @@ export class ChartoonPlayer extends EventTarget {
   _write(url, bytes) {
     const { FS } = this.M;
     const u = new URL(url);
-    const path = SITE + '/' + u.host.replace(/[^A-Za-z0-9._-]/g, '_') + decodeURIComponent(u.pathname);
+    const folder = SITE + '/' + u.host.replace(/[^A-Za-z0-9._-]/g, '_');
+    ORIGINS.set(folder, u.origin);
+    const path = folder + decodeURIComponent(u.pathname);
     mkdirs(FS, path.slice(0, path.lastIndexOf('/')));
     FS.writeFile(path, bytes);
     return path;
@@ -489,10 +524,10 @@ export class ChartoonPlayer extends EventTarget {
   }
 }
 
-// The module's folder names are the player's business: messages name files by their path on
-// the site.
+// The module's folder names are the player's business: messages name files by their URL.
 function siteless(message) {
-  return message.replace(/\/site\/[^/\s]+/g, '');
+  for (const [folder, origin] of ORIGINS) message = message.split(folder + '/').join(origin + '/');
+  return message;
 }
 // The pictures a face names (each `src` of its image components), before the engine reads it.
 function pictureNames(text) {
@@ -545,13 +580,11 @@ class ChartoonPlayerElement extends HTMLElement {
       const face = this.getAttribute('face');
       if (!face) throw new Error('<chartoon-player> needs a face="…" attribute');
       await this.player.loadFace(face);
-      await this._loadMotionOnce();
-      // A sound that cannot be played leaves the face playing, silently.
-      const audio = this.getAttribute('audio');
-      if (audio) await this.player.loadAudio(audio).catch((e) => console.warn(`CharToon: ${e.message}`));
-      // Live, the page waits for its performer, and for them again after a break.
+      // Live, the stream plays instead of the animation and its sound; the page waits for its
+      // performer, and for them again after a break.
       const live = this.getAttribute('live');
-      if (live) this.player.connect(live, { reconnect: true }).catch((e) => this._showError(e.message));
+      if (!live) await this._loadMotionAndSound();
+      if (live) this.player.connect(live, { reconnect: true }).catch((e) => this._showError(e.message, 'live'));
       if (this.hasAttribute('autoplay') || live) this.player.play();
       this.dataset.state = 'ready';
       this.dispatchEvent(new Event('ready'));
@@ -564,28 +597,64 @@ class ChartoonPlayerElement extends HTMLElement {
 
   attributeChangedCallback(name, before, after) {
     if (!this.player || before === after) return;
-    const shown = (e) => this._showError(e.message);
+    const shown = (from) => (e) => this._showError(e.message, from);
+    // An attribute taken away takes its error with it.
+    if (after === null && this._errorFrom === name) this._clearError();
+    const live = this.getAttribute('live');
     if (name === 'loop') this.player.loop = after !== null;
     // A face that replaces a broken one also gets the animation the broken one never reached.
-    else if (name === 'face' && after) this.player.loadFace(after).then(() => this._loadMotionOnce()).then(() => {
-      if (this.hasAttribute('autoplay') && !this.player.playing) this.player.play();
-    }).catch(shown);
-    else if (name === 'animation' && after) this.player.loadMotion(after).then(() => { this._motionLoaded = after; }).catch(shown);
-    else if (name === 'animation') this.player.clearMotion();
-    else if (name === 'audio' && after) this.player.loadAudio(after).catch((e) => console.warn(`CharToon: ${e.message}`));
-    else if (name === 'audio') this.player.clearAudio();
-    else if (name === 'live' && after) this.player.connect(after, { reconnect: true }).catch(shown);
-    else if (name === 'live') this.player.disconnect();
+    else if (name === 'face' && after) this.player.loadFace(after).then(() => !live && this._loadMotionAndSound()).then(() => {
+      if ((this.hasAttribute('autoplay') || live) && !this.player.playing) this.player.play();
+    }).catch(shown('face'));
+    else if (name === 'animation' && after && !live) this.player.loadMotion(after).then(() => { this._motionLoaded = after; }).catch(shown('animation'));
+    else if (name === 'animation' && !after) { this.player.clearMotion(); this._motionLoaded = null; }
+    else if (name === 'audio' && after && !live) this.player.loadAudio(after).then(() => { this._audioLoaded = after; }, (e) => console.warn(`CharToon: ${e.message}`));
+    else if (name === 'audio' && !after) { this.player.clearAudio(); this._audioLoaded = null; }
+    else if (name === 'live' && after) {
+      this.player.clearAudio();
+      this._audioLoaded = null;
+      this.player.connect(after, { reconnect: true }).catch(shown('live'));
+    } else if (name === 'live') {
+      // Back from live: the animation and its sound again.
+      this.player.disconnect();
+      this._loadMotionAndSound().catch(shown('animation'));
+    }
   }
+
+  // The attributes as properties: el.face = 'x.ctface', el.loop = true, …
+  get face() { return this.getAttribute('face'); }
+  set face(v) { this.setAttribute('face', v); }
+  get animation() { return this.getAttribute('animation'); }
+  set animation(v) { v == null ? this.removeAttribute('animation') : this.setAttribute('animation', v); }
+  get audio() { return this.getAttribute('audio'); }
+  set audio(v) { v == null ? this.removeAttribute('audio') : this.setAttribute('audio', v); }
+  get live() { return this.getAttribute('live'); }
+  set live(v) { v == null ? this.removeAttribute('live') : this.setAttribute('live', v); }
+  get loop() { return this.hasAttribute('loop'); }
+  set loop(v) { this.toggleAttribute('loop', !!v); }
 
   async _loadMotionOnce() {
     const motion = this.getAttribute('animation');
     if (!motion || this._motionLoaded === motion) return;
-    await this.player.loadMotion(motion);
+    try {
+      await this.player.loadMotion(motion);
+    } catch (e) {
+      this._errorFrom = 'animation';
+      throw e;
+    }
     this._motionLoaded = motion;
   }
 
-  _showError(message) {
+  async _loadMotionAndSound() {
+    await this._loadMotionOnce();
+    // A sound that cannot be played is warned about; the face plays silently.
+    const audio = this.getAttribute('audio');
+    if (audio && this._audioLoaded !== audio)
+      await this.player.loadAudio(audio).then(() => { this._audioLoaded = audio; }, (e) => console.warn(`CharToon: ${e.message}`));
+  }
+
+  _showError(message, from = this._errorFrom || 'face') {
+    this._errorFrom = from;
     this.errorBox.textContent = 'CharToon could not play this.\n\n' + message;
     this.errorBox.style.display = 'block';
     if (this.controlBar) this.controlBar.style.visibility = 'hidden';
@@ -593,6 +662,7 @@ class ChartoonPlayerElement extends HTMLElement {
   }
 
   _clearError() {
+    this._errorFrom = null;
     if (this.dataset.state !== 'error') return;
     this.errorBox.style.display = 'none';
     if (this.controlBar) this.controlBar.style.visibility = '';
@@ -619,7 +689,7 @@ class ChartoonPlayerElement extends HTMLElement {
     fps.style.cssText = 'color:#777;text-align:right';
     // Shown while the browser holds the sound back until a click.
     const sound = document.createElement('button');
-    sound.textContent = '🔇 sound';
+    sound.textContent = 'Sound';
     sound.title = 'The browser waits for a click before it plays sound';
     sound.style.display = 'none';
     sound.onclick = () => this.player && this.player.enableSound();

@@ -24,6 +24,8 @@ await main(async () => {
     { name: 'bad-motion', face: good, motion: '<chartoon-animation format="1"><channel param="mouth.open"><knot t="x" v="1"/></channel></chartoon-animation>\n',
       want: new RegExp(`${motionFile}:\\d+: `) },
     { name: 'missing', face: null, want: /404/ },
+    // A folder named as the engine's own keeps its name in the message.
+    { name: 'site', face: good.replace(/type="chartoon\.ellipse"/, 'type="org.example.nothing"'), want: new RegExp(`/site/face/${faceFile}:\\d+: .*org\\.example\\.nothing`) },
   ];
   for (const c of cases) {
     fs.mkdirSync(path.join(site, c.name, 'face'), { recursive: true });

@@ -22,6 +22,10 @@ await main(async () => {
   check(fs.existsSync(path.join(site, soundName)) && said.includes(`with its sound, ${soundName}`), `export-web carries the sound along: ${said.split('\n')[0]}`);
   check(fs.readFileSync(path.join(site, 'index.html'), 'utf8').includes(`audio="${soundName}"`), 'the page plays it');
 
+  // Exported again into the same folder (the sound copied from read-only shared data): fine.
+  chartoon(a.chartoon, 'export-web', a.face, anim, '-o', site);
+  check((fs.statSync(path.join(site, soundName)).mode & 0o200) !== 0, 'a second export into the folder replaces the first, whose sound copy is writable');
+
   const server = await serve(site);
   const errors = [];
   // A browser that lets the page play sound at once.
@@ -32,7 +36,12 @@ await main(async () => {
     await page.goto(`${server.url}/index.html`);
     await page.waitForFunction(() => document.querySelector('chartoon-player').dataset.state === 'ready', { timeout: 20000 });
     await page.waitForFunction(() => { const p = document.querySelector('chartoon-player').player; return p.audio && p.audio.currentTime > 1; }, { timeout: 10000 });
-    const playing = await page.evaluate(() => { const p = document.querySelector('chartoon-player').player; return { t: p.time, heard: p.audio.currentTime, d: p.duration, sound: p.audio.duration, blocked: p.audioBlocked }; });
+    const playing = await page.evaluate(() => { const p = document.querySelector('chartoon-player').player;
+      const played = p.audio.played;
+      return { t: p.time, heard: p.audio.currentTime, d: p.duration, sound: p.audio.duration, blocked: p.audioBlocked,
+               ranges: Array.from({ length: played.length }, (_, i) => [played.start(i), played.end(i)]) }; });
+    // Heard from its first syllable, in one piece: the picture waited for the sound to start.
+    check(playing.ranges.length === 1 && playing.ranges[0][0] < 0.05, `the sound is heard from its start (played: ${JSON.stringify(playing.ranges)})`);
     check(!playing.blocked && Math.abs(playing.t - playing.heard) < 0.05, `the clock follows the sound: ${playing.t.toFixed(3)} s shown, ${playing.heard.toFixed(3)} s heard`);
     check(playing.d >= playing.sound - 1e-6, `the page lasts as long as the sound (${playing.d.toFixed(2)} s, the sound ${playing.sound.toFixed(2)} s)`);
     const paused = await page.evaluate(async () => {
@@ -48,6 +57,24 @@ await main(async () => {
       return { paused: p.audio.paused, at, still, sought, t: p.time, heard: p.audio.currentTime };
     });
     check(paused.at === paused.still, `paused, the sound stops too (${paused.at.toFixed(3)} s, and 0.3 s later ${paused.still.toFixed(3)} s)`);
+    // Across the loop, again and again: the sound starts with the motion each time.
+    const looped = await page.evaluate(async () => {
+      const p = document.querySelector('chartoon-player').player;
+      p.seek(p.duration - 0.3);
+      await new Promise((r) => setTimeout(r, 3500)); // round the loop once, a pass more
+      // The sound's currentTime moves in steps of some tens of milliseconds: the picture is
+      // ahead of it by up to a step between them. A lag that stays (what a loop once left)
+      // shows as the median.
+      const gaps = [];
+      for (let i = 0; i < 40; ++i) {
+        await new Promise((r) => setTimeout(r, 23));
+        if (!p.audio.paused && p.time < p.audio.duration - 0.05) gaps.push(Math.abs(p.time - p.audio.currentTime));
+      }
+      gaps.sort((x, y) => x - y);
+      return { median: gaps[Math.floor(gaps.length / 2)], worst: gaps.at(-1), n: gaps.length };
+    });
+    check(looped.n >= 20 && looped.median < 0.03 && looped.worst < 0.1,
+          `after a loop the motion and the sound are ${looped.median.toFixed(3)} s apart (median of ${looped.n}), ${looped.worst.toFixed(3)} s at most`);
     check(Math.abs(paused.sought - 0.5) < 0.01 && !paused.paused && Math.abs(paused.t - paused.heard) < 0.05 && paused.heard > 1.3,
           `sought to 0.5 s and played, they go on together (${paused.t.toFixed(3)} s shown, ${paused.heard.toFixed(3)} s heard)`);
     await chromium.close();
@@ -72,7 +99,7 @@ await main(async () => {
     await new Promise((r) => setTimeout(r, 700));
     const silent = await quiet.evaluate(() => {
       const p = document.querySelector('chartoon-player').player;
-      const button = [...document.querySelectorAll('.chartoon-controls button')].find((b) => b.textContent.includes('sound'));
+      const button = [...document.querySelectorAll('.chartoon-controls button')].find((b) => /sound/i.test(b.textContent));
       return { t: p.time, offered: !!button && button.offsetWidth > 0 };
     });
     check(silent.t > 0.4 && silent.offered, `without a click it plays silently (${silent.t.toFixed(2)} s) and offers the sound`);
