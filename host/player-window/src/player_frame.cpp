@@ -196,7 +196,14 @@ void PlayerFrame::draw(double t) {
     if (overlay_) {
         FrameRate r{static_cast<double>(recent_.size()), dropped_, t, clock_->playing()};
         cairo_t* cr = cairo_create(canvas_.surface());
-        drawOverlay(cr, overlayLines(*player_, r));
+        auto lines = overlayLines(*player_, r);
+        if (web_) {
+            const auto ws = web_->stats();
+            std::string line = "web pages: " + std::to_string(ws.clients) + " on " + web_->url();
+            if (ws.dropped > 0) line += ", " + std::to_string(ws.dropped) + " frames dropped for pages behind";
+            lines.push_back(line);
+        }
+        drawOverlay(cr, lines);
         cairo_destroy(cr);
         cairo_surface_flush(canvas_.surface());
     }
