@@ -16,6 +16,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -200,6 +201,13 @@ Action addExportWebCommand(CLI::App& app) {
         }
         if (!sound.empty() && a->motion.empty()) throw UserError("--audio plays along an animation: give MOTION too");
         const std::string soundFile = sound.empty() ? std::string() : webName(sound.stem().string()) + sound.extension().string();
+        if (!sound.empty()) {
+            std::string ext = sound.extension().string();
+            for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+            static const std::set<std::string> heard = {".wav", ".ogg", ".oga", ".opus", ".mp3", ".flac", ".m4a", ".aac", ".webm"};
+            if (!heard.count(ext))
+                std::cerr << "chartoon: warning: " << sound.string() << " does not look like a sound browsers play (WAV, OGG, Opus, MP3, FLAC, AAC); the page will be silent if it is not one\n";
+        }
 
         fs::create_directories(out, ec);
         if (ec) throw UserError("cannot make the folder " + out.string() + ": " + ec.message());

@@ -9,6 +9,8 @@
 #include <chartoon/plugin.hpp>
 
 #include <catch2/catch.hpp>
+
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 using namespace chartoon;
@@ -691,4 +693,55 @@ TEST_CASE("express and expressions: a timeline becomes an animation chartoon ren
     const auto spoken = test::runChartoon("validate " + q(src + "/tests/data/animations/spoken.ctanim"));
     CHECK(spoken.status == 0);
     CHECK_THAT(spoken.err, Catch::Contains("no-such-sound.wav is not there"));
+}
+
+TEST_CASE("export-web writes a folder that holds the page, the player, the face with its pictures and the motion") {
+    // The browser's side is tested in chromium (web-* tests); here, the folder and the mistakes.
+    namespace fs = std::filesystem;
+    const std::string src = CHARTOON_SOURCE_DIR;
+    const fs::path dir = test::outputDir() / "export-web";
+    fs::remove_all(dir);
+    // The face's picture is named from elsewhere: the export copies it beside the face.
+    const auto r = test::runChartoon("export-web " + src + "/repertoire/faces/default.ctface " + src + "/repertoire/animations/default.ctanim -o " +
+                                     (dir / "site/").string());
+    INFO(r.err << r.out);
+    REQUIRE(r.status == 0);
+    for (const char* f : {"index.html", "chartoon-engine.mjs", "chartoon-engine.wasm", "chartoon-player.js", "canvas-replay.js",
+                          "default.ctanim", "face/default.ctface", "face/images/flower.png"})
+        CHECK(fs::is_regular_file(dir / "site" / f));
+    CHECK_THAT(r.out, Catch::StartsWith("wrote " + (dir / "site").string() + "/: "));
+    // The saved face reads back, its picture named beside it.
+    std::ifstream in(dir / "site/face/default.ctface");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK_THAT(text, Catch::Contains("src=\"images/flower.png\""));
+    CHECK(test::runChartoon("validate " + (dir / "site/face/default.ctface").string()).status == 0);
+    std::ifstream page(dir / "site/index.html");
+    const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+    CHECK_THAT(html, Catch::Contains("face=\"face/default.ctface\" animation=\"default.ctanim\""));
+    CHECK(html.find("{{") == std::string::npos);
+
+    struct Case {
+        std::string args;
+        int status;
+        std::string says;
+    };
+    const std::string face = src + "/repertoire/faces/default.ctface", anim = src + "/repertoire/animations/default.ctanim";
+    { std::ofstream(dir / "a-file") << "x"; }
+    { std::ofstream(dir / "broken.ctanim") << "<chartoon-animation format=\"1\"><channel param=\"mouth.open\"><knot t=\"x\" v=\"1\"/></channel></chartoon-animation>\n"; }
+    const std::vector<Case> cases = {
+        {"export-web " + face + " -o " + (dir / "a-file").string(), 2, "is a file, not a folder"},
+        {"export-web " + face + " " + (dir / "broken.ctanim").string() + " -o " + (dir / "b").string(), 1, "broken.ctanim:1: <knot> attribute 't' must be a number"},
+        {"export-web " + face + " " + anim + " --audio " + anim + " --no-audio -o " + (dir / "c").string(), 2, "--audio and --no-audio say opposite things"},
+        {"export-web " + face + " --audio " + anim + " -o " + (dir / "d").string(), 2, "--audio plays along an animation: give MOTION too"},
+        {"export-web " + face + " -o " + (dir / "e").string() + " --web-dir " + dir.string(), 2, "does not hold the web player"},
+    };
+    for (const auto& c : cases) {
+        INFO(c.args);
+        const auto x = test::runChartoon(c.args);
+        CHECK(x.status == c.status);
+        CHECK_THAT(x.err, Catch::Contains(c.says));
+    }
+    // Refused before anything was written.
+    CHECK_FALSE(fs::exists(dir / "b"));
+    CHECK_FALSE(fs::exists(dir / "c"));
 }
