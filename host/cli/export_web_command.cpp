@@ -10,19 +10,19 @@
 #include <chartoon/component.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/output_file.hpp>
 #include <chartoon/registry.hpp>
+#include <chartoon/xml.hpp>
 
 #include <unistd.h>
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #ifndef CHARTOON_WEB_DIST_DIR
 #define CHARTOON_WEB_DIST_DIR ""
@@ -74,23 +74,6 @@ void copyAtomically(const fs::path& from, const fs::path& to) {
     fs::permissions(out.path(), fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read,
                     fs::perm_options::replace, ec);
     out.commit();
-}
-
-void writeAtomically(const fs::path& to, const std::string& text) {
-    OutputFile out(to);
-    {
-        std::ofstream f(out.path(), std::ios::binary);
-        f << text;
-        if (!f.flush()) throw UserError("cannot write " + to.string());
-    }
-    out.commit();
-}
-
-std::string readText(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 std::string replaceAll(std::string s, const std::string& what, const std::string& with) {
@@ -227,14 +210,14 @@ Action addExportWebCommand(CLI::App& app) {
         if (!sound.empty()) copyAtomically(sound, out / soundFile);
 
         const double aspect = face.height > 0 ? face.width / face.height : 1;
-        std::string page = readText(player / "index.html");
+        std::string page = readInputFile(player / "index.html", limits::documentBytes, "web page");
         page = replaceAll(page, "{{TITLE}}", htmlEscape(a->title.empty() ? (face.name.empty() ? name : face.name) : a->title));
         page = replaceAll(page, "{{FACE}}", "face/" + name + ".ctface");
         page = replaceAll(page, "{{MOTION}}", (motion ? "animation=\"" + motionFile + "\"" : std::string()) +
                                                   (sound.empty() ? std::string() : " audio=\"" + soundFile + "\""));
         page = replaceAll(page, "{{WIDTH}}", formatNumber(std::round(std::min(face.width, 1200.0))));
         page = replaceAll(page, "{{ASPECT}}", formatNumber(std::round(aspect * 10000) / 10000));
-        writeAtomically(out / "index.html", page);
+        writeFileAtomically(out / "index.html", page);
 
         std::cout << "wrote " << out.string() << "/: index.html, the web player, face/" << name << ".ctface";
         if (!copied.empty()) std::cout << " with " << copied.size() << (copied.size() == 1 ? " picture" : " pictures");

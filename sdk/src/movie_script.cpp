@@ -15,6 +15,11 @@ int MovieScript::column(const std::string& p) const {
     return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
 }
 
+std::size_t MovieScript::frameAt(double t) const {
+    const double f = std::round(std::max(0.0, t) * fps);
+    return std::min(static_cast<std::size_t>(f), rows.size() - 1);
+}
+
 void MovieScript::valuesAt(std::size_t frame, ParameterValues& out) const {
     out.resetToNeutral();
     if (frame >= rows.size()) return;

@@ -100,12 +100,7 @@ export class ChartoonPlayer extends EventTarget {
   // A face by URL (its pictures are fetched beside it), or {text, name} for a face made in
   // the page (pictures, if any, are looked for beside `name`, relative to the page).
   async loadFace(source) {
-    let url, bytes;
-    try {
-      ({ url, bytes } = await this._read(source, 'face.ctface'));
-    } catch (e) {
-      return this._fail(e.message);
-    }
+    const { url, bytes } = await this._read(source, 'face.ctface');
     const path = this._write(url, bytes);
     // The pictures it names, before the face is read: the engine has no decoder of its own.
     const text = new TextDecoder().decode(bytes);
@@ -135,12 +130,7 @@ export class ChartoonPlayer extends EventTarget {
 
   // An animation (.ctanim) or a movie script (.ctmovie) by URL, or {text, name}.
   async loadMotion(source) {
-    let url, bytes;
-    try {
-      ({ url, bytes } = await this._read(source, 'motion.ctanim'));
-    } catch (e) {
-      return this._fail(e.message);
-    }
+    const { url, bytes } = await this._read(source, 'motion.ctanim');
     const problem = this.engine.loadMotion(this._write(url, bytes));
     if (problem) return this._fail(siteless(problem));
     this._warn();
@@ -489,10 +479,15 @@ export class ChartoonPlayer extends EventTarget {
 
   // --- files -----------------------------------------------------------------------------
 
+  // The file's URL and bytes; a file that cannot be fetched fails as the engine's errors do.
   async _read(source, defaultName) {
     if (typeof source === 'string' || source instanceof URL) {
       const url = new URL(source, document.baseURI).href;
-      return { url, bytes: await fetchBytes(url) };
+      try {
+        return { url, bytes: await fetchBytes(url) };
+      } catch (e) {
+        return this._fail(e.message);
+      }
     }
     if (source && typeof source.text === 'string') {
       const url = new URL(source.name || defaultName, document.baseURI).href;

@@ -202,10 +202,8 @@ void WebPlayer::valuesAt(double t) {
     // As the desktop player reads them: an animation interpolated at t, a movie script's
     // nearest frame (chartoon::player::MovieSource).
     if (animation_) animation_->valuesAt(t, *values_);
-    else if (movie_ && movie_->frames() > 0) {
-        const double f = std::round(std::max(0.0, t) * movie_->fps);
-        movie_->valuesAt(std::min(static_cast<std::size_t>(f), movie_->frames() - 1), *values_);
-    } else values_->resetToNeutral();
+    else if (movie_ && movie_->frames() > 0) movie_->valuesAt(movie_->frameAt(t), *values_);
+    else values_->resetToNeutral();
     for (std::size_t i = 0; i < live_.size(); ++i)
         if (!std::isnan(live_[i])) values_->setAt(i, live_[i]);
     for (std::size_t i = 0; i < held_.size(); ++i)

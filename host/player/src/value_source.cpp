@@ -12,8 +12,7 @@ void MovieSource::valuesAt(double t, ParameterValues& out) const {
         out.resetToNeutral();
         return;
     }
-    const double f = std::round(std::max(0.0, t) * movie_.fps);
-    movie_.valuesAt(std::min(static_cast<std::size_t>(f), movie_.frames() - 1), out);
+    movie_.valuesAt(movie_.frameAt(t), out);
 }
 
 std::unique_ptr<ValueSource> makeValueSource(ImportedData data, const Profile& profile, const std::string& name,

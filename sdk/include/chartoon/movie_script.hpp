@@ -27,6 +27,9 @@ struct CHARTOON_API MovieScript {
     // Frame i's values for a profile: columns it lacks are ignored, parameters without a
     // column are at their neutral.
     void valuesAt(std::size_t frame, ParameterValues& out) const;
+    // The frame nearest to time t, as players show it (played at another rate, frames repeat
+    // or drop); the last one past the end. Needs frames() > 0.
+    std::size_t frameAt(double t) const;
 };
 
 struct CHARTOON_API MovieReadOptions {
