@@ -20,6 +20,7 @@ set(CHARTOON_SDK_PORTABLE_SOURCES
   src/pose.cpp
   src/contour.cpp
   src/renderer.cpp
+  src/frame_damage.cpp
   src/part.cpp
   src/animation.cpp
   src/animation_file.cpp

@@ -96,6 +96,7 @@ target_link_libraries(player-tests PRIVATE chartoon-player)
 
 chartoon_add_test_suite(render-tests
   unit/golden_tests.cpp
+  unit/frame_damage_tests.cpp
   unit/svg_tests.cpp)
 
 chartoon_add_test_suite(plugin-tests unit/plugin_loading_tests.cpp unit/builtin_plugin_tests.cpp

@@ -157,16 +157,17 @@ Row measure(const Face& face, std::size_t frames) {
         for (int k = 0; k < 50; ++k, ++poses) sink = sink + pose(face, sweeps[poses % sweeps.size()]).components.size();
     }
     r.freshPoseMicros = since(t0) / static_cast<double>(poses) * 1e6;
-    // The player: pose the foreground, paint over the cached background.
+    // The player: pose the foreground, and draw again what changed since the last frame over
+    // the cached background, in the canvas that holds it. Every parameter moves every frame.
     FramePainter painter(face, 640, 480, face.background);
-    RasterCanvas canvas(640, 480);
+    RasterCanvas canvas(640, 480), replayCanvas(640, 480);
     Pose frame;
     auto playerRun = [&] {
         const auto start = Clock::now();
         for (std::size_t i = 0; i < frames; ++i) {
             sweep(face, i, v);
             poseInto(face, v, frame, false, true);
-            painter.paint(frame, canvas);
+            painter.paintChanges(frame, canvas);
         }
         return since(start);
     };
@@ -183,8 +184,8 @@ Row measure(const Face& face, std::size_t frames) {
     auto replayRun = [&] {
         const auto start = Clock::now();
         for (const auto& p : posed) {
-            canvas.copyFrom(layersOnly);
-            cairo_t* cr = cairo_create(canvas.surface());
+            replayCanvas.copyFrom(layersOnly);
+            cairo_t* cr = cairo_create(replayCanvas.surface());
             cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
             cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
             cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
@@ -192,7 +193,7 @@ Row measure(const Face& face, std::size_t frames) {
             cairo_transform(cr, &cm);
             replay(cr, p);
             cairo_destroy(cr);
-            cairo_surface_flush(canvas.surface());
+            cairo_surface_flush(replayCanvas.surface());
         }
         return since(start);
     };

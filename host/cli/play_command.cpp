@@ -99,6 +99,12 @@ Action addPlayCommand(CLI::App& app) {
     return [o, cmd] {
         // Given, it is checked (0 included: it is not "the default").
         if (cmd->count("--fps") > 0 || o->request.fps != 0) checkFrameRateOption(o->request.fps);
+        // Options that do not go together: the command line's to fix (exit 2), window or not.
+        try {
+            player::checkOptions(o->request);
+        } catch (const Error& e) {
+            throw UserError(e.what());
+        }
         if (!o->headless) {
             if (!o->record.empty() || o->stats || o->duration != -1 || o->onPacket || o->noPaint)
                 throw UserError("--record, --stats, --duration, --on-packet and --no-draw are for --headless (the window shows its figures with O)");

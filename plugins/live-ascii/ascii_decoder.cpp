@@ -42,6 +42,7 @@ private:
     Line readLine(std::string_view line, LiveFrameSink& sink, std::string& why) {
         for (unsigned char c : line)
             if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) return bad(why, "a control character in a line of text");
+        if (!isUtf8(line)) return bad(why, "a line that is not UTF-8 text");
         if (!splitCells(line, cells_, maxChannels + 2)) return bad(why, "more than " + std::to_string(maxChannels) + " cells in a line");
         if (cells_.empty() || cells_.front().front() == '#') return Line::Other;
         if (cells_.front().find('=') != std::string_view::npos) return pairs(sink, why);
@@ -65,6 +66,7 @@ private:
             names.emplace_back(c);
         }
         if (names.empty()) return bad(why, "a header that names no channel");
+        if (names.size() > maxChannels) return bad(why, "more than " + std::to_string(maxChannels) + " channels");
         haveHeader_ = true;
         frameCell_ = frameCell;
         timeCell_ = timeCell;

@@ -28,6 +28,36 @@ std::optional<double> parseNumber(std::string_view cell) { return chartoon::pars
 
 void appendNumber(std::string& out, double v) { out += formatNumber(v); }
 
+bool isUtf8(std::string_view text) {
+    std::size_t i = 0;
+    const std::size_t n = text.size();
+    while (i < n) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        std::size_t more;
+        unsigned lo = 0x80, hi = 0xbf; // the allowed range of the second byte
+        if (c >= 0xc2 && c <= 0xdf) more = 1;
+        else if (c == 0xe0) more = 2, lo = 0xa0;            // not overlong
+        else if (c >= 0xe1 && c <= 0xec) more = 2;
+        else if (c == 0xed) more = 2, hi = 0x9f;            // no surrogates
+        else if (c >= 0xee && c <= 0xef) more = 2;
+        else if (c == 0xf0) more = 3, lo = 0x90;            // not overlong
+        else if (c >= 0xf1 && c <= 0xf3) more = 3;
+        else if (c == 0xf4) more = 3, hi = 0x8f;            // not above U+10FFFF
+        else return false;
+        if (n - i <= more) return false;
+        for (std::size_t k = 1; k <= more; ++k) {
+            const auto b = static_cast<unsigned char>(text[i + k]);
+            if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xbf)) return false;
+        }
+        i += more + 1;
+    }
+    return true;
+}
+
 bool isChannelName(std::string_view name) {
     if (name.empty() || name.size() > maxNameLength || name.front() == '#') return false;
     for (unsigned char c : name)

@@ -23,6 +23,10 @@ std::optional<double> parseNumber(std::string_view cell);
 // The shortest text that reads back as exactly `v`.
 void appendNumber(std::string& out, double v);
 
+// Well-formed UTF-8: no stray or missing continuation bytes, no overlong forms, no
+// surrogates, nothing above U+10FFFF.
+bool isUtf8(std::string_view text);
+
 // A channel id: up to maxNameLength printable characters, no '=' and no '#' first.
 bool isChannelName(std::string_view name);
 

@@ -214,4 +214,33 @@ void FramePainter::paint(const Pose& foreground, RasterCanvas& target) const {
     cairo_surface_flush(target.surface());
 }
 
+PixelRect FramePainter::paintChanges(const Pose& foreground, RasterCanvas& target) {
+    if (target.width() != background_.width() || target.height() != background_.height())
+        throw Error("a frame of " + std::to_string(background_.width()) + "x" + std::to_string(background_.height()) + " drawn into a canvas of " +
+                    std::to_string(target.width()) + "x" + std::to_string(target.height()));
+    if (target.data() != lastTarget_) damage_.reset();
+    lastTarget_ = target.data();
+    const PixelRect r = damage_.update(foreground, static_, view_, target.width(), target.height());
+    if (r.empty()) return r;
+    // Clipped to whole pixels, each pixel inside comes out as it would unclipped; what is
+    // drawn again is drawn whole (FrameDamage::growToWhole), as a cut shape's edges would not.
+    cairo_t* cr = cairo_create(target.surface());
+    cairo_rectangle(cr, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    cairo_clip(cr);
+    cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+    cairo_set_source_surface(cr, background_.surface(), 0, 0);
+    cairo_paint(cr);
+    cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+    {
+        CairoRenderer cairo(cr);
+        cairo.transform(view_);
+        // What lies outside the damage is already on the canvas as it should be.
+        for (std::size_t i = 0; i < foreground.components.size(); ++i)
+            if (damage_.pixels(i).intersects(r)) drawComponent(cairo, foreground.components[i]);
+    }
+    cairo_destroy(cr);
+    cairo_surface_flush(target.surface());
+    return r;
+}
+
 } // namespace chartoon

@@ -10,20 +10,18 @@ namespace chartoon {
 
 Renderer::~Renderer() = default;
 
-namespace {
 void drawComponent(Renderer& r, const PosedComponent& pc) {
-        for (const auto& d : pc.drawables) {
-            const double opacity = d.style.opacity;
-            if (d.kind == Drawable::Kind::Image) {
-                if (d.image) r.drawImage(*d.image, d.imageToDrawing, opacity);
-                if (d.style.stroked() && !d.outline().empty()) r.strokePath(d.outline(), d.style.stroke, d.style.strokeWidth, opacity);
-                continue;
-            }
-            if (d.style.filled && !d.fill.empty() && !d.style.fill.transparent()) r.fillPath(d.fill, d.style.fill, opacity);
+    for (const auto& d : pc.drawables) {
+        const double opacity = d.style.opacity;
+        if (d.kind == Drawable::Kind::Image) {
+            if (d.image) r.drawImage(*d.image, d.imageToDrawing, opacity);
             if (d.style.stroked() && !d.outline().empty()) r.strokePath(d.outline(), d.style.stroke, d.style.strokeWidth, opacity);
+            continue;
         }
+        if (d.style.filled && !d.fill.empty() && !d.style.fill.transparent()) r.fillPath(d.fill, d.style.fill, opacity);
+        if (d.style.stroked() && !d.outline().empty()) r.strokePath(d.outline(), d.style.stroke, d.style.strokeWidth, opacity);
+    }
 }
-} // namespace
 
 void drawPose(Renderer& r, const Pose& pose, LayerSelection which) {
     for (const auto& pc : pose.components) {

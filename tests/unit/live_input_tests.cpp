@@ -99,8 +99,15 @@ TEST_CASE("a live input drives the face's parameters by name, clamped to their r
     CHECK(v.get("gaze.x") == -1); // clamped to −1…1
     CHECK(v.get("eye.left.open") == 1); // not sent: neutral
     CHECK(in.stats().frames == 1);
-    // The face has no nose.size: the name is simply not a parameter; nothing complains.
-    CHECK(in.messages().empty());
+    // The face has no nose.size: it is said, once, and the rest plays.
+    REQUIRE(in.messages().size() == 1);
+    CHECK(in.messages()[0] == "test: ignored, not parameters of the face: 'nose.size'");
+    in.receive(bytes("0 0 0.25 0 1\n"), LiveClock::now());
+    CHECK(mixer.snapshot().get("mouth.open") == 0.25);
+    // Pairs bring new channels, each a new layout: only the new unknown one is named.
+    in.receive(bytes("mouth.opne=1 nose.size=2\n"), LiveClock::now());
+    REQUIRE(in.messages().size() == 2);
+    CHECK(in.messages()[1] == "test: ignored, not parameters of the face: 'mouth.opne'");
 }
 
 TEST_CASE("a live input maps its channels through the face's map, calibrating its rests live") {
@@ -350,6 +357,13 @@ TEST_CASE("play and send: a protocol, a listening address, an input or a rate th
         {"play " + face + " --live ascii --listen udp://localhost:7000 --headless --duration 0", "not an IPv4 address"},
         {"play " + face + " --live ascii --listen udp://127.0.0.1:70000 --headless --duration 0", "70000"},
         {"play " + scene + " --input nobody=udp://127.0.0.1:0 --headless --duration 0", "nobody"},
+        // Options that do not go together, or are not for what is played.
+        {"play " + scene + " --size 640x360 --headless --duration 0", "a scene has its own size"},
+        {"play " + face + " --listen udp://127.0.0.1:7000 --headless --duration 0", "--listen says where a --live source listens; give --live with it"},
+        {"play " + face + " --input a=b.csv --headless --duration 0", "--input replaces a scene's inputs"},
+        {"play " + scene + " " + src + "/repertoire/animations/default.ctanim --headless --duration 0", "a scene names its own sources"},
+        {"play " + face + " --size 10x10 --headless --duration 0", "--size is WIDTHxHEIGHT, 16 to 8192 pixels a side, not '10x10'"},
+        {"play " + face + " --size 640x360 --listen udp://127.0.0.1:7000", "give --live with it"},
         // A rate of 0 is a rate asked for, not the default: refused.
         {"play " + face + " --live ascii --headless --duration 0 --fps 0", "--fps must be from 0.001 to 1000"},
         {"send " + src + "/repertoire/animations/default.ctanim --to udp://127.0.0.1:9 --rate 0", "--rate must be from 0.001 to 1000 frames a second"},

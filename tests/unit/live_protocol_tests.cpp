@@ -159,6 +159,14 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
         {"=1\n", "'=1' is not id=value"},
         {"a=zz\n", "'zz' is not a number"},
         {std::string("a\0b\n", 4), "control character"},
+        // Not UTF-8: a lone continuation byte, a cut sequence, an overlong '/', a surrogate,
+        // beyond U+10FFFF, and Latin-1's é.
+        {"a\x80 b\n", "not UTF-8"},
+        {"a\xc3\n", "not UTF-8"},
+        {"a\xc0\xaf b\n", "not UTF-8"},
+        {"a\xed\xa0\x80 b\n", "not UTF-8"},
+        {"a\xf4\x90\x80\x80 b\n", "not UTF-8"},
+        {"caf\xe9 b\n", "not UTF-8"},
     };
     for (const auto& [packet, why] : bad) {
         auto d = protocol("ascii").createDecoder();
@@ -175,10 +183,22 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
     CHECK(decode(*d, text("1 2 3\n"), s) == LiveDecode::Malformed);
     CHECK(decode(*d, text("3 4\n"), s) == LiveDecode::Frames);
     CHECK(s.frames.back()["b"] == 4);
-    // Too many channels.
+    // Too many channels: in pairs, in a header far too wide, and in a header of one more than
+    // the 4096 allowed (frame and time are not channels: 4096 channels with them are fine).
     std::string wide;
     for (int i = 0; i < 5000; ++i) wide += "c" + std::to_string(i) + " ";
     CHECK(decode(*d, text(wide + "\n"), s) == LiveDecode::Malformed);
+    std::string header = "frame time";
+    for (int i = 0; i < 4096; ++i) header += " c" + std::to_string(i);
+    CHECK(decode(*d, text(header + "\n"), s) == LiveDecode::Consumed);
+    std::string problem;
+    CHECK(decode(*d, text(header.substr(11) + " c4096\n"), s, &problem) == LiveDecode::Malformed);
+    CHECK_THAT(problem, Catch::Contains("more than 4096 channels"));
+    // Other scripts are fine as names and values' neighbours.
+    auto u = protocol("ascii").createDecoder();
+    CHECK(decode(*u, text("Mund.öffnen 口 \xf0\x9f\x98\x80\n0.5 1 0\n"), s) == LiveDecode::Frames);
+    CHECK(s.frames.back()["Mund.öffnen"] == 0.5);
+    CHECK(s.frames.back()["口"] == 1);
 }
 
 TEST_CASE("ascii: what the encoder sends reads back exactly, with the header again every second") {

@@ -16,6 +16,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cstring>
 #include <thread>
 
 using namespace chartoon;
@@ -225,4 +226,38 @@ TEST_CASE("the shipped scenes load, and the recorded Live Link packets drive thr
     p.update(1.3);
     CHECK(p.values(1).get("left.brow.outer.y") == Approx(0.8));
     p.stop();
+}
+
+TEST_CASE("the scene player drawing only what changed draws the frames it would draw whole") {
+    // The Live Link take in the performer's place drives all three faces; the Long head's
+    // brows play over it. One player draws change by change into one canvas, the other whole.
+    ScenePlayerOptions o;
+    o.inputFiles["performer"] = (fs::path(CHARTOON_REALDATA_DIR) / "livelinkface-jmtechart/MySlate_3_Jason_Millers_iPhone.csv").string();
+    const Scene scene = loadScene(repertoire / "scenes/three-faces-one-performer.ctscene");
+    ScenePlayer changing(test::plugins(), scene, o), whole(test::plugins(), scene, o);
+    for (double scale : {1.0, 0.55}) {
+        INFO("scale " << scale);
+        const int w = static_cast<int>(std::lround(scene.width * scale)), h = static_cast<int>(std::lround(scene.height * scale));
+        RasterCanvas changes(w, h), full(w, h);
+        long frames = 0, smaller = 0;
+        for (double t = 0; t < 5.4; t += 1.0 / 30, ++frames) {
+            changing.update(t);
+            whole.update(t);
+            const PixelRect r = changing.paintChanges(changes, scale);
+            whole.paint(full, scale);
+            smaller += r.area() < static_cast<long>(w) * h ? 1 : 0;
+            INFO("t = " << t << ", drawn " << r.x0 << "," << r.y0 << "–" << r.x1 << "," << r.y1);
+            REQUIRE(test::compareImages(changes, full, 0, test::outputDir() / "scene-damage-diff.png").differing == 0);
+            if (frames == 40) {
+                // The window draws its overlay over the frame and says where.
+                for (int y = 5; y < 95; ++y)
+                    for (int x = 5; x < 205; ++x) std::memcpy(changes.data() + y * changes.stride() + x * 4, "\xff\x00\xff\xff", 4);
+                changes.markDirty();
+                changing.drawnOver(PixelRect{5, 5, 205, 95});
+            }
+        }
+        CHECK(smaller == frames - 1); // the first frame only is drawn whole
+        // Drawn again without a new update: nothing to draw.
+        CHECK(changing.paintChanges(changes, scale).empty());
+    }
 }

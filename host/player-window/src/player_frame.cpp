@@ -189,7 +189,7 @@ void PlayerFrame::draw(double t) {
     if (canvas_.width() != box.width || canvas_.height() != box.height) canvas_ = RasterCanvas(box.width, box.height);
     player_->update(t);
     if (web_) web_->frame(t, player_->values(0));
-    player_->paint(canvas_, box.scale);
+    player_->paintChanges(canvas_, box.scale);
     const auto now = player::LiveClock::now();
     recent_.push_back(now);
     while (!recent_.empty() && now - recent_.front() > std::chrono::seconds(1)) recent_.erase(recent_.begin());
@@ -203,7 +203,7 @@ void PlayerFrame::draw(double t) {
             if (ws.dropped > 0) line += ", " + std::to_string(ws.dropped) + " frames dropped for pages behind";
             lines.push_back(line);
         }
-        drawOverlay(cr, lines);
+        player_->drawnOver(drawOverlay(cr, lines));
         cairo_destroy(cr);
         cairo_surface_flush(canvas_.surface());
     }

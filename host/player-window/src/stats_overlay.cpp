@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace chartoon::playerui {
@@ -39,7 +40,7 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
     return lines;
 }
 
-void drawOverlay(cairo_t* cr, const std::vector<std::string>& lines) {
+PixelRect drawOverlay(cairo_t* cr, const std::vector<std::string>& lines) {
     cairo_save(cr);
     cairo_select_font_face(cr, "monospace", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, 13);
@@ -50,7 +51,8 @@ void drawOverlay(cairo_t* cr, const std::vector<std::string>& lines) {
         width = std::max(width, e.x_advance);
     }
     const double lineHeight = 17, pad = 8;
-    cairo_rectangle(cr, 6, 6, width + 2 * pad, static_cast<double>(lines.size()) * lineHeight + 2 * pad - 4);
+    const double boxWidth = width + 2 * pad, boxHeight = static_cast<double>(lines.size()) * lineHeight + 2 * pad - 4;
+    cairo_rectangle(cr, 6, 6, boxWidth, boxHeight);
     cairo_set_source_rgba(cr, 0, 0, 0, 0.65);
     cairo_fill(cr);
     cairo_set_source_rgb(cr, 1, 1, 1);
@@ -59,6 +61,8 @@ void drawOverlay(cairo_t* cr, const std::vector<std::string>& lines) {
         cairo_show_text(cr, lines[i].c_str());
     }
     cairo_restore(cr);
+    // The glyphs stay inside the box; a pixel more for its antialiased edge.
+    return {5, 5, static_cast<int>(std::ceil(6 + boxWidth)) + 1, static_cast<int>(std::ceil(6 + boxHeight)) + 1};
 }
 
 } // namespace chartoon::playerui

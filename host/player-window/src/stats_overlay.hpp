@@ -20,6 +20,7 @@ struct FrameRate {
 
 // The overlay's lines of text, top to bottom.
 std::vector<std::string> overlayLines(const player::ScenePlayer& player, const FrameRate& rate);
-void drawOverlay(cairo_t* cr, const std::vector<std::string>& lines);
+// Returns the pixels it covered.
+PixelRect drawOverlay(cairo_t* cr, const std::vector<std::string>& lines);
 
 } // namespace chartoon::playerui

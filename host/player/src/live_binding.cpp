@@ -39,8 +39,19 @@ void LiveBinding::bind(const LiveFrame& f) {
                 byName_[c] = static_cast<long>(*i);
                 wanted.push_back(*i);
             }
-        if (wanted.empty() && !channels.empty())
+        if (wanted.empty() && !channels.empty()) {
             note_(target_.name + ": no channel is named as a parameter of the face (give the source a map)");
+        } else {
+            // A misspelt id would otherwise do nothing, silently: each is named once.
+            std::string unknown;
+            int count = 0;
+            for (std::size_t c = 0; c < channels.size(); ++c) {
+                if (byName_[c] >= 0 || !unknownSaid_.insert(channels[c]).second) continue;
+                if (++count <= 5) unknown += (count > 1 ? ", '" : "'") + channels[c] + "'";
+            }
+            if (count > 5) unknown += " and " + std::to_string(count - 5) + " more";
+            if (count > 0) note_(target_.name + ": ignored, not parameters of the face: " + unknown);
+        }
     }
     for (auto i : source_->claimIndices(wanted)) note_(target_.name + ": parameter '" + profile[i].id + "' is driven by another source");
     for (auto i : source_->owned()) mine_[i] = 1;

@@ -7,6 +7,8 @@
 
 #include <functional>
 #include <optional>
+#include <set>
+#include <string>
 
 namespace chartoon::player {
 
@@ -28,6 +30,7 @@ private:
     bool bound_ = false;
     std::optional<mapping::Mapper> mapper_;
     std::vector<long> byName_; // per channel: the profile index it sets, -1 none (no map)
+    std::set<std::string> unknownSaid_; // channels already noted as not the face's
     std::vector<double> last_; // per channel: the last value said
     std::vector<char> mine_;   // per profile index: pushed by this binding
     ParameterValues scratch_;

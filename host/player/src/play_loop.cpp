@@ -19,7 +19,7 @@ PlayLoopStats runPlayLoop(ScenePlayer& player, const PlayLoopOptions& options) {
     auto frame = [&](double t, LiveClock::time_point now) {
         const auto t0 = LiveClock::now();
         player.update(t, now);
-        if (options.paint) player.paint(canvas);
+        if (options.paint) player.paintChanges(canvas);
         const auto done = LiveClock::now();
         player.presented(done);
         s.busySeconds += std::chrono::duration<double>(done - t0).count();

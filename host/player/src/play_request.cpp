@@ -21,21 +21,31 @@ std::pair<int, int> size(const std::string& text) {
 
 } // namespace
 
-Scene sceneFor(const PlayRequest& r, const Registry& registry, Diagnostics* warnings) {
-    const std::filesystem::path target = r.target;
-    if (target.extension() == ".ctscene") {
+void checkOptions(const PlayRequest& r) {
+    if (std::filesystem::path(r.target).extension() == ".ctscene") {
         if (!r.source.empty() || !r.map.empty() || !r.live.empty() || !r.with.empty())
             throw Error("a scene names its own sources: FILE, --map, --live and --with are for playing a face (--input ID=… replaces a scene's input)");
+        if (!r.size.empty()) throw Error("a scene has its own size (width and height in the .ctscene); --size is for playing a face");
+        return;
+    }
+    if (!r.inputs.empty()) throw Error("--input replaces a scene's inputs; a face takes FILE and --live");
+    if (!r.listen.empty() && r.live.empty()) throw Error("--listen says where a --live source listens; give --live with it");
+    if (!r.map.empty() && r.source.empty() && r.live.empty()) throw Error("--map maps a FILE or a --live source onto the face; give one");
+    if (!r.source.empty() && !r.live.empty() && !r.map.empty())
+        throw Error("--map is for one source: give FILE or --live with it, and a file already in the face's parameters for the other");
+    if (!r.size.empty()) (void)size(r.size);
+}
+
+Scene sceneFor(const PlayRequest& r, const Registry& registry, Diagnostics* warnings) {
+    checkOptions(r);
+    const std::filesystem::path target = r.target;
+    if (target.extension() == ".ctscene") {
         Scene s = loadScene(target, warnings);
         if (r.fps > 0) s.fps = r.fps;
         return s;
     }
-    if (!r.inputs.empty()) throw Error("--input replaces a scene's inputs; a face takes FILE and --live");
-    if (!r.map.empty() && r.source.empty() && r.live.empty()) throw Error("--map maps a FILE or a --live source onto the face; give one");
-    if (!r.source.empty() && !r.live.empty() && !r.map.empty())
-        throw Error("--map is for one source: give FILE or --live with it, and a file already in the face's parameters for the other");
     const Face face = loadFace(target, registry, warnings);
-    const auto [w, h] = size(r.size);
+    const auto [w, h] = size(r.size.empty() ? "1280x720" : r.size);
     Scene s = singleFaceScene(face, target, w, h);
     if (r.fps > 0) s.fps = r.fps;
     auto& f = s.faces.front();

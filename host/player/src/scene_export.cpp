@@ -40,7 +40,8 @@ ExportSummary exportScene(const Registry& registry, ScenePlayer& player, const S
         f.time = time;
         f.values = &player.values(0);
         if (t.needsPixels) {
-            player.paint(canvas);
+            // Frame after frame into one canvas the writers only read: what changed is drawn.
+            player.paintChanges(canvas);
             f.pixels = &canvas;
         }
         std::optional<Pose> pose;

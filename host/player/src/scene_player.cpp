@@ -1,5 +1,6 @@
 #include <chartoon/error.hpp>
 #include <chartoon/face_io.hpp>
+#include <chartoon/frame_damage.hpp>
 #include <chartoon/mapping/apply_map.hpp>
 #include <chartoon/player/scene_player.hpp>
 #include <chartoon/registry.hpp>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace chartoon::player {
 
@@ -53,7 +55,9 @@ struct FaceSlot {
     Pose pose;
     RasterCanvas background{1, 1};
     std::vector<char> cached; // per node: drawn in `background` (staticNodes)
-    Affine view;
+    Affine view;              // drawing → the canvas, at `drawnAt` times the scene's size
+    double drawnAt = 1;
+    FrameDamage damage;       // what paintChanges has drawn of it on the canvas
     SnapshotInfo info;
     int sources = 0;                                 // made in the mixer so far
     std::vector<std::pair<int, std::size_t>> live;   // mixer source number → input index
@@ -75,6 +79,11 @@ struct ScenePlayer::Impl {
     std::map<std::filesystem::path, mapping::MapFile> maps;
     FrameSignal signal;
     double duration = 0;
+    // The canvas paintChanges drew into last, at what scale, and what its caller drew over.
+    const unsigned char* lastCanvas = nullptr;
+    int lastWidth = 0, lastHeight = 0;
+    double lastScale = 0;
+    PixelRect drawnOver;
 
     Impl(const Registry& r, Scene s, ScenePlayerOptions o) : registry(r), scene(std::move(s)), options(std::move(o)) {}
 
@@ -213,11 +222,16 @@ struct ScenePlayer::Impl {
                              scene.file, line));
     }
 
-    void prepareDrawing(FaceSlot& f) {
+    // The face as drawn on a canvas `scale` times the scene's size: placed on whole pixels, so
+    // its cached background is laid down as it is, never resampled, and drawn at the size it
+    // is shown (a window's letterbox).
+    void prepareDrawing(FaceSlot& f, double scale = 1) {
         const auto& p = f.placement;
-        f.view = Affine::translation(std::round(p.x), std::round(p.y)) * Affine::scaling(p.scale, p.scale);
-        const int w = std::max(1, static_cast<int>(std::ceil(f.face.width * p.scale)));
-        const int h = std::max(1, static_cast<int>(std::ceil(f.face.height * p.scale)));
+        const double k = p.scale * scale;
+        f.view = Affine::translation(std::round(p.x * scale), std::round(p.y * scale)) * Affine::scaling(k, k);
+        f.drawnAt = scale;
+        const int w = std::max(1, static_cast<int>(std::ceil(f.face.width * k)));
+        const int h = std::max(1, static_cast<int>(std::ceil(f.face.height * k)));
         f.background = RasterCanvas(w, h);
         // What never moves is drawn once: the background layers and the foreground below
         // every animated component.
@@ -227,11 +241,16 @@ struct ScenePlayer::Impl {
         cairo_t* cr = cairo_create(f.background.surface());
         {
             CairoRenderer r(cr);
-            r.transform(Affine::scaling(p.scale, p.scale));
+            r.transform(Affine::scaling(k, k));
             drawPoseNodes(r, chartoon::pose(f.face, neutral), f.cached, true);
         }
         cairo_destroy(cr);
         cairo_surface_flush(f.background.surface());
+    }
+
+    void scaleTo(double scale) {
+        for (auto& f : faces)
+            if (f->drawnAt != scale) prepareDrawing(*f, scale);
     }
 
     void update(double t, LiveClock::time_point now, bool posed) {
@@ -259,10 +278,60 @@ struct ScenePlayer::Impl {
         }
     }
 
-    void paint(RasterCanvas& canvas, double scale) const {
-        canvas.clear(scene.background);
+    void paint(RasterCanvas& canvas, double scale) {
+        forget();
+        scaleTo(scale);
+        draw(canvas, nullptr);
+    }
+
+    void forget() {
+        for (auto& f : faces) f->damage.reset();
+        lastCanvas = nullptr;
+        drawnOver = {};
+    }
+
+    PixelRect paintChanges(RasterCanvas& canvas, double scale) {
+        const int w = canvas.width(), h = canvas.height();
+        const bool same = canvas.data() == lastCanvas && w == lastWidth && h == lastHeight && scale == lastScale;
+        if (!same) forget();
+        scaleTo(scale);
+        PixelRect r = drawnOver;
+        for (auto& slot : faces) r.include(slot->damage.update(slot->pose, slot->cached, slot->view, w, h));
+        // Faces overlap: what one face's damage reaches of another's components is drawn whole too.
+        for (bool grew = true; grew;) {
+            grew = false;
+            for (auto& slot : faces) grew = slot->damage.growToWhole(r) || grew;
+        }
+        lastCanvas = canvas.data();
+        lastWidth = w;
+        lastHeight = h;
+        lastScale = scale;
+        drawnOver = {};
+        if (!same) r = {0, 0, w, h};
+        r = r.clippedTo(w, h);
+        if (!r.empty()) draw(canvas, &r);
+        return r;
+    }
+
+    // The whole frame, or only `within` it: there the scene's background, each face's cached
+    // background, and those of its components that reach into it (the rest is on the canvas).
+    void draw(RasterCanvas& canvas, const PixelRect* within) const {
         cairo_t* cr = cairo_create(canvas.surface());
-        if (scale != 1) cairo_scale(cr, scale, scale);
+        if (within) {
+            // Whole pixels: inside, each comes out as it would unclipped.
+            cairo_rectangle(cr, within->x0, within->y0, within->x1 - within->x0, within->y1 - within->y0);
+            cairo_clip(cr);
+        }
+        cairo_save(cr);
+        cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
+        if (scene.background) {
+            const Colour c = *scene.background;
+            cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, c.a / 255.0);
+        } else {
+            cairo_set_source_rgba(cr, 0, 0, 0, 0);
+        }
+        cairo_paint(cr);
+        cairo_restore(cr);
         for (const SceneFace* sf : scene.drawingOrder()) {
             const FaceSlot& f = *faces[static_cast<std::size_t>(sf - scene.faces.data())];
             cairo_set_source_surface(cr, f.background.surface(), f.view.e, f.view.f);
@@ -271,7 +340,12 @@ struct ScenePlayer::Impl {
             {
                 CairoRenderer r(cr);
                 r.transform(f.view);
-                drawPoseNodes(r, f.pose, f.cached, false);
+                if (!within) {
+                    drawPoseNodes(r, f.pose, f.cached, false);
+                } else {
+                    for (std::size_t i = 0; i < f.pose.components.size(); ++i)
+                        if (f.damage.pixels(i).intersects(*within)) drawComponent(r, f.pose.components[i]);
+                }
             }
             cairo_restore(cr);
         }
@@ -320,8 +394,11 @@ double ScenePlayer::duration() const { return impl_->duration; }
 bool ScenePlayer::hasLiveInputs() const { return !impl_->inputs.empty(); }
 FrameSignal& ScenePlayer::signal() { return impl_->signal; }
 void ScenePlayer::update(double t, LiveClock::time_point now, bool posed) { impl_->update(t, now, posed); }
-void ScenePlayer::paint(RasterCanvas& canvas) const { impl_->paint(canvas, 1); }
-void ScenePlayer::paint(RasterCanvas& canvas, double scale) const { impl_->paint(canvas, scale); }
+void ScenePlayer::paint(RasterCanvas& canvas) { impl_->paint(canvas, 1); }
+void ScenePlayer::paint(RasterCanvas& canvas, double scale) { impl_->paint(canvas, scale); }
+PixelRect ScenePlayer::paintChanges(RasterCanvas& canvas, double scale) { return impl_->paintChanges(canvas, scale); }
+void ScenePlayer::drawnOver(const PixelRect& pixels) { impl_->drawnOver.include(pixels); }
+void ScenePlayer::drawnOver() { impl_->forget(); }
 void ScenePlayer::presented(LiveClock::time_point when) { impl_->presented(when); }
 void ScenePlayer::show(std::size_t i, const ParameterValues& values) {
     FaceSlot& f = *impl_->faces.at(i);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chartoon/export.hpp>
+#include <chartoon/frame_damage.hpp>
 #include <chartoon/renderer.hpp>
 
 #include <filesystem>
@@ -87,11 +88,19 @@ public:
     const RasterCanvas& background() const noexcept { return background_; }
     // `foreground` needs only the foreground layers (pose(face, values, false, true)).
     void paint(const Pose& foreground, RasterCanvas& target) const;
+    // The same for a player drawing frame after frame into one canvas that nothing else draws
+    // on: only the pixels where this frame differs from the one it painted last are copied
+    // back from the background and drawn again. Returns them (empty: nothing changed).
+    PixelRect paintChanges(const Pose& foreground, RasterCanvas& target);
+    // The canvas paintChanges draws into lost its frame (drawn over): the next is drawn whole.
+    void forget() { damage_.reset(); }
 
 private:
     Affine view_;
     RasterCanvas background_;
     std::vector<char> static_;
+    FrameDamage damage_;
+    const unsigned char* lastTarget_ = nullptr;
 };
 
 } // namespace chartoon

@@ -32,6 +32,10 @@ enum class LayerSelection { All, Background, Foreground };
 
 CHARTOON_API void drawPose(Renderer& r, const Pose& pose, LayerSelection which = LayerSelection::All);
 
+struct PosedComponent;
+// One component's drawables, as drawPose draws them.
+CHARTOON_API void drawComponent(Renderer& r, const PosedComponent& pc);
+
 class Face;
 // What a player draws once, with the background: per node (PosedComponent::node), 1 for every
 // background layer's component and for the foreground components drawn before any animated

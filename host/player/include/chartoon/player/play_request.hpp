@@ -12,7 +12,7 @@ namespace chartoon::player {
 
 struct PlayRequest {
     std::string target;              // a .ctscene or a .ctface
-    std::string source, map, live, listen, audio, size = "1280x720";
+    std::string source, map, live, listen, audio, size; // size: WxH, for a face (default 1280x720)
     std::string serveWs;             // [ADDR:]PORT: the first face's frames to web pages (docs/web.md)
     std::vector<std::string> with;   // hand-made animations over a face's sources
     std::vector<std::string> inputs; // a scene's inputs replaced: ID=FILE or ID=udp://…
@@ -21,8 +21,12 @@ struct PlayRequest {
     bool overlay = false, fullScreen = false; // the window's, at its start
 };
 
+// Throws chartoon::Error for options that do not go together (the command line's mistake,
+// before any file is read).
+void checkOptions(const PlayRequest& request);
 // The scene to play: the scene file, or a scene of the one face; throws chartoon::Error for
-// options that do not go together or files that cannot be read. Warnings go to `warnings`.
+// options that do not go together (checkOptions) or files that cannot be read. Warnings go
+// to `warnings`.
 Scene sceneFor(const PlayRequest& request, const Registry& registry, Diagnostics* warnings = nullptr);
 ScenePlayerOptions playerOptionsFor(const PlayRequest& request, const Scene& scene);
 // The sound to play: --audio, else the scene's (resolved), else none.

@@ -7,6 +7,7 @@
 #include <chartoon/animation.hpp>
 #include <chartoon/cairo_renderer.hpp>
 #include <chartoon/face.hpp>
+#include <chartoon/frame_damage.hpp>
 #include <chartoon/mapping/map_file.hpp>
 #include <chartoon/player/latency.hpp>
 #include <chartoon/player/live_input.hpp>
@@ -65,10 +66,19 @@ public:
     // Every face's values at play time t (files and animations; live values as of `now`),
     // posed for paint() unless `posed` is false (a dropped frame needs the values alone).
     void update(double t, LiveClock::time_point now = LiveClock::now(), bool posed = true);
-    // Draws the last update; the canvas is the scene's size …
-    void paint(RasterCanvas& canvas) const;
-    // … or any size, the scene scaled by `scale` (a window drawing it at the size it shows it).
-    void paint(RasterCanvas& canvas, double scale) const;
+    // Draws the last update whole; the canvas is the scene's size …
+    void paint(RasterCanvas& canvas);
+    // … or any size, the scene scaled by `scale` (a window drawing it at the size it shows it;
+    // each face is then placed on whole pixels and its cached background drawn again at that
+    // size, once per scale).
+    void paint(RasterCanvas& canvas, double scale);
+    // The same for a player drawing every frame into one canvas: when it is the canvas this
+    // drew into last, at the same scale, only the pixels where the frame differs are drawn
+    // again (docs/architecture.md, "Drawing only what changed"). Returns them; empty when
+    // nothing changed. A caller that draws on the canvas itself says where with drawnOver.
+    PixelRect paintChanges(RasterCanvas& canvas, double scale = 1);
+    void drawnOver(const PixelRect& pixels);
+    void drawnOver(); // all of it
     // After the frame of the last update is on screen (or in the file): a latency sample for
     // each live input whose values it is the first to show.
     void presented(LiveClock::time_point when);
