@@ -46,10 +46,13 @@ if ! command -v npm >/dev/null; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends npm
 fi
 
-# The browser tests' one npm package, puppeteer-core (it drives Debian's chromium and downloads
-# no browser), at the version the lock file names; again only when the lock file changed.
-cd "$(dirname "$0")/../web/tests"
-if ! cmp -s package-lock.json node_modules/.chartoon-installed-lock 2>/dev/null; then
-  npm ci --no-audit --no-fund --loglevel=error
-  cp package-lock.json node_modules/.chartoon-installed-lock
-fi
+# The tests' npm packages, at the versions their lock files name, again only when a lock file
+# changed: the browser tests' puppeteer-core (it drives Debian's chromium and downloads no
+# browser), and osc-min, the OSC encoder of the VMC sender test.
+root="$(cd "$(dirname "$0")/.." && pwd)"
+for dir in "$root/web/tests" "$root/tests/senders"; do
+  if ! cmp -s "$dir/package-lock.json" "$dir/node_modules/.chartoon-installed-lock" 2>/dev/null; then
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+    cp "$dir/package-lock.json" "$dir/node_modules/.chartoon-installed-lock"
+  fi
+done

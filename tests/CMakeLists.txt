@@ -174,3 +174,9 @@ add_test(NAME web-sound COMMAND ${NODE} ${web_tests}/sound.mjs --chartoon $<TARG
   --labels ${papagayo}/example1.pgo --audio ${papagayo}/example1.wav --work ${CMAKE_CURRENT_BINARY_DIR}/output/web-sound)
 set_tests_properties(web-engine web-frames web-live web-broken web-sound PROPERTIES TIMEOUT 240
   ENVIRONMENT "CHARTOON_WEB_DIR=${CHARTOON_WEB_DIST_DIR};HOME=${CMAKE_CURRENT_BINARY_DIR}/web-home")
+
+# VMC written by another program's OSC encoder (osc-min, from tests/senders' lock file, which
+# scripts/setup.sh installs) into `chartoon play --live vmc` (docs/live-protocol.md, "Tests").
+add_test(NAME live-vmc-osc-min COMMAND ${NODE} ${PROJECT_SOURCE_DIR}/tests/senders/vmc.mjs --chartoon $<TARGET_FILE:chartoon>
+  --repertoire ${PROJECT_SOURCE_DIR}/repertoire --work ${CMAKE_CURRENT_BINARY_DIR}/output/live-vmc-osc-min)
+set_tests_properties(live-vmc-osc-min PROPERTIES TIMEOUT 120)

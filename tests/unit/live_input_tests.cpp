@@ -129,6 +129,27 @@ TEST_CASE("a live input maps its channels through the face's map, calibrating it
     CHECK_THAT(in.messages()[0], Catch::Contains("nose.size"));
 }
 
+TEST_CASE("a map none of whose entries fits the source's channels drives nothing, says why, and the input goes on") {
+    // A VMC sender whose first frame holds one blendshape: the VRM map's entries each need
+    // channels it has not sent. (This once pushed through an empty channel table and crashed.)
+    const auto map = mapping::readMapText(R"map(<chartoon-map format="1" combine="add" rest="0">
+  <parameter id="mouth.open" expr="max(A, O)"/>
+  <parameter id="mouth.smile" expr="Joy"/>
+</chartoon-map>)map", "vrm.ctmap");
+    LiveMixer mixer(face().profile);
+    LiveInput in("vmc", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));
+    in.addTarget(target(mixer, map));
+    in.receive(bytes("A\n0.5\n"), LiveClock::now());
+    CHECK(in.stats().frames == 1);
+    CHECK(mixer.snapshot().get("mouth.open") == 0);
+    REQUIRE_FALSE(in.messages().empty());
+    CHECK_THAT(in.messages()[0], Catch::Contains("none of the map's 2 entries fits"));
+    // Once the channels come, the map binds to the new layout.
+    in.receive(bytes("A O Joy\n0.5 0.75 0.25\n"), LiveClock::now());
+    CHECK(mixer.snapshot().get("mouth.open") == 0.75);
+    CHECK(mixer.snapshot().get("mouth.smile") == 0.25);
+}
+
 TEST_CASE("two sources on disjoint parameters share a face; a parameter has one source") {
     LiveMixer mixer(face().profile);
     LiveInput mouth("mouth", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));

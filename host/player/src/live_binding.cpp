@@ -74,8 +74,9 @@ void LiveBinding::frame(const LiveFrame& f) {
         mapper_->map(scratch_);
         for (auto p : mapper_->parameters())
             if (mine_[p]) push_.emplace_back(p, scratch_.at(p));
-    } else {
-        for (std::size_t c = 0; c < n; ++c) {
+    } else if (!target_.map) {
+        // (With a map that could not be bound to this layout, nothing is pushed: the note says why.)
+        for (std::size_t c = 0; c < n && c < byName_.size(); ++c) {
             const long p = byName_[c];
             if (p < 0 || std::isnan(f.values[c]) || !mine_[static_cast<std::size_t>(p)]) continue;
             push_.emplace_back(static_cast<std::size_t>(p), profile[static_cast<std::size_t>(p)].clamp(f.values[c]));
