@@ -339,23 +339,35 @@ Outcome execute(Reader reader, const std::string& input, const fs::path& base, R
             std::string problem;
             (void)decoder->decode(packet, check, &problem);
             (void)decoder->decode(packet, check, &problem); // with whatever state the first left
-            player::LiveMixer mixer(profile);
+            // One face driven by name, one through a map whose entries need channels the
+            // packet may or may not bring (a map that fits none of them once crashed).
+            static const mapping::MapFile map = mapping::readMapText(R"m(<chartoon-map format="1" combine="add" rest="0">
+  <parameter id="mouth.open" expr="max(A, JawOpen)"/>
+  <parameter id="gaze.x" expr="Head.yaw / 30"/>
+  <parameter id="eye.left.open" expr="Blink_L" gain="-1"/>
+</chartoon-map>)m", "fuzz.ctmap");
+            player::LiveMixer mixer(profile), mapped(profile);
             player::LiveInputOptions o;
             o.maxPacketsPerSecond = 0;
             player::LiveInput in("fuzz", *type, player::parseEndpoint("udp://127.0.0.1:0", 0), o);
-            player::LiveTarget t;
-            t.name = "fuzz";
-            t.mixer = &mixer;
-            t.profile = &profile;
-            t.hold = -1;
-            in.addTarget(std::move(t));
+            for (player::LiveMixer* m : {&mixer, &mapped}) {
+                player::LiveTarget t;
+                t.name = "fuzz";
+                t.mixer = m;
+                t.profile = &profile;
+                t.hold = -1;
+                if (m == &mapped) t.map = map;
+                in.addTarget(std::move(t));
+            }
             in.receive(packet, player::LiveClock::now());
             in.receive(packet, player::LiveClock::now());
             const auto st = in.stats();
             if (st.packets != 2 || st.malformed + st.truncated + st.oversized + st.flooded > 2) throw std::logic_error("a packet counted wrongly");
-            const ParameterValues v = mixer.snapshot();
-            for (std::size_t i = 0; i < profile.size(); ++i)
-                if (!(v.at(i) >= -1 && v.at(i) <= 1)) throw std::logic_error("a live value outside its parameter's range");
+            for (player::LiveMixer* m : {&mixer, &mapped}) {
+                const ParameterValues v = m->snapshot();
+                for (std::size_t i = 0; i < profile.size(); ++i)
+                    if (!(v.at(i) >= -1 && v.at(i) <= 1)) throw std::logic_error("a live value outside its parameter's range");
+            }
         }
         break;
     }
