@@ -11,6 +11,7 @@
 #include <chartoon/face_io.hpp>
 #include <chartoon/plugin_loader.hpp>
 #include <chartoon/player/play_request.hpp>
+#include <chartoon/wx/raster_to_wx.hpp>
 
 #include <wx/app.h>
 #include <wx/image.h>
@@ -127,6 +128,55 @@ TEST_CASE("the overlay is toggled with O; Space pauses, Home goes to the start")
     w.frame->seekTo(3);
     CHECK(keyUntil(WXK_HOME, [&] { return w.frame->clock().time() == 0; }));
     CHECK(keyUntil(' ', [&] { return w.frame->clock().playing(); }));
+}
+
+namespace {
+
+// What the window shows against the same moment drawn whole, at the size it shows it.
+long differsFromWhole(Window& w) {
+    const wxImage shown = w.frame->view().shown().Copy();
+    const wxSize client = w.frame->view().GetClientSize();
+    const auto& scene = w.frame->player().scene();
+    const auto box = wx::letterbox(scene.width, scene.height, client.x, client.y);
+    RasterCanvas whole(box.width, box.height);
+    w.frame->player().paint(whole, box.scale); // the last update, every pixel drawn
+    wxImage expected;
+    wx::toImage(whole, expected);
+    return differingPixels(shown, expected);
+}
+
+} // namespace
+
+TEST_CASE("drawing only what changed, the window shows what a whole redraw shows: playing, after the overlay, resized") {
+    // The scene of three faces, each driven by the Live Link take in the performer's place.
+    player::PlayRequest r;
+    r.target = (repertoire / "scenes/three-faces-one-performer.ctscene").string();
+    r.inputs = {"performer=" + (fs::path(CHARTOON_REALDATA_DIR) / "livelinkface-jmtechart/MySlate_3_Jason_Millers_iPhone.csv").string()};
+    r.loop = true;
+    Window w(r);
+    w.frame->view().SetFocus();
+    settle(100);
+    // Playing with the overlay over the frames, then without it, then paused.
+    CHECK(keyUntil('o', [&] { return w.frame->overlayShown(); }));
+    settle(700);
+    CHECK(keyUntil('o', [&] { return !w.frame->overlayShown(); }));
+    settle(500);
+    REQUIRE(keyUntil(' ', [&] { return !w.frame->clock().playing(); }));
+    settle(100);
+    CHECK(differsFromWhole(w) == 0);
+    // Smaller: another scale, every face's background drawn again at it.
+    const int before = w.frame->view().shown().GetWidth();
+    w.frame->SetSize(760, 480);
+    settle(300);
+    CHECK(w.frame->view().shown().GetWidth() < before);
+    CHECK(differsFromWhole(w) == 0);
+    // Playing at that size, paused again.
+    REQUIRE(keyUntil(' ', [&] { return w.frame->clock().playing(); }));
+    settle(600);
+    REQUIRE(keyUntil(' ', [&] { return !w.frame->clock().playing(); }));
+    settle(100);
+    CHECK(differsFromWhole(w) == 0);
+    w.frame->view().shown().SaveFile(wxString::FromUTF8((test::outputDir() / "player-window-three-faces.png").string()), wxBITMAP_TYPE_PNG);
 }
 
 TEST_CASE("a live packet shows in the window at once") {
