@@ -7,6 +7,7 @@
 #include "vmc_protocol.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -23,14 +24,32 @@ namespace {
 constexpr std::size_t maxChannels = 1024;
 constexpr double unset = std::numeric_limits<double>::quiet_NaN();
 
-double number(lo_type t, lo_arg* a) {
+// liblo's arguments point into the message, at OSC's 4-byte alignment: a double or an
+// lo_arg (8-byte aligned) read through such a pointer is undefined behaviour, so the bytes
+// are copied out (UBSan found this).
+double number(lo_type t, const lo_arg* a) {
+    const void* at = a;
     switch (t) {
-    case LO_FLOAT: return a->f;
-    case LO_DOUBLE: return a->d;
-    case LO_INT32: return a->i;
+    case LO_FLOAT: {
+        float f;
+        std::memcpy(&f, at, sizeof f);
+        return f;
+    }
+    case LO_DOUBLE: {
+        double d;
+        std::memcpy(&d, at, sizeof d);
+        return d;
+    }
+    case LO_INT32: {
+        std::int32_t i;
+        std::memcpy(&i, at, sizeof i);
+        return i;
+    }
     default: return unset;
     }
 }
+
+const char* text(const lo_arg* a) { return reinterpret_cast<const char*>(a); }
 
 class VmcDecoder final : public LiveDecoder {
 public:
@@ -57,7 +76,7 @@ private:
                 return fail("/VMC/Ext/Blend/Val takes a name and a number");
             const double v = number(static_cast<lo_type>(types[1]), argv[1]);
             if (!std::isfinite(v)) return fail("a blendshape value that is not a number");
-            set(&argv[0]->s, v);
+            set(text(argv[0]), v);
         } else if (std::strcmp(path, "/VMC/Ext/Blend/Apply") == 0) {
             emit(sink);
         } else if (std::strcmp(path, "/VMC/Ext/Bone/Pos") == 0) {
@@ -68,7 +87,7 @@ private:
                 *parts[i] = number(static_cast<lo_type>(types[4 + i]), argv[4 + i]);
                 if (!std::isfinite(*parts[i])) return fail("a bone rotation that is not a number");
             }
-            const std::string_view bone = &argv[0]->s;
+            const std::string_view bone = text(argv[0]);
             if (!isFaceBone(bone)) return;
             const auto a = toYawPitchRoll(q);
             const std::string b(bone);
