@@ -14,6 +14,8 @@
 #include <wx/dialog.h>
 #include <wx/textctrl.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 using namespace chartoon;
@@ -220,17 +222,21 @@ TEST_CASE("score: playing a slice advances the cursor through it in real time, t
         seen.push_back(t);
         previous(t);
     };
+    const auto started = std::chrono::steady_clock::now();
     panel->play(true);
     CHECK(panel->playing());
     settle(500);
     const double during = c->cursor();
+    // Where the wall clock says, within a few frames (a busy machine makes settle() longer).
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     settle(700); // past the slice's end: playing stops there
     CHECK_FALSE(panel->playing());
     REQUIRE(seen.size() >= 10); // many frames, not a jump
     CHECK(seen.front() == Approx(0.8).margin(0.05));
     CHECK(std::is_sorted(seen.begin(), seen.end()));
     CHECK(during > 0.9);
-    CHECK(during < 1.6);
+    CHECK(during <= std::min(1.6, 0.8 + elapsed) + 1e-9);
+    CHECK(during >= std::min(1.6, 0.8 + elapsed) - 0.25);
     CHECK(c->cursor() == Approx(1.6).margin(1e-9));
     CHECK(s.state.testValues.at("eye.left.open") == Approx(1)); // the blink is over at 1.6 s
     // Looping at 2×: still going after twice the slice's length.
