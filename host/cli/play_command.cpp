@@ -99,6 +99,8 @@ Action addPlayCommand(CLI::App& app) {
     return [o, cmd] {
         // Given, it is checked (0 included: it is not "the default").
         if (cmd->count("--fps") > 0 || o->request.fps != 0) checkFrameRateOption(o->request.fps);
+        // -2 means "not given" to the player (the scene's own hold): given, it is refused.
+        if (cmd->count("--hold") > 0 && o->request.hold == -2) throw UserError("--hold is seconds from 0 to 3600, or -1 for never, not -2");
         // Options that do not go together: the command line's to fix (exit 2), window or not.
         try {
             player::checkOptions(o->request);
@@ -106,17 +108,27 @@ Action addPlayCommand(CLI::App& app) {
             throw UserError(e.what());
         }
         if (!o->headless) {
-            if (!o->record.empty() || o->stats || o->duration != -1 || o->onPacket || o->noPaint)
+            if (!o->record.empty() || o->stats || cmd->count("--duration") > 0 || o->onPacket || o->noPaint)
                 throw UserError("--record, --stats, --duration, --on-packet and --no-draw are for --headless (the window shows its figures with O)");
             return openWindow(playArgc, playArgv);
         }
-        if (o->duration < 0 && o->duration != -1) throw UserError("--duration is 0 or more seconds");
-        if (!o->record.empty() && std::filesystem::path(o->record).extension() != ".ctmovie") {
-            try {
-                (void)player::chooseExporter(registry(), o->record, false);
-            } catch (const Error& e) {
-                throw UserError(std::string("--record: ") + e.what());
+        if (cmd->count("--duration") > 0 && !(o->duration >= 0)) throw UserError("--duration is 0 or more seconds");
+        if (o->request.overlay || o->request.fullScreen) throw UserError("--overlay and --full-screen are the window's: --headless shows nothing");
+        if (!o->record.empty()) {
+            bool sequence = false;
+            if (std::filesystem::path(o->record).extension() != ".ctmovie") {
+                try {
+                    sequence = player::chooseExporter(registry(), o->record, false).sequence;
+                } catch (const Error& e) {
+                    throw UserError(std::string("--record: ") + e.what());
+                }
             }
+            // Said now, not after a performance that could not then be kept. (A sequence's
+            // folder is made by its exporter.)
+            const std::filesystem::path folder = std::filesystem::path(o->record).parent_path();
+            std::error_code ec;
+            if (!sequence && !folder.empty() && !std::filesystem::is_directory(folder, ec))
+                throw UserError("--record: the folder " + folder.string() + " does not exist");
         }
         Diagnostics sceneWarnings;
         player::Scene scene = player::sceneFor(o->request, registry(), &sceneWarnings);
@@ -177,9 +189,9 @@ Action addPlayCommand(CLI::App& app) {
             clock.emplace(p.duration(), std::move(sound));
             clock->setLoop(o->request.loop);
             clock->play();
-        } else if (o->request.loop && p.duration() > 0) {
-            // Looping, the files start again at their end: the wall clock, wrapped.
-            clock.emplace(p.duration(), nullptr);
+        } else if (o->request.loop && p.loopLength() > 0) {
+            // Looping, the files start again after their last frame: the wall clock, wrapped.
+            clock.emplace(p.loopLength(), nullptr);
             clock->setLoop(true);
             clock->play();
         }

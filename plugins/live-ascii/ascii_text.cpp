@@ -2,6 +2,7 @@
 
 #include <chartoon/xml.hpp>
 
+#include <cctype>
 #include <cmath>
 
 namespace chartoon::live {
@@ -56,6 +57,19 @@ bool isUtf8(std::string_view text) {
         i += more + 1;
     }
     return true;
+}
+
+bool readsAsNumber(std::string_view cell) {
+    if (parseNumber(cell)) return true;
+    // What C's strtod also takes, in any locale: nan, inf, infinity, and hexadecimal floats.
+    std::string_view rest = cell;
+    if (!rest.empty() && (rest.front() == '+' || rest.front() == '-')) rest.remove_prefix(1);
+    std::string lower(rest);
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (lower == "nan" || lower == "inf" || lower == "infinity" || lower.rfind("nan(", 0) == 0) return true;
+    if (lower.size() > 2 && lower.rfind("0x", 0) == 0)
+        return lower.find_first_not_of("0123456789abcdef.p+-", 2) == std::string::npos && lower.find_first_of("0123456789abcdef", 2) != std::string::npos;
+    return false;
 }
 
 bool isChannelName(std::string_view name) {

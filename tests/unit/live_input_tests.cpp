@@ -266,6 +266,37 @@ TEST_CASE("over loopback UDP and TCP, each sender with its own header") {
     }
 }
 
+TEST_CASE("a UDP sender beyond the limit is turned away; the senders already heard keep their headers") {
+    LiveMixer mixer(face().profile);
+    LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));
+    in.addTarget(target(mixer));
+    in.start();
+    const Endpoint at = in.bound();
+    {
+        // 17 senders, one more than an input takes, each a header and a row, then a row each.
+        std::vector<std::unique_ptr<Sender>> senders;
+        for (int i = 0; i < 17; ++i) senders.push_back(std::make_unique<Sender>(at));
+        for (auto& s : senders) {
+            s->send("mouth.open\n0.5\n");
+            std::this_thread::sleep_for(1ms); // in order
+        }
+        for (auto& s : senders) {
+            s->send("0.25\n");
+            std::this_thread::sleep_for(1ms);
+        }
+        REQUIRE(eventually([&] { return in.stats().packets == 34; }));
+    }
+    in.stop();
+    // The first 16 are heard twice each; the 17th's two datagrams are dropped as flooding.
+    CHECK(in.stats().frames == 32);
+    CHECK(in.stats().malformed == 0);
+    CHECK(in.stats().flooded == 2);
+    CHECK(in.stats().senders == 16);
+    bool said = false;
+    for (const auto& m : in.messages()) said = said || m.find("turned away") != std::string::npos;
+    CHECK(said);
+}
+
 TEST_CASE("a port already taken is refused with the endpoint named") {
     LiveInput first("a", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));
     first.start();
@@ -385,6 +416,15 @@ TEST_CASE("play and send: a protocol, a listening address, an input or a rate th
         {"play " + scene + " " + src + "/repertoire/animations/default.ctanim --headless --duration 0", "a scene names its own sources"},
         {"play " + face + " --size 10x10 --headless --duration 0", "--size is WIDTHxHEIGHT, 16 to 8192 pixels a side, not '10x10'"},
         {"play " + face + " --size 640x360 --listen udp://127.0.0.1:7000", "give --live with it"},
+        {"play " + face + " --headless --overlay --duration 0", "--overlay and --full-screen are the window's"},
+        {"play " + face + " --headless --full-screen --duration 0", "--overlay and --full-screen are the window's"},
+        {"play " + face + " --headless --duration -1", "--duration is 0 or more seconds"},
+        {"play " + face + " --live ascii --headless --duration 0 --hold -2", "--hold is seconds from 0 to 3600, or -1 for never, not -2"},
+        {"play " + scene + " --input a=udp://127.0.0.1:0 --input a=udp://127.0.0.1:0 --headless --duration 0", "--input a is given twice"},
+        {"play " + scene + " --listen udp://0.0.0.0:5000 --headless --duration 0", "for a scene, --listen is an address for all its inputs (0.0.0.0)"},
+        // A recording that could not be kept is refused before the performance, not after it.
+        {"play " + face + " " + src + "/repertoire/animations/default.ctanim --headless --record /nonexistent-folder/x.mp4", "--record: the folder /nonexistent-folder does not exist"},
+        {"play " + face + " " + src + "/repertoire/animations/default.ctanim --headless --record /nonexistent-folder/x.ctmovie", "--record: the folder /nonexistent-folder does not exist"},
         // A rate of 0 is a rate asked for, not the default: refused.
         {"play " + face + " --live ascii --headless --duration 0 --fps 0", "--fps must be from 0.001 to 1000"},
         {"send " + src + "/repertoire/animations/default.ctanim --to udp://127.0.0.1:9 --rate 0", "--rate must be from 0.001 to 1000 frames a second"},
@@ -423,6 +463,11 @@ TEST_CASE("play --headless --loop plays its files again from the start until its
     for (std::size_t i = 12; i < m.frames(); ++i)
         restarted = restarted || (m.rows[i][static_cast<std::size_t>(c)] < 0.5 && m.rows[i - 1][static_cast<std::size_t>(c)] > 0.5);
     CHECK(restarted);
+    // Each pass shows every frame, the last one too, for its tenth of a second: a pass lasts
+    // 1.1 s (11 frames), so in 2.5 s the top of the ramp is shown twice (at 1.0 and 2.1 s).
+    int tops = 0;
+    for (const auto& row : m.rows) tops += row[static_cast<std::size_t>(c)] == 1 ? 1 : 0;
+    CHECK(tops == 2);
     // Without --loop it ends with the file.
     const auto once = test::runChartoon("play " + face + " " + ramp.string() + " --headless --fps 10 --record " + recorded.string());
     REQUIRE(once.status == 0);

@@ -167,6 +167,11 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
         {"a\xed\xa0\x80 b\n", "not UTF-8"},
         {"a\xf4\x90\x80\x80 b\n", "not UTF-8"},
         {"caf\xe9 b\n", "not UTF-8"},
+        // Rows whose first cell is not a number we read: never headers of numbers.
+        {"nan 0.2\n", "'nan' reads as a number, not a channel name"},
+        {"inf 0.2\n", "'inf' reads as a number"},
+        {"0x1p-2 0.2\n", "'0x1p-2' reads as a number"},
+        {"1,5 0.2\n", "'0.2' reads as a number"},
     };
     for (const auto& [packet, why] : bad) {
         auto d = protocol("ascii").createDecoder();

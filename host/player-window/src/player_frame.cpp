@@ -30,7 +30,8 @@ PlayerFrame::PlayerFrame(const Registry& registry, player::Scene scene, player::
         sound = player::AudioPlayer::open(audio, &soundProblem_);
         if (!sound) soundProblem_ += " (" + audio.string() + " plays silently)";
     }
-    clock_ = std::make_unique<player::PlaybackClock>(player_->duration(), std::move(sound));
+    // A pass lasts until the last frame has been shown its time, so a loop shows every frame.
+    clock_ = std::make_unique<player::PlaybackClock>(player_->loopLength(), std::move(sound));
     clock_->setLoop(loop || player_->hasLiveInputs());
 
     auto* sizer = new wxBoxSizer(wxVERTICAL);
@@ -128,7 +129,7 @@ bool PlayerFrame::key(int code, int modifiers) {
     case '3': setRate(2); return true;
     case WXK_ESCAPE:
         if (!IsFullScreen()) return false;
-        ShowFullScreen(false);
+        setFullScreen(false);
         return true;
     default: return false;
     }
@@ -150,6 +151,7 @@ void PlayerFrame::seekBy(double seconds) { seekTo(clock_->time() + seconds); }
 void PlayerFrame::setLoop(bool loop) {
     clock_->setLoop(loop);
     if (auto* item = GetMenuBar() ? GetMenuBar()->FindItem(Loop) : nullptr) item->Check(loop);
+    updateStatus(clock_->time()); // paused, no frame will say it
 }
 
 void PlayerFrame::setRate(double rate) {
@@ -164,9 +166,36 @@ void PlayerFrame::setOverlay(bool on) {
     draw(clock_->time());
 }
 
-void PlayerFrame::toggleFullScreen() { ShowFullScreen(!IsFullScreen()); }
+void PlayerFrame::toggleFullScreen() { setFullScreen(!IsFullScreen()); }
+
+void PlayerFrame::setFullScreen(bool on) {
+    if (on == IsFullScreen()) return;
+    if (on) windowed_ = GetRect();
+    ShowFullScreen(on);
+    // Without a window manager GTK leaves the window at the screen's size while wx believes it
+    // has its old size back (so setting that size again does nothing). Once GTK is done, and
+    // again a little later for a configure event that comes late, the frame is sized a pixel off
+    // and back, which makes both agree, and laid out again. With a window manager this changes
+    // nothing.
+    CallAfter([this] { restoreWindowed(); });
+    restoreAt_ = on ? std::chrono::steady_clock::time_point{} : std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+}
+
+void PlayerFrame::restoreWindowed() {
+    if (!IsFullScreen() && !windowed_.IsEmpty()) {
+        SetSize(windowed_.GetSize() + wxSize(1, 0));
+        SetSize(windowed_);
+    }
+    Layout();
+    Refresh();
+    draw(clock_->time());
+}
 
 void PlayerFrame::step() {
+    if (restoreAt_ != std::chrono::steady_clock::time_point{} && std::chrono::steady_clock::now() >= restoreAt_) {
+        restoreAt_ = {};
+        restoreWindowed();
+    }
     const auto now = player::LiveClock::now();
     // The tick of the wall clock this is in; a tick passed over is a frame dropped.
     const long tick = static_cast<long>(std::floor(std::chrono::duration<double>(now - started_).count() * fps_));
@@ -216,8 +245,8 @@ void PlayerFrame::draw(double t) {
 
 void PlayerFrame::updateStatus(double t) {
     char buf[96];
-    if (clock_->duration() > 0) std::snprintf(buf, sizeof buf, "%s  %.2f / %.2f s%s", clock_->playing() ? "▶" : "⏸", t, clock_->duration(), clock_->loop() ? "  loop" : "");
-    else std::snprintf(buf, sizeof buf, "%s  %.2f s  live", clock_->playing() ? "▶" : "⏸", t);
+    if (clock_->duration() > 0) std::snprintf(buf, sizeof buf, "%s  %.2f / %.2f s%s", clock_->playing() ? "▶" : "‖", t, clock_->duration(), clock_->loop() ? "  loop" : "");
+    else std::snprintf(buf, sizeof buf, "%s  %.2f s  live", clock_->playing() ? "▶" : "‖", t);
     SetStatusText(wxString::FromUTF8(buf), 0);
     if (slider_ && !sliding_ && clock_->duration() > 0) slider_->SetValue(static_cast<int>(std::lround(t / clock_->duration() * sliderSteps)));
 }

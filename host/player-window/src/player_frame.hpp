@@ -14,6 +14,7 @@
 #include <wx/slider.h>
 #include <wx/timer.h>
 
+#include <chrono>
 #include <memory>
 
 namespace chartoon::playerui {
@@ -33,6 +34,7 @@ public:
     void setRate(double rate);
     void setOverlay(bool on);
     void toggleFullScreen();
+    void setFullScreen(bool on);
     // From now on, each frame shown is also sent to web pages (--serve-ws).
     void serveTo(std::unique_ptr<websocket::FrameServer> server) { web_ = std::move(server); }
     websocket::FrameServer* webServer() { return web_.get(); }
@@ -60,6 +62,9 @@ private:
     wxSlider* slider_ = nullptr;
     wxTimer timer_;
     RasterCanvas canvas_{1, 1};
+    wxRect windowed_; // the frame's place before full screen
+    std::chrono::steady_clock::time_point restoreAt_{}; // when to put it back again (setFullScreen)
+    void restoreWindowed();
     bool overlay_ = false;
     double fps_;
     std::string soundProblem_;

@@ -52,7 +52,7 @@ public:
                 std::cerr << "serving " << frame->player().placement(0).id << "'s frames to web pages on " << frame->webServer()->url() << "\n";
             }
             frame->Show();
-            if (request.fullScreen) frame->ShowFullScreen(true);
+            if (request.fullScreen) frame->setFullScreen(true);
             for (const auto& v : frame->player().inputs())
                 std::cerr << "listening for " << v.input->type().protocol << " on " << v.input->bound().text() << "\n";
             if (!frame->soundProblem().empty()) std::cerr << "chartoon-player: warning: " << frame->soundProblem() << "\n";

@@ -40,7 +40,11 @@ void LiveBinding::bind(const LiveFrame& f) {
                 wanted.push_back(*i);
             }
         if (wanted.empty() && !channels.empty()) {
-            note_(target_.name + ": no channel is named as a parameter of the face (give the source a map)");
+            std::string some;
+            for (std::size_t c = 0; c < channels.size() && c < 5; ++c) some += (c ? ", '" : "'") + channels[c] + "'";
+            if (channels.size() > 5) some += " …";
+            note_(target_.name + ": no channel is named as a parameter of the face (" + some + "; give the source a map)");
+            for (const auto& c : channels) unknownSaid_.insert(c);
         } else {
             // A misspelt id would otherwise do nothing, silently: each is named once.
             std::string unknown;

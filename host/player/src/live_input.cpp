@@ -81,16 +81,22 @@ struct LiveInput::Impl final : LiveFrameSink {
         return true;
     }
 
-    Sender& senderFor(std::uint64_t key, LiveClock::time_point now) {
+    // The sender's decoder, made for a new one; nullptr when the input has as many senders as
+    // it takes and none has been quiet for 2 s: the newcomer is turned away, not the others
+    // (evicting the oldest, 17 senders in turn would each lose its header every time).
+    Sender* senderFor(std::uint64_t key, LiveClock::time_point now) {
         auto it = senders.find(key);
         if (it != senders.end()) {
             it->second.lastSeen = now;
-            return it->second;
+            return &it->second;
         }
         if (senders.size() >= std::max<std::size_t>(1, options.maxSenders)) {
-            // The one heard from longest ago makes room (UDP only: connections are refused instead).
             auto oldest = std::min_element(senders.begin(), senders.end(),
                                            [](const auto& a, const auto& b) { return a.second.lastSeen < b.second.lastSeen; });
+            if (now - oldest->second.lastSeen <= std::chrono::seconds(2)) {
+                note("a sender beyond the " + std::to_string(options.maxSenders) + " this input takes was turned away (counted as flooding) until one is quiet for 2 s");
+                return nullptr;
+            }
             if (oldest->second.fd >= 0) ::close(oldest->second.fd);
             senders.erase(oldest);
         }
@@ -98,7 +104,7 @@ struct LiveInput::Impl final : LiveFrameSink {
         s.decoder = type.createDecoder();
         s.lastSeen = now;
         ++senderCount;
-        return senders.emplace(key, std::move(s)).first->second;
+        return &senders.emplace(key, std::move(s)).first->second;
     }
 
     void count(LiveDecode d, const std::string& why) {
@@ -136,7 +142,12 @@ struct LiveInput::Impl final : LiveFrameSink {
             ++flooded;
             return;
         }
-        decode(senderFor(key, now), bytes, now);
+        Sender* sender = senderFor(key, now);
+        if (!sender) {
+            ++flooded;
+            return;
+        }
+        decode(*sender, bytes, now);
     }
 
     void openSocket() {
@@ -215,8 +226,9 @@ struct LiveInput::Impl final : LiveFrameSink {
                         ::close(c);
                         ++flooded;
                     } else {
-                        Sender& s = senderFor(nextKey++, now);
-                        s.fd = c;
+                        // Room was made above: a connection always gets its decoder.
+                        if (Sender* s = senderFor(nextKey++, now)) s->fd = c;
+                        else ::close(c);
                     }
                 }
             }

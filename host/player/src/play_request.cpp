@@ -2,8 +2,10 @@
 #include <chartoon/face_io.hpp>
 #include <chartoon/player/endpoint.hpp>
 #include <chartoon/player/play_request.hpp>
+#include <chartoon/xml.hpp>
 
 #include <charconv>
+#include <set>
 
 namespace chartoon::player {
 
@@ -22,7 +24,18 @@ std::pair<int, int> size(const std::string& text) {
 } // namespace
 
 void checkOptions(const PlayRequest& r) {
+    // -2 is "not given" (the scene's own); -1 is "never".
+    if (r.hold != -2 && r.hold != -1 && !(r.hold >= 0 && r.hold <= 3600)) throw Error("--hold is seconds from 0 to 3600, or -1 for never, not " + formatNumber(r.hold));
+    std::set<std::string> replaced;
+    for (const auto& i : r.inputs) {
+        const auto id = i.substr(0, i.find('='));
+        if (!replaced.insert(id).second) throw Error("--input " + id + " is given twice");
+    }
     if (std::filesystem::path(r.target).extension() == ".ctscene") {
+        // For a scene --listen is an address alone: each input keeps its own port.
+        if (!r.listen.empty() && (r.listen.find("://") != std::string::npos || r.listen.find(':') != std::string::npos))
+            throw Error("for a scene, --listen is an address for all its inputs (0.0.0.0), not '" + r.listen +
+                        "': each input keeps its port (--input ID=udp://HOST:PORT moves one)");
         if (!r.source.empty() || !r.map.empty() || !r.live.empty() || !r.with.empty())
             throw Error("a scene names its own sources: FILE, --map, --live and --with are for playing a face (--input ID=… replaces a scene's input)");
         if (!r.size.empty()) throw Error("a scene has its own size (width and height in the .ctscene); --size is for playing a face");

@@ -78,7 +78,7 @@ struct ScenePlayer::Impl {
     std::map<std::string, ImportedData> files;
     std::map<std::filesystem::path, mapping::MapFile> maps;
     FrameSignal signal;
-    double duration = 0;
+    double duration = 0, loopLength = 0;
     // The canvas paintChanges drew into last, at what scale, and what its caller drew over.
     const unsigned char* lastCanvas = nullptr;
     int lastWidth = 0, lastHeight = 0;
@@ -179,6 +179,7 @@ struct ScenePlayer::Impl {
                     if (warnings) warnings->warn(Error(name + ": parameter '" + profile[refused].id + "' is driven by an earlier source", scene.file, src.line));
                 c.parameters = c.owner->owned();
                 duration = std::max(duration, c.source->duration());
+                loopLength = std::max(loopLength, c.loop ? c.source->loopLength() : c.source->duration());
                 f.clocked.push_back(std::move(c));
             }
             for (const auto& a : sf.animations) {
@@ -187,6 +188,7 @@ struct ScenePlayer::Impl {
                 o.loop = a.loop;
                 o.duration = o.animation.duration();
                 duration = std::max(duration, o.duration);
+                loopLength = std::max(loopLength, o.duration);
                 for (const auto& ch : o.animation.channels) {
                     auto i = profile.indexOf(ch.parameter);
                     if (!i && warnings) warnings->warn(Error("the face has no parameter '" + ch.parameter + "'", scene.resolve(a.file).string()));
@@ -257,7 +259,7 @@ struct ScenePlayer::Impl {
         for (auto& slot : faces) {
             FaceSlot& f = *slot;
             for (auto& c : f.clocked) {
-                c.source->valuesAt(playTime(t, c.source->duration(), c.loop), f.scratch);
+                c.source->valuesAt(playTime(t, c.loop ? c.source->loopLength() : c.source->duration(), c.loop), f.scratch);
                 f.push.clear();
                 for (auto p : c.parameters) f.push.emplace_back(p, f.scratch.at(p));
                 if (!f.push.empty()) c.owner->push(f.push, LiveClock::time_point{});
@@ -391,6 +393,7 @@ void ScenePlayer::stop() {
 
 const Scene& ScenePlayer::scene() const { return impl_->scene; }
 double ScenePlayer::duration() const { return impl_->duration; }
+double ScenePlayer::loopLength() const { return impl_->loopLength; }
 bool ScenePlayer::hasLiveInputs() const { return !impl_->inputs.empty(); }
 FrameSignal& ScenePlayer::signal() { return impl_->signal; }
 void ScenePlayer::update(double t, LiveClock::time_point now, bool posed) { impl_->update(t, now, posed); }

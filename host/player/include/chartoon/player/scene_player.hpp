@@ -59,6 +59,9 @@ public:
     const Scene& scene() const;
     // The longest file source or animation (0 when only live inputs play).
     double duration() const;
+    // How long one pass of them lasts, looping: a file of frames shows its last frame for a
+    // frame's time before it starts again (ValueSource::loopLength).
+    double loopLength() const;
     bool hasLiveInputs() const;
     // Wakes on every live push (for a player that shows packets as they arrive).
     FrameSignal& signal();

@@ -19,6 +19,9 @@ class ValueSource {
 public:
     virtual ~ValueSource() = default;
     virtual double duration() const = 0;
+    // How long one pass lasts when it loops: its duration, and for frames the last one's time
+    // on screen too (328 frames at 60 fps loop every 328/60 s, each shown once).
+    virtual double loopLength() const { return duration(); }
     // The source's own frame rate (a movie script's, a tracker's), 0 when it has none.
     virtual double nativeFps() const { return 0; }
     // Every parameter of out's profile at time t (neutral where the source says nothing).
@@ -42,6 +45,7 @@ class MovieSource final : public ValueSource {
 public:
     explicit MovieSource(MovieScript m) : movie_(std::move(m)) {}
     double duration() const override { return movie_.duration(); }
+    double loopLength() const override { return movie_.fps > 0 && !movie_.rows.empty() ? movie_.duration() + 1 / movie_.fps : movie_.duration(); }
     double nativeFps() const override { return movie_.fps; }
     // The script's frame nearest to t: played at another rate, frames repeat or drop.
     void valuesAt(double t, ParameterValues& out) const override;
