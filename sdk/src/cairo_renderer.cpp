@@ -222,14 +222,15 @@ PixelRect FramePainter::paintChanges(const Pose& foreground, RasterCanvas& targe
     lastTarget_ = target.data();
     const PixelRect r = damage_.update(foreground, static_, view_, target.width(), target.height());
     if (r.empty()) return r;
-    // Clipped to whole pixels, each pixel inside comes out as it would unclipped; what is
-    // drawn again is drawn whole (FrameDamage::growToWhole), as a cut shape's edges would not.
+    // The background comes back into the damage alone. Every component drawn then lies wholly
+    // inside it (FrameDamage::growToWhole), so none needs a clip: each is drawn as a whole
+    // redraw draws it (clipped, Cairo takes a slower path, and a cut shape's edges come out
+    // a few levels off).
     cairo_t* cr = cairo_create(target.surface());
-    cairo_rectangle(cr, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
-    cairo_clip(cr);
     cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
     cairo_set_source_surface(cr, background_.surface(), 0, 0);
-    cairo_paint(cr);
+    cairo_rectangle(cr, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+    cairo_fill(cr);
     cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
     {
         CairoRenderer cairo(cr);

@@ -317,14 +317,14 @@ struct ScenePlayer::Impl {
 
     // The whole frame, or only `within` it: there the scene's background, each face's cached
     // background, and those of its components that reach into it (the rest is on the canvas).
+    // Those lie wholly inside (growToWhole), so no clip is needed: each is drawn as a whole
+    // redraw draws it.
     void draw(RasterCanvas& canvas, const PixelRect* within) const {
         cairo_t* cr = cairo_create(canvas.surface());
-        if (within) {
-            // Whole pixels: inside, each comes out as it would unclipped.
-            cairo_rectangle(cr, within->x0, within->y0, within->x1 - within->x0, within->y1 - within->y0);
-            cairo_clip(cr);
-        }
-        cairo_save(cr);
+        auto area = [&] {
+            if (within) cairo_rectangle(cr, within->x0, within->y0, within->x1 - within->x0, within->y1 - within->y0);
+            else cairo_rectangle(cr, 0, 0, canvas.width(), canvas.height());
+        };
         cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
         if (scene.background) {
             const Colour c = *scene.background;
@@ -332,12 +332,14 @@ struct ScenePlayer::Impl {
         } else {
             cairo_set_source_rgba(cr, 0, 0, 0, 0);
         }
-        cairo_paint(cr);
-        cairo_restore(cr);
+        area();
+        cairo_fill(cr);
+        cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
         for (const SceneFace* sf : scene.drawingOrder()) {
             const FaceSlot& f = *faces[static_cast<std::size_t>(sf - scene.faces.data())];
             cairo_set_source_surface(cr, f.background.surface(), f.view.e, f.view.f);
-            cairo_paint(cr);
+            area();
+            cairo_fill(cr);
             cairo_save(cr);
             {
                 CairoRenderer r(cr);

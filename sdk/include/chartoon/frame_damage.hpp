@@ -46,7 +46,8 @@ public:
     // Grows `pixels` until every component of the last measured pose that reaches into them
     // lies wholly inside; true when it grew. A shape redrawn cut by the edge of a clip has
     // edges up to three levels apart from the shape drawn whole (seen on the default face's
-    // cheeks), so what is drawn again is drawn whole; then the frames are the same.
+    // cheeks), so what is drawn again is drawn whole, and needs no clip; then the frames are
+    // the same.
     bool growToWhole(PixelRect& pixels) const;
     // The canvas no longer holds the last frame (drawn over, replaced): all of the next is new.
     void reset();
