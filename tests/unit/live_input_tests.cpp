@@ -285,13 +285,28 @@ TEST_CASE("a UDP sender beyond the limit is turned away; the senders already hea
             std::this_thread::sleep_for(1ms);
         }
         REQUIRE(eventually([&] { return in.stats().packets == 34; }));
+        // The first 16 are heard twice each; the 17th's two datagrams are dropped as flooding.
+        CHECK(in.stats().frames == 32);
+        CHECK(in.stats().malformed == 0);
+        CHECK(in.stats().flooded == 2);
+        CHECK(in.stats().senders == 16);
+        // All quiet for over 2 s, a newcomer takes the room of the one heard from longest ago;
+        // that one, coming back, is turned away, and the other 15 still have their headers.
+        std::this_thread::sleep_for(2100ms);
+        Sender late(at);
+        late.send("mouth.open\n0.75\n");
+        REQUIRE(eventually([&] { return in.stats().packets == 35; }));
+        for (int i = 0; i < 16; ++i) {
+            senders[static_cast<std::size_t>(i)]->send("0.25\n");
+            std::this_thread::sleep_for(1ms);
+        }
+        REQUIRE(eventually([&] { return in.stats().packets == 51; }));
     }
     in.stop();
-    // The first 16 are heard twice each; the 17th's two datagrams are dropped as flooding.
-    CHECK(in.stats().frames == 32);
+    CHECK(in.stats().frames == 32 + 1 + 15);
     CHECK(in.stats().malformed == 0);
-    CHECK(in.stats().flooded == 2);
-    CHECK(in.stats().senders == 16);
+    CHECK(in.stats().flooded == 3);
+    CHECK(in.stats().senders == 17);
     bool said = false;
     for (const auto& m : in.messages()) said = said || m.find("turned away") != std::string::npos;
     CHECK(said);

@@ -170,32 +170,17 @@ void PlayerFrame::toggleFullScreen() { setFullScreen(!IsFullScreen()); }
 
 void PlayerFrame::setFullScreen(bool on) {
     if (on == IsFullScreen()) return;
-    if (on) windowed_ = GetRect();
     ShowFullScreen(on);
-    // Without a window manager GTK leaves the window at the screen's size while wx believes it
-    // has its old size back (so setting that size again does nothing). Once GTK is done, and
-    // again a little later for a configure event that comes late, the frame is sized a pixel off
-    // and back, which makes both agree, and laid out again. With a window manager this changes
-    // nothing.
-    CallAfter([this] { restoreWindowed(); });
-    restoreAt_ = on ? std::chrono::steady_clock::time_point{} : std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
-}
-
-void PlayerFrame::restoreWindowed() {
-    if (!IsFullScreen() && !windowed_.IsEmpty()) {
-        SetSize(windowed_.GetSize() + wxSize(1, 0));
-        SetSize(windowed_);
-    }
-    Layout();
-    Refresh();
-    draw(clock_->time());
+    // Laid out and drawn again once GTK has changed the window. (Without a window manager
+    // GTK often leaves the window at the screen's size on the way back: docs/player.md.)
+    CallAfter([this] {
+        Layout();
+        Refresh();
+        draw(clock_->time());
+    });
 }
 
 void PlayerFrame::step() {
-    if (restoreAt_ != std::chrono::steady_clock::time_point{} && std::chrono::steady_clock::now() >= restoreAt_) {
-        restoreAt_ = {};
-        restoreWindowed();
-    }
     const auto now = player::LiveClock::now();
     // The tick of the wall clock this is in; a tick passed over is a frame dropped.
     const long tick = static_cast<long>(std::floor(std::chrono::duration<double>(now - started_).count() * fps_));

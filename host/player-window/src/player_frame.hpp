@@ -14,7 +14,6 @@
 #include <wx/slider.h>
 #include <wx/timer.h>
 
-#include <chrono>
 #include <memory>
 
 namespace chartoon::playerui {
@@ -62,9 +61,6 @@ private:
     wxSlider* slider_ = nullptr;
     wxTimer timer_;
     RasterCanvas canvas_{1, 1};
-    wxRect windowed_; // the frame's place before full screen
-    std::chrono::steady_clock::time_point restoreAt_{}; // when to put it back again (setFullScreen)
-    void restoreWindowed();
     bool overlay_ = false;
     double fps_;
     std::string soundProblem_;

@@ -44,6 +44,7 @@ struct LiveInput::Impl final : LiveFrameSink {
     LiveInputOptions options;
     std::vector<std::unique_ptr<LiveBinding>> bindings;
     std::map<std::uint64_t, Sender> senders;
+    std::map<std::uint64_t, LiveClock::time_point> evicted; // senders that made room, and when
     int listenFd = -1;
     std::thread thread;
     std::atomic<bool> stopping{false};
@@ -93,13 +94,20 @@ struct LiveInput::Impl final : LiveFrameSink {
         if (senders.size() >= std::max<std::size_t>(1, options.maxSenders)) {
             auto oldest = std::min_element(senders.begin(), senders.end(),
                                            [](const auto& a, const auto& b) { return a.second.lastSeen < b.second.lastSeen; });
-            if (now - oldest->second.lastSeen <= std::chrono::seconds(2)) {
+            // A sender that made room and comes back is turned away too: making room in its
+            // turn, it would take another quiet sender's header, and that one the next's.
+            const auto gone = evicted.find(key);
+            const bool madeRoom = gone != evicted.end() && now - gone->second < std::chrono::seconds(60);
+            if (now - oldest->second.lastSeen <= std::chrono::seconds(2) || madeRoom) {
                 note("a sender beyond the " + std::to_string(options.maxSenders) + " this input takes was turned away (counted as flooding) until one is quiet for 2 s");
                 return nullptr;
             }
             if (oldest->second.fd >= 0) ::close(oldest->second.fd);
+            if (evicted.size() >= 256) evicted.clear();
+            evicted[oldest->first] = now;
             senders.erase(oldest);
         }
+        evicted.erase(key);
         Sender s;
         s.decoder = type.createDecoder();
         s.lastSeen = now;
