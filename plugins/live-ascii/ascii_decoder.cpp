@@ -114,6 +114,7 @@ private:
             if (!v) return bad(why, "'" + std::string(c.substr(eq + 1, 40)) + "' is not a number (in " + std::string(id.substr(0, 40)) + "=…)");
             if (id == "time") { time = *v; continue; }
             if (!isChannelName(id)) return bad(why, "'" + std::string(id.substr(0, 40)) + "' cannot be a channel name");
+            if (readsAsNumber(id)) return bad(why, "'" + std::string(id.substr(0, 40)) + "' reads as a number, not a channel name");
             pending_.emplace_back(id, *v);
         }
         // New ids join the layout only once the whole line has been read.

@@ -172,6 +172,7 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
         {"inf 0.2\n", "'inf' reads as a number"},
         {"0x1p-2 0.2\n", "'0x1p-2' reads as a number"},
         {"1,5 0.2\n", "'0.2' reads as a number"},
+        {"0.5=1\n", "'0.5' reads as a number, not a channel name"},
     };
     for (const auto& [packet, why] : bad) {
         auto d = protocol("ascii").createDecoder();
