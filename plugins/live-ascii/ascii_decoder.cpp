@@ -62,7 +62,9 @@ private:
             if (!isChannelName(c)) return bad(why, "'" + std::string(c.substr(0, 40)) + "' cannot be a channel name");
             // A row whose first cell is not a number this protocol reads (nan, 1,5) would
             // otherwise become a header of numbers, silently.
-            if (readsAsNumber(c)) return bad(why, "'" + std::string(c.substr(0, 40)) + "' reads as a number, not a channel name (is it a row of values? nan and inf are not values)");
+            if (readsAsNumber(c))
+                return bad(why, "'" + std::string(c.substr(0, 40)) + "' reads as a number, not a channel name (is it a row of values? " +
+                                    (c.find(',') != std::string_view::npos ? "values are written with a decimal point)" : "nan and inf are not values)"));
             if (index.count(c)) return bad(why, "channel '" + std::string(c) + "' is named twice in the header");
             index.emplace(std::string(c), static_cast<int>(names.size()));
             columns.push_back(static_cast<int>(names.size()));

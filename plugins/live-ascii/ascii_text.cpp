@@ -67,6 +67,11 @@ bool readsAsNumber(std::string_view cell) {
     std::string lower(rest);
     for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (lower == "nan" || lower == "inf" || lower == "infinity" || lower.rfind("nan(", 0) == 0) return true;
+    // A decimal comma (1,5), as a spreadsheet in many locales writes it.
+    if (const auto comma = rest.find(','); comma != std::string_view::npos && comma > 0 && comma + 1 < rest.size() &&
+                                           rest.find_first_not_of("0123456789", 0) == comma &&
+                                           rest.find_first_not_of("0123456789", comma + 1) == std::string_view::npos)
+        return true;
     if (lower.size() > 2 && lower.rfind("0x", 0) == 0)
         return lower.find_first_not_of("0123456789abcdef.p+-", 2) == std::string::npos && lower.find_first_of("0123456789abcdef", 2) != std::string::npos;
     return false;

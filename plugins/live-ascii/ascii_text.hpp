@@ -27,7 +27,8 @@ void appendNumber(std::string& out, double v);
 // surrogates, nothing above U+10FFFF.
 bool isUtf8(std::string_view text);
 
-// A number, or what C's strtod would take for one (nan, inf, 0x1p-2): no channel's name.
+// A number, what C's strtod would take for one (nan, inf, 0x1p-2), or one with a decimal
+// comma (1,5): no channel's name.
 bool readsAsNumber(std::string_view cell);
 
 // A channel id: up to maxNameLength printable characters, no '=' and no '#' first.

@@ -206,6 +206,21 @@ TEST_CASE("a live packet shows in the window at once") {
     CHECK(views[0].input->stats().frames == 1);
     CHECK(differingPixels(before, w.frame->view().shown()) > 200);
     CHECK_THAT(overlayLines(w.frame->player(), {}).at(1), Catch::Contains("1 packets, 0 dropped") && Catch::Contains("latency"));
+    // A face played alone is named in the title for the face.
+    CHECK(w.frame->GetTitle().utf8_string() == "CharToon Player — Default");
+    // Two bad packets: the overlay says why, with the latest reason.
+    const int bad = ::socket(AF_INET, SOCK_DGRAM, 0);
+    for (const std::string p : {"1 2 3\n", "a=zz\n"}) {
+        ::sendto(bad, p.data(), p.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+        settle(50);
+    }
+    ::close(bad);
+    for (int i = 0; i < 40 && views[0].input->stats().malformed < 2; ++i) settle(50);
+    REQUIRE(views[0].input->stats().malformed == 2);
+    const auto lines = overlayLines(w.frame->player(), {});
+    REQUIRE(lines.size() == 3);
+    CHECK_THAT(lines[1], Catch::Contains("3 packets, 2 dropped (2 malformed"));
+    CHECK(lines[2] == "  malformed packet dropped: 'zz' is not a number (in a=…)");
     w.frame->view().shown().SaveFile(wxString::FromUTF8((test::outputDir() / "player-window-live.png").string()), wxBITMAP_TYPE_PNG);
 }
 

@@ -206,7 +206,12 @@ TEST_CASE("100,000 malformed packets are counted exactly and change nothing") {
     CHECK(mixer.snapshot().get("mouth.open") == 0.5);
     // The first few problems are kept to be shown, not all of them.
     CHECK(in.messages().size() <= 3);
-    CHECK_THAT(in.messages().front(), Catch::Contains("malformed"));
+    CHECK_THAT(in.messages().front(), Catch::Contains("malformed packet dropped: a row of 2 values under a header of 1"));
+    // The overlay's line is the latest reason, the last packet's (a header naming 'a' twice).
+    const auto latest = in.latestProblems();
+    REQUIRE(latest.size() == 1);
+    CHECK(latest[0].first == "malformed");
+    CHECK(latest[0].second == "malformed packet dropped: channel 'a' is named twice in the header");
 }
 
 TEST_CASE("a flood beyond the rate limit is dropped and counted; an oversized packet too") {
@@ -227,6 +232,15 @@ TEST_CASE("a flood beyond the rate limit is dropped and counted; an oversized pa
     in.receive(bytes(std::string(101, 'a')), t0 + 2s);
     CHECK(in.stats().oversized == 1);
     CHECK(in.stats().dropped() == 2501);
+    // Each kind says why, once among the messages, and is the overlay's line for that kind.
+    const auto m = in.messages();
+    CHECK(std::count(m.begin(), m.end(), "packet dropped for flooding: more than 1000 a second (a burst of up to a second's worth passes)") == 1);
+    CHECK(std::count(m.begin(), m.end(), "oversized packet dropped: 101 bytes, over the 100 this input takes") == 1);
+    const auto latest = in.latestProblems();
+    REQUIRE(latest.size() == 2);
+    CHECK(latest[0].first == "flooding");
+    CHECK(latest[1].first == "oversized");
+    CHECK(latest[1].second == "oversized packet dropped: 101 bytes, over the 100 this input takes");
 }
 
 TEST_CASE("over loopback UDP and TCP, each sender with its own header") {
@@ -308,8 +322,11 @@ TEST_CASE("a UDP sender beyond the limit is turned away; the senders already hea
     CHECK(in.stats().flooded == 3);
     CHECK(in.stats().senders == 17);
     bool said = false;
-    for (const auto& m : in.messages()) said = said || m.find("turned away") != std::string::npos;
+    for (const auto& m : in.messages()) said = said || m.find("a sender beyond the 16 this input takes was turned away") != std::string::npos;
     CHECK(said);
+    const auto latest = in.latestProblems();
+    REQUIRE(latest.size() == 1);
+    CHECK(latest[0].first == "senders");
 }
 
 TEST_CASE("a port already taken is refused with the endpoint named") {

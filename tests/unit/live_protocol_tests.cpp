@@ -171,7 +171,10 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
         {"nan 0.2\n", "'nan' reads as a number, not a channel name"},
         {"inf 0.2\n", "'inf' reads as a number"},
         {"0x1p-2 0.2\n", "'0x1p-2' reads as a number"},
-        {"1,5 0.2\n", "'0.2' reads as a number"},
+        // A decimal comma is named for what it is, not the next cell.
+        {"1,5 0.2\n", "'1,5' reads as a number, not a channel name (is it a row of values? values are written with a decimal point)"},
+        {"-12,25 0.2\n", "'-12,25' reads as a number"},
+        {"1,5=2\n", "'1,5' reads as a number"},
         {"0.5=1\n", "'0.5' reads as a number, not a channel name"},
     };
     for (const auto& [packet, why] : bad) {
@@ -185,6 +188,8 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
     // A bad row after a good header leaves the header standing.
     auto d = protocol("ascii").createDecoder();
     Sink s;
+    // Commas in names that are not numbers stay names.
+    CHECK(decode(*d, text("p,1 1,q 1,2,3\n"), s) == LiveDecode::Consumed);
     CHECK(decode(*d, text("a b\n1 2\n"), s) == LiveDecode::Frames);
     CHECK(decode(*d, text("1 2 3\n"), s) == LiveDecode::Malformed);
     CHECK(decode(*d, text("3 4\n"), s) == LiveDecode::Frames);

@@ -17,11 +17,18 @@ enum Ids {
     PlayPause = wxID_HIGHEST + 1, Loop, Back, Forward, ToStart, Overlay, FullScreen, HalfRate, NormalRate, DoubleRate
 };
 constexpr int sliderSteps = 1000;
+
+// The scene's name, else its file's; a face played alone is named for the face.
+std::string titleOf(const player::Scene& scene) {
+    if (!scene.name.empty()) return scene.name;
+    if (!scene.file.empty()) return std::filesystem::path(scene.file).stem().string();
+    return "scene";
+}
 } // namespace
 
 PlayerFrame::PlayerFrame(const Registry& registry, player::Scene scene, player::ScenePlayerOptions options, const std::filesystem::path& audio,
                          bool loop)
-    : wxFrame(nullptr, wxID_ANY, wxString::FromUTF8("CharToon Player — " + (scene.name.empty() ? std::string("scene") : scene.name)),
+    : wxFrame(nullptr, wxID_ANY, wxString::FromUTF8("CharToon Player — " + titleOf(scene)),
               wxDefaultPosition, wxSize(std::min(scene.width, 1600) + 16, std::min(scene.height, 1000) + 110)),
       timer_(this), fps_(scene.fps) {
     player_ = std::make_unique<player::ScenePlayer>(registry, std::move(scene), std::move(options));

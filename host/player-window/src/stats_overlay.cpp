@@ -33,9 +33,8 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
         if (s.sinceLastPacket < 0) line += ", waiting";
         else if (s.sinceLastPacket > 1) line += ", silent";
         lines.push_back(line);
-        // The last problem kept, with what was wrong.
-        const auto messages = v.input->messages();
-        if (s.dropped() > 0 && !messages.empty()) lines.push_back("  " + messages.back());
+        // Each kind of drop's latest reason: a flood does not hide a sender's malformed packets.
+        for (const auto& [kind, why] : v.input->latestProblems()) lines.push_back("  " + why);
     }
     return lines;
 }

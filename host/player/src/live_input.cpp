@@ -55,6 +55,7 @@ struct LiveInput::Impl final : LiveFrameSink {
     mutable std::mutex messagesMutex;
     std::vector<std::string> messages;
     std::map<std::string, int> problemCounts;
+    std::vector<std::pair<std::string, std::string>> latest; // each kind of drop's last reason, in the order first seen
     std::string problem;
 
     Impl(const LiveSourceType& t, Endpoint e, LiveInputOptions o) : type(t), endpoint(std::move(e)), options(o), tokens(o.maxPacketsPerSecond) {}
@@ -99,7 +100,8 @@ struct LiveInput::Impl final : LiveFrameSink {
             const auto gone = evicted.find(key);
             const bool madeRoom = gone != evicted.end() && now - gone->second < std::chrono::seconds(60);
             if (now - oldest->second.lastSeen <= std::chrono::seconds(2) || madeRoom) {
-                note("a sender beyond the " + std::to_string(options.maxSenders) + " this input takes was turned away (counted as flooding) until one is quiet for 2 s");
+                explain("senders", "a sender beyond the " + std::to_string(options.maxSenders) +
+                                       " this input takes was turned away (counted as flooding) until one is quiet for 2 s");
                 return nullptr;
             }
             if (oldest->second.fd >= 0) ::close(oldest->second.fd);
@@ -118,8 +120,17 @@ struct LiveInput::Impl final : LiveFrameSink {
     void count(LiveDecode d, const std::string& why) {
         const char* kind = d == LiveDecode::Truncated ? "truncated" : "malformed";
         (d == LiveDecode::Truncated ? truncated : malformed)++;
+        explain(kind, std::string(kind) + " packet dropped: " + why);
+    }
+
+    // Why packets were dropped: the first few of each kind kept among the messages, and each
+    // kind's latest for the overlay (the counts alone do not say why).
+    void explain(const char* kind, const std::string& why) {
         std::lock_guard lock(messagesMutex);
-        if (problemCounts[kind]++ < 3 && messages.size() < keptMessages) messages.push_back(std::string(kind) + " packet dropped: " + why);
+        if (problemCounts[kind]++ < 3 && messages.size() < keptMessages) messages.push_back(why);
+        auto it = std::find_if(latest.begin(), latest.end(), [&](const auto& k) { return k.first == kind; });
+        if (it == latest.end()) latest.emplace_back(kind, why);
+        else if (it->second != why) it->second = why;
     }
 
     void decode(Sender& s, std::span<const unsigned char> bytes, LiveClock::time_point arrival) {
@@ -144,10 +155,14 @@ struct LiveInput::Impl final : LiveFrameSink {
         lastPacket = now.time_since_epoch().count();
         if (realSize > options.maxPacket) {
             ++oversized;
+            explain("oversized", "oversized packet dropped: " + std::to_string(realSize) + " bytes, over the " + std::to_string(options.maxPacket) +
+                                     " this input takes");
             return;
         }
         if (!admit(now)) {
             ++flooded;
+            explain("flooding", "packet dropped for flooding: more than " + std::to_string(static_cast<long long>(options.maxPacketsPerSecond)) +
+                                    " a second (a burst of up to a second's worth passes)");
             return;
         }
         Sender* sender = senderFor(key, now);
@@ -233,6 +248,8 @@ struct LiveInput::Impl final : LiveFrameSink {
                     if (full) {
                         ::close(c);
                         ++flooded;
+                        explain("connections", "a connection beyond the " + std::to_string(options.maxSenders) +
+                                                   " this input takes was closed (counted as flooding) until one is quiet for 2 s");
                     } else {
                         // Room was made above: a connection always gets its decoder.
                         if (Sender* s = senderFor(nextKey++, now)) s->fd = c;
@@ -334,6 +351,11 @@ LiveInputStats LiveInput::stats() const {
 std::vector<std::string> LiveInput::messages() const {
     std::lock_guard lock(impl_->messagesMutex);
     return impl_->messages;
+}
+
+std::vector<std::pair<std::string, std::string>> LiveInput::latestProblems() const {
+    std::lock_guard lock(impl_->messagesMutex);
+    return impl_->latest;
 }
 
 void LiveInput::receive(std::span<const unsigned char> packet, LiveClock::time_point arrival, std::uint64_t sender) {

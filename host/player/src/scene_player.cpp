@@ -423,6 +423,8 @@ std::vector<InputView> ScenePlayer::inputs() const {
 
 Scene singleFaceScene(const Face& face, const std::filesystem::path& file, int width, int height) {
     Scene s;
+    // What the window's title and messages call it: the face, not "a scene".
+    s.name = !face.name.empty() ? face.name : file.stem().string();
     s.width = width;
     s.height = height;
     s.background = face.background ? face.background : std::optional<Colour>(Colour{255, 255, 255, 255});

@@ -69,6 +69,9 @@ public:
     // What binding found (entries a map left out, parameters another source owns) and the
     // first problems of each kind of dropped packet.
     std::vector<std::string> messages() const;
+    // Each kind of drop seen ("malformed", "truncated", "oversized", "flooding", "senders",
+    // "connections") with its latest reason, in the order the kinds were first seen.
+    std::vector<std::pair<std::string, std::string>> latestProblems() const;
 
     // Decodes a packet as if it had arrived from `sender`: the socket thread's own path, for
     // tests, fuzzing and benchmarks (not while started).
