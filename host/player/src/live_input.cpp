@@ -58,7 +58,13 @@ struct LiveInput::Impl final : LiveFrameSink {
     std::vector<std::pair<std::string, std::string>> latest; // each kind of drop's last reason, in the order first seen
     std::string problem;
 
-    Impl(const LiveSourceType& t, Endpoint e, LiveInputOptions o) : type(t), endpoint(std::move(e)), options(o), tokens(o.maxPacketsPerSecond) {}
+    // Made once: a flood is many packets, each told this.
+    const std::string floodReason;
+
+    Impl(const LiveSourceType& t, Endpoint e, LiveInputOptions o)
+        : type(t), endpoint(std::move(e)), options(o), tokens(o.maxPacketsPerSecond),
+          floodReason("packet dropped for flooding: more than " + std::to_string(static_cast<long long>(o.maxPacketsPerSecond)) +
+                      " a second (a burst of up to a second's worth passes)") {}
 
     void note(const std::string& m) {
         std::lock_guard lock(messagesMutex);
@@ -123,11 +129,14 @@ struct LiveInput::Impl final : LiveFrameSink {
         explain(kind, std::string(kind) + " packet dropped: " + why);
     }
 
-    // Why packets were dropped: the first few of each kind kept among the messages, and each
-    // kind's latest for the overlay (the counts alone do not say why).
+    // Why packets were dropped: the first few different reasons of each kind kept among the
+    // messages, and each kind's latest for the overlay (the counts alone do not say why).
     void explain(const char* kind, const std::string& why) {
         std::lock_guard lock(messagesMutex);
-        if (problemCounts[kind]++ < 3 && messages.size() < keptMessages) messages.push_back(why);
+        if (problemCounts[kind] < 3 && messages.size() < keptMessages && std::find(messages.begin(), messages.end(), why) == messages.end()) {
+            messages.push_back(why);
+            ++problemCounts[kind];
+        }
         auto it = std::find_if(latest.begin(), latest.end(), [&](const auto& k) { return k.first == kind; });
         if (it == latest.end()) latest.emplace_back(kind, why);
         else if (it->second != why) it->second = why;
@@ -161,8 +170,7 @@ struct LiveInput::Impl final : LiveFrameSink {
         }
         if (!admit(now)) {
             ++flooded;
-            explain("flooding", "packet dropped for flooding: more than " + std::to_string(static_cast<long long>(options.maxPacketsPerSecond)) +
-                                    " a second (a burst of up to a second's worth passes)");
+            explain("flooding", floodReason);
             return;
         }
         Sender* sender = senderFor(key, now);
