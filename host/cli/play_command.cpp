@@ -137,7 +137,14 @@ Action addPlayCommand(CLI::App& app) {
         const player::ScenePlayerOptions po = [&] {
             try {
                 auto options = player::playerOptionsFor(o->request, scene);
-                for (const auto& [id, at] : options.inputEndpoints) (void)player::parseEndpoint(at, 0);
+                for (const auto& [id, at] : options.inputEndpoints) {
+                    const auto endpoint = player::parseEndpoint(at, 0);
+                    // A transport the input's protocol does not have is the command line's too.
+                    const player::SceneInput* in = scene.input(id);
+                    const LiveSourceType* type = in && in->live() ? registry().liveSourceFor(in->protocol) : nullptr;
+                    if (type && std::find(type->transports.begin(), type->transports.end(), endpoint.transport) == type->transports.end())
+                        throw UserError("--input " + id + ": " + type->protocol + " does not run over " + endpoint.transport);
+                }
                 if (!options.listenHost.empty()) (void)player::parseEndpoint(options.listenHost, 0);
                 if (!o->request.live.empty()) {
                     const LiveSourceType* type = registry().liveSourceFor(o->request.live);

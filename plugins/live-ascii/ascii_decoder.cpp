@@ -3,6 +3,7 @@
 #include "ascii_protocol.hpp"
 #include "ascii_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -39,9 +40,23 @@ public:
 private:
     enum class Line { Frame, Other, Bad };
 
+    // A cell as a message quotes it: at most 40 characters.
+    static std::string cut(std::string_view cell) { return cell.size() > 40 ? std::string(cell.substr(0, 40)) + "…" : std::string(cell); }
+
+    static std::string notAValue(std::string_view cell) {
+        const auto like = numberLike(cell);
+        if (like && !like->empty()) return "'" + cut(cell) + "' is not a number: " + *like;
+        return "'" + cut(cell) + "' is not a number";
+    }
+
     Line readLine(std::string_view line, LiveFrameSink& sink, std::string& why) {
-        for (unsigned char c : line)
-            if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) return bad(why, "a control character in a line of text");
+        // A UTF-8 byte order mark, as some editors and .NET writers start their text with.
+        if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+        // A carriage return ends a line (CRLF); anywhere else it is a control character.
+        for (std::size_t i = 0; i < line.size(); ++i) {
+            const auto c = static_cast<unsigned char>(line[i]);
+            if ((c < 0x20 && c != '\t' && !(c == '\r' && i + 1 == line.size())) || c == 0x7f) return bad(why, "a control character in a line of text");
+        }
         if (!isUtf8(line)) return bad(why, "a line that is not UTF-8 text");
         if (!splitCells(line, cells_, maxChannels + 2)) return bad(why, "more than " + std::to_string(maxChannels) + " cells in a line");
         if (cells_.empty() || cells_.front().front() == '#') return Line::Other;
@@ -59,12 +74,14 @@ private:
             const auto c = cells_[i];
             if (i == 0 && c == "frame") { frameCell = 0; columns.push_back(-1); continue; }
             if (i <= 1 && c == "time" && timeCell < 0) { timeCell = static_cast<int>(i); columns.push_back(-1); continue; }
-            if (!isChannelName(c)) return bad(why, "'" + std::string(c.substr(0, 40)) + "' cannot be a channel name");
+            if (const auto name = channelNameProblem(c); !name.empty()) return bad(why, "'" + cut(c) + "' cannot be a channel name: " + name);
             // A row whose first cell is not a number this protocol reads (nan, 1,5) would
             // otherwise become a header of numbers, silently.
-            if (readsAsNumber(c))
-                return bad(why, "'" + std::string(c.substr(0, 40)) + "' reads as a number, not a channel name (is it a row of values? " +
-                                    (c.find(',') != std::string_view::npos ? "values are written with a decimal point)" : "nan and inf are not values)"));
+            if (const auto like = numberLike(c)) {
+                if (!like->empty()) return bad(why, "'" + cut(c) + "' is neither a channel name nor a number: " + *like);
+                return bad(why, "'" + cut(c) + "' reads as a number, not a channel name (is it a row of values? its first cell '" + cut(cells_.front()) +
+                                    "' is not a number)");
+            }
             if (index.count(c)) return bad(why, "channel '" + std::string(c) + "' is named twice in the header");
             index.emplace(std::string(c), static_cast<int>(names.size()));
             columns.push_back(static_cast<int>(names.size()));
@@ -95,7 +112,7 @@ private:
             double v = unset;
             if (cells_[i] != "-") {
                 auto n = parseNumber(cells_[i]);
-                if (!n) return bad(why, "'" + std::string(cells_[i].substr(0, 40)) + "' is not a number");
+                if (!n) return bad(why, notAValue(cells_[i]));
                 v = *n;
             }
             if (static_cast<int>(i) == timeCell_) time = v;
@@ -113,12 +130,18 @@ private:
             if (eq == std::string_view::npos || eq == 0) return bad(why, "'" + std::string(c.substr(0, 40)) + "' is not id=value");
             const auto id = c.substr(0, eq);
             auto v = parseNumber(c.substr(eq + 1));
-            if (!v) return bad(why, "'" + std::string(c.substr(eq + 1, 40)) + "' is not a number (in " + std::string(id.substr(0, 40)) + "=…)");
+            if (!v) return bad(why, notAValue(c.substr(eq + 1)) + " (in " + cut(id) + "=…)");
             if (id == "time") { time = *v; continue; }
-            if (!isChannelName(id)) return bad(why, "'" + std::string(id.substr(0, 40)) + "' cannot be a channel name");
-            if (readsAsNumber(id)) return bad(why, "'" + std::string(id.substr(0, 40)) + "' reads as a number, not a channel name");
+            if (const auto name = channelNameProblem(id); !name.empty()) return bad(why, "'" + cut(id) + "' cannot be a channel name: " + name);
+            if (numberLike(id)) return bad(why, "'" + cut(id) + "' reads as a number, not a channel name");
             pending_.emplace_back(id, *v);
         }
+        // A channel given twice in one line, as a header naming one twice, is refused.
+        ids_.clear();
+        for (const auto& [id, v] : pending_) ids_.push_back(id);
+        std::sort(ids_.begin(), ids_.end());
+        if (const auto twice = std::adjacent_find(ids_.begin(), ids_.end()); twice != ids_.end())
+            return bad(why, "channel '" + cut(*twice) + "' is given twice in the line");
         // New ids join the layout only once the whole line has been read.
         for (const auto& [id, v] : pending_) {
             if (index_.count(id)) continue;
@@ -149,6 +172,7 @@ private:
 
     std::vector<std::string_view> cells_;
     std::vector<std::pair<std::string_view, double>> pending_;
+    std::vector<std::string_view> ids_; // the line's ids, sorted to find one given twice
     std::vector<std::string> channels_;
     std::map<std::string, int, std::less<>> index_;
     std::vector<int> columns_; // per header cell: its channel, -1 for frame and time

@@ -59,29 +59,57 @@ bool isUtf8(std::string_view text) {
     return true;
 }
 
-bool readsAsNumber(std::string_view cell) {
-    if (parseNumber(cell)) return true;
-    // What C's strtod also takes, in any locale: nan, inf, infinity, and hexadecimal floats.
+namespace {
+// Decimal digits with at most one point and an exponent: a number's shape, whatever its size.
+bool decimalShape(std::string_view s) {
+    std::size_t i = 0, digits = 0;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+    if (i < s.size() && s[i] == '.') {
+        ++i;
+        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+    }
+    if (digits == 0) return false;
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        ++i;
+        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+        const std::size_t from = i;
+        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+        if (i == from) return false;
+    }
+    return i == s.size();
+}
+} // namespace
+
+std::optional<std::string> numberLike(std::string_view cell) {
+    if (parseNumber(cell)) return std::string();
     std::string_view rest = cell;
     if (!rest.empty() && (rest.front() == '+' || rest.front() == '-')) rest.remove_prefix(1);
     std::string lower(rest);
     for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (lower == "nan" || lower == "inf" || lower == "infinity" || lower.rfind("nan(", 0) == 0) return true;
+    // What C's strtod also takes, in any locale.
+    if (lower == "nan" || lower == "inf" || lower == "infinity" || lower.rfind("nan(", 0) == 0) return std::string("nan and inf are not values");
+    if (lower.size() > 2 && lower.rfind("0x", 0) == 0 && lower.find_first_not_of("0123456789abcdef.p+-", 2) == std::string::npos &&
+        lower.find_first_of("0123456789abcdef", 2) != std::string::npos)
+        return std::string("hexadecimal numbers are not values");
     // A decimal comma (1,5), as a spreadsheet in many locales writes it.
     if (const auto comma = rest.find(','); comma != std::string_view::npos && comma > 0 && comma + 1 < rest.size() &&
-                                           rest.find_first_not_of("0123456789", 0) == comma &&
+                                           rest.find_first_not_of("0123456789") == comma &&
                                            rest.find_first_not_of("0123456789", comma + 1) == std::string_view::npos)
-        return true;
-    if (lower.size() > 2 && lower.rfind("0x", 0) == 0)
-        return lower.find_first_not_of("0123456789abcdef.p+-", 2) == std::string::npos && lower.find_first_of("0123456789abcdef", 2) != std::string::npos;
-    return false;
+        return std::string("values are written with a decimal point, not a comma");
+    if (decimalShape(rest)) return std::string("it is beyond the range of numbers a value holds (up to about 1.8e308 in size, down to about 5e-324)");
+    return std::nullopt;
 }
 
-bool isChannelName(std::string_view name) {
-    if (name.empty() || name.size() > maxNameLength || name.front() == '#') return false;
+std::string channelNameProblem(std::string_view name) {
+    if (name.size() > maxNameLength) return "a channel name is at most " + std::to_string(maxNameLength) + " characters, this one " + std::to_string(name.size());
+    if (name.empty()) return "a channel name cannot be empty";
+    if (name.front() == '#') return "a channel name cannot start with '#'";
     for (unsigned char c : name)
-        if (c < 0x21 || c == 0x7f || c == '=') return false;
-    return true;
+        if (c < 0x21 || c == 0x7f) return "a channel name is printable characters";
+    if (name.find('=') != std::string_view::npos) return "a channel name cannot hold '='";
+    return {};
 }
+
+bool isChannelName(std::string_view name) { return channelNameProblem(name).empty(); }
 
 } // namespace chartoon::live

@@ -27,11 +27,15 @@ void appendNumber(std::string& out, double v);
 // surrogates, nothing above U+10FFFF.
 bool isUtf8(std::string_view text);
 
-// A number, what C's strtod would take for one (nan, inf, 0x1p-2), or one with a decimal
-// comma (1,5): no channel's name.
-bool readsAsNumber(std::string_view cell);
+// Whether a cell reads as a number, and so is no channel's name: nullopt when it does not;
+// "" when it is a value this protocol reads; otherwise why it is not one, for a number as
+// other programs write them: nan and inf, hexadecimal (0x1p-2), a decimal comma (1,5), or a
+// decimal out of a double's range (1e400, 1e-400).
+std::optional<std::string> numberLike(std::string_view cell);
 
 // A channel id: up to maxNameLength printable characters, no '=' and no '#' first.
 bool isChannelName(std::string_view name);
+// Why `name` is not a channel id ("" when it is one).
+std::string channelNameProblem(std::string_view name);
 
 } // namespace chartoon::live

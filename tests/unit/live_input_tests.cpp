@@ -234,13 +234,41 @@ TEST_CASE("a flood beyond the rate limit is dropped and counted; an oversized pa
     CHECK(in.stats().dropped() == 2501);
     // Each kind says why, once among the messages, and is the overlay's line for that kind.
     const auto m = in.messages();
-    CHECK(std::count(m.begin(), m.end(), "packet dropped for flooding: more than 1000 a second (a burst of up to a second's worth passes)") == 1);
+    CHECK(std::count(m.begin(), m.end(), "packet dropped for flooding: 0.0.0.0:0 sent more than 1000 a second (a burst of up to a second's worth passes)") == 1);
     CHECK(std::count(m.begin(), m.end(), "oversized packet dropped: 101 bytes, over the 100 this input takes") == 1);
     const auto latest = in.latestProblems();
     REQUIRE(latest.size() == 2);
     CHECK(latest[0].first == "flooding");
     CHECK(latest[1].first == "oversized");
     CHECK(latest[1].second == "oversized packet dropped: 101 bytes, over the 100 this input takes");
+}
+
+TEST_CASE("a sender that floods is held back alone: the other senders' packets all pass") {
+    LiveMixer mixer(face().profile);
+    LiveInputOptions o;
+    o.maxPacketsPerSecond = 1000;
+    LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0), o);
+    in.addTarget(target(mixer));
+    const auto t0 = LiveClock::now();
+    // Over one second: sender 1 sends 5000 packets, sender 2 one every 1/60 s between them.
+    const std::uint64_t flooder = (std::uint64_t{0x7f000001} << 16) | 4000, performer = (std::uint64_t{0x7f000001} << 16) | 4001;
+    int performed = 0;
+    for (int i = 0; i < 5000; ++i) {
+        const auto at = t0 + std::chrono::microseconds(i * 200);
+        in.receive(bytes("gaze.x=0.5\n"), at, flooder);
+        if (i % 83 == 0) {
+            in.receive(bytes("mouth.open=" + std::to_string(performed % 10) + "\n"), at, performer);
+            ++performed;
+        }
+    }
+    const auto s = in.stats();
+    CHECK(s.packets == 5000 + static_cast<std::uint64_t>(performed));
+    // The flooder: a second's burst of 1000, and 1000 a second refilled over the 1 s (less one
+    // packet's time) it sent for: 1999 pass.
+    CHECK(s.flooded == 5000 - 1999);
+    CHECK(s.frames == 1999 + static_cast<std::uint64_t>(performed));
+    const auto m = in.messages();
+    CHECK(std::count(m.begin(), m.end(), "packet dropped for flooding: 127.0.0.1:4000 sent more than 1000 a second (a burst of up to a second's worth passes)") == 1);
 }
 
 TEST_CASE("over loopback UDP and TCP, each sender with its own header") {
@@ -278,6 +306,42 @@ TEST_CASE("over loopback UDP and TCP, each sender with its own header") {
         CHECK(in.stats().malformed == 0);
         CHECK(in.stats().senders == 2);
     }
+}
+
+TEST_CASE("TCP: a line too long is oversized by its whole length and a last line without its newline counts and a connection beyond the limit is a packet dropped") {
+    LiveMixer mixer(face().profile);
+    LiveInputOptions o;
+    o.maxPacket = 1000;
+    o.maxSenders = 2;
+    LiveInput in("ascii", ascii(), parseEndpoint("tcp://127.0.0.1:0", 0), o);
+    in.addTarget(target(mixer));
+    in.start();
+    const Endpoint at = in.bound();
+    {
+        auto a = std::make_unique<Sender>(at);
+        Sender b(at);
+        // A line of 5000 characters and its newline: 5001 bytes, told as such.
+        a->send("mouth.open\n" + std::string(5000, '7') + "\n0.5\n");
+        b.send("gaze.x=0.25\n");
+        REQUIRE(eventually([&] { return in.stats().frames == 2 && in.stats().oversized == 1; }));
+        {
+            // A third connection while both are heard: closed, and one packet dropped as flooding.
+            Sender c(at);
+            REQUIRE(eventually([&] { return in.stats().flooded == 1; }));
+        }
+        CHECK(in.stats().packets == 5);
+        // The last line without its newline, then the connection closes: the line counts.
+        a->send("0.75");
+        a.reset();
+        REQUIRE(eventually([&] { return in.stats().frames == 3; }));
+    }
+    in.stop();
+    CHECK(mixer.snapshot().get("mouth.open") == 0.75);
+    CHECK(in.stats().packets == 6);
+    CHECK(in.stats().malformed == 0);
+    const auto m = in.messages();
+    CHECK(std::count(m.begin(), m.end(), "oversized packet dropped: 5001 bytes, over the 1000 this input takes") == 1);
+    CHECK(std::count(m.begin(), m.end(), "a connection beyond the 2 this input takes was closed (counted as flooding) until one is quiet for 2 s") == 1);
 }
 
 TEST_CASE("a UDP sender beyond the limit is turned away; the senders already heard keep their headers") {

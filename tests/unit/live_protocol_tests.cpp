@@ -167,14 +167,27 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
         {"a\xed\xa0\x80 b\n", "not UTF-8"},
         {"a\xf4\x90\x80\x80 b\n", "not UTF-8"},
         {"caf\xe9 b\n", "not UTF-8"},
-        // Rows whose first cell is not a number we read: never headers of numbers.
-        {"nan 0.2\n", "'nan' reads as a number, not a channel name"},
-        {"inf 0.2\n", "'inf' reads as a number"},
-        {"0x1p-2 0.2\n", "'0x1p-2' reads as a number"},
-        // A decimal comma is named for what it is, not the next cell.
-        {"1,5 0.2\n", "'1,5' reads as a number, not a channel name (is it a row of values? values are written with a decimal point)"},
-        {"-12,25 0.2\n", "'-12,25' reads as a number"},
-        {"1,5=2\n", "'1,5' reads as a number"},
+        // Rows whose first cell is not a number we read: never headers of numbers, and the
+        // reason names that cell and says what is wrong with it.
+        {"nan 0.2\n", "'nan' is neither a channel name nor a number: nan and inf are not values"},
+        {"-inf 0.2\n", "'-inf' is neither a channel name nor a number: nan and inf are not values"},
+        {"0x1p-2 0.2\n", "'0x1p-2' is neither a channel name nor a number: hexadecimal numbers are not values"},
+        {"1,5 0.2\n", "'1,5' is neither a channel name nor a number: values are written with a decimal point, not a comma"},
+        {"-12,25 0.2\n", "'-12,25' is neither a channel name nor a number: values are written with a decimal point"},
+        {"1e400 0\n", "'1e400' is neither a channel name nor a number: it is beyond the range of numbers a value holds"},
+        {"1e-400 0\n", "'1e-400' is neither a channel name nor a number: it is beyond the range"},
+        // A header cell that is a number after a first cell that is neither.
+        {"abc 0.2\n", "'0.2' reads as a number, not a channel name (is it a row of values? its first cell 'abc' is not a number)"},
+        {"1,5=2\n", "'1,5' reads as a number, not a channel name"},
+        // Values as other programs write them, in a row and in pairs.
+        {"a b\n1 1e400\n", "'1e400' is not a number: it is beyond the range"},
+        {"a=0,5\n", "'0,5' is not a number: values are written with a decimal point, not a comma (in a=…)"},
+        // A channel given twice in pairs, as in a header.
+        {"a=1 b=2 a=0\n", "channel 'a' is given twice in the line"},
+        // A bare carriage return inside a line (only CRLF's ends one).
+        {"mouth.open\rgaze.x\n", "a control character in a line of text"},
+        // A name too long says so.
+        {std::string(257, 'n') + " b\n", "a channel name is at most 256 characters, this one 257"},
         {"0.5=1\n", "'0.5' reads as a number, not a channel name"},
     };
     for (const auto& [packet, why] : bad) {
@@ -190,6 +203,16 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
     Sink s;
     // Commas in names that are not numbers stay names.
     CHECK(decode(*d, text("p,1 1,q 1,2,3\n"), s) == LiveDecode::Consumed);
+    // A byte order mark before a header is not part of its first name; CRLF ends a line.
+    {
+        auto bom = protocol("ascii").createDecoder();
+        Sink b;
+        CHECK(decode(*bom, text("\xEF\xBB\xBFmouth.open gaze.x\r\n0.5 0.25\r\n"), b) == LiveDecode::Frames);
+        REQUIRE(b.frames.size() == 1);
+        CHECK(b.frames[0].channels == std::vector<std::string>{"mouth.open", "gaze.x"});
+        CHECK(b.frames[0]["mouth.open"] == 0.5);
+        CHECK(b.frames[0]["gaze.x"] == 0.25);
+    }
     CHECK(decode(*d, text("a b\n1 2\n"), s) == LiveDecode::Frames);
     CHECK(decode(*d, text("1 2 3\n"), s) == LiveDecode::Malformed);
     CHECK(decode(*d, text("3 4\n"), s) == LiveDecode::Frames);

@@ -11,26 +11,20 @@
 #include <wx/image.h>
 #include <wx/msgdlg.h>
 
+#include <cstdlib>
 #include <iostream>
 
 namespace {
+
+// The command line, read before wx starts: --help and usage mistakes are answered without a
+// display, with the exit codes `chartoon` uses (0, and 2 for a mistake).
+chartoon::player::PlayRequest request;
 
 class PlayerApp : public wxApp {
 public:
     bool OnInit() override {
         SetAppName("chartoon-player");
         wxInitAllImageHandlers();
-        CLI::App cli{"chartoon-player — the CharToon Face Player"};
-        chartoon::player::PlayRequest request;
-        chartoon::player::addPlayOptions(cli, request);
-        std::vector<std::string> args;
-        for (int i = argc - 1; i >= 1; --i) args.push_back(argv[i].utf8_string());
-        try {
-            cli.parse(args);
-        } catch (const CLI::ParseError& e) {
-            exitCode_ = cli.exit(e) == 0 ? 0 : 2;
-            return false;
-        }
         try {
             chartoon::loadPlugins(registry_, chartoon::defaultPluginDirectories());
             chartoon::Diagnostics warnings;
@@ -58,22 +52,51 @@ public:
             if (!frame->soundProblem().empty()) std::cerr << "chartoon-player: warning: " << frame->soundProblem() << "\n";
         } catch (const std::exception& e) {
             std::cerr << "chartoon-player: " << e.what() << "\n";
-            exitCode_ = 1;
+            exitCode = 1;
             return false;
         }
+        started = true;
         return true;
     }
-    int OnExit() override { return exitCode_; }
-    int OnRun() override {
-        const int r = wxApp::OnRun();
-        return exitCode_ ? exitCode_ : r;
-    }
+
+    static inline int exitCode = 0;
+    static inline bool started = false;
 
 private:
     chartoon::Registry registry_;
-    int exitCode_ = 0;
 };
 
 } // namespace
 
-wxIMPLEMENT_APP(PlayerApp);
+wxIMPLEMENT_APP_NO_MAIN(PlayerApp);
+
+int main(int argc, char** argv) {
+    CLI::App cli{"chartoon-player — the CharToon Face Player: the same arguments as `chartoon play` without --headless"};
+    cli.name("chartoon-player");
+    chartoon::player::addPlayOptions(cli, request);
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return cli.exit(e) == 0 ? 0 : 2;
+    }
+    try {
+        chartoon::player::checkOptions(request); // options that do not go together
+    } catch (const chartoon::Error& e) {
+        std::cerr << "chartoon-player: " << e.what() << "\n";
+        return 2;
+    }
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!display || !*display) && (!wayland || !*wayland)) {
+        std::cerr << "chartoon-player: no display to open the window on (DISPLAY is not set); `chartoon play --headless` plays without a window\n";
+        return 1;
+    }
+    const int r = wxEntry(argc, argv);
+    if (PlayerApp::exitCode) return PlayerApp::exitCode;
+    if (!PlayerApp::started) {
+        // wx could not start (it said why): most often a display that cannot be opened.
+        std::cerr << "chartoon-player: the window could not be opened on display '" << (display ? display : "") << "'; `chartoon play --headless` plays without a window\n";
+        return 1;
+    }
+    return r;
+}

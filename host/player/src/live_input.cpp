@@ -29,7 +29,12 @@ struct Sender {
     // TCP: the connection and the bytes of a line not yet ended.
     int fd = -1;
     std::string pending;
-    bool skipping = false; // inside an oversized line, until its end
+    bool skipping = false;     // inside an oversized line, until its end
+    std::size_t skipped = 0;   // its bytes so far
+    // Each sender's own rate limit: one that floods does not silence the others.
+    double tokens = 0;
+    LiveClock::time_point refilled{};
+    std::string floodReason; // made once: a flood is many packets, each told this
 };
 
 std::uint64_t senderKey(const sockaddr_in& a) {
@@ -50,21 +55,21 @@ struct LiveInput::Impl final : LiveFrameSink {
     std::atomic<bool> stopping{false};
     std::atomic<std::uint64_t> packets{0}, frames{0}, malformed{0}, truncated{0}, oversized{0}, flooded{0}, senderCount{0};
     std::atomic<LiveClock::rep> lastPacket{0};
-    double tokens = 0;
-    LiveClock::time_point refilled{};
     mutable std::mutex messagesMutex;
     std::vector<std::string> messages;
     std::map<std::string, int> problemCounts;
     std::vector<std::pair<std::string, std::string>> latest; // each kind of drop's last reason, in the order first seen
     std::string problem;
 
-    // Made once: a flood is many packets, each told this.
-    const std::string floodReason;
+    Impl(const LiveSourceType& t, Endpoint e, LiveInputOptions o) : type(t), endpoint(std::move(e)), options(o) {}
 
-    Impl(const LiveSourceType& t, Endpoint e, LiveInputOptions o)
-        : type(t), endpoint(std::move(e)), options(o), tokens(o.maxPacketsPerSecond),
-          floodReason("packet dropped for flooding: more than " + std::to_string(static_cast<long long>(o.maxPacketsPerSecond)) +
-                      " a second (a burst of up to a second's worth passes)") {}
+    // For messages: a UDP sender's address and port, a TCP connection's number.
+    std::string senderName(std::uint64_t key) const {
+        if (endpoint.transport == "tcp") return "connection " + std::to_string(key);
+        const auto ip = static_cast<std::uint32_t>(key >> 16);
+        return std::to_string(ip >> 24) + "." + std::to_string((ip >> 16) & 255) + "." + std::to_string((ip >> 8) & 255) + "." +
+               std::to_string(ip & 255) + ":" + std::to_string(key & 0xffff);
+    }
 
     void note(const std::string& m) {
         std::lock_guard lock(messagesMutex);
@@ -76,16 +81,17 @@ struct LiveInput::Impl final : LiveFrameSink {
         for (auto& b : bindings) b->frame(f);
     }
 
-    // A token bucket: a steady stream up to the limit passes, a burst of up to a second's worth too.
-    bool admit(LiveClock::time_point now) {
+    // A token bucket per sender: a steady stream up to the limit passes, a burst of up to a
+    // second's worth too.
+    bool admit(Sender& s, LiveClock::time_point now) const {
         if (options.maxPacketsPerSecond <= 0) return true;
-        if (refilled != LiveClock::time_point{}) {
-            tokens = std::min(options.maxPacketsPerSecond,
-                              tokens + std::chrono::duration<double>(now - refilled).count() * options.maxPacketsPerSecond);
+        if (s.refilled != LiveClock::time_point{}) {
+            s.tokens = std::min(options.maxPacketsPerSecond,
+                                s.tokens + std::chrono::duration<double>(now - s.refilled).count() * options.maxPacketsPerSecond);
         }
-        refilled = now;
-        if (tokens < 1) return false;
-        tokens -= 1;
+        s.refilled = now;
+        if (s.tokens < 1) return false;
+        s.tokens -= 1;
         return true;
     }
 
@@ -119,6 +125,9 @@ struct LiveInput::Impl final : LiveFrameSink {
         Sender s;
         s.decoder = type.createDecoder();
         s.lastSeen = now;
+        s.tokens = options.maxPacketsPerSecond;
+        s.floodReason = "packet dropped for flooding: " + senderName(key) + " sent more than " +
+                        std::to_string(static_cast<long long>(options.maxPacketsPerSecond)) + " a second (a burst of up to a second's worth passes)";
         ++senderCount;
         return &senders.emplace(key, std::move(s)).first->second;
     }
@@ -168,14 +177,14 @@ struct LiveInput::Impl final : LiveFrameSink {
                                      " this input takes");
             return;
         }
-        if (!admit(now)) {
-            ++flooded;
-            explain("flooding", floodReason);
-            return;
-        }
         Sender* sender = senderFor(key, now);
         if (!sender) {
             ++flooded;
+            return;
+        }
+        if (!admit(*sender, now)) {
+            ++flooded;
+            explain("flooding", sender->floodReason);
             return;
         }
         decode(*sender, bytes, now);
@@ -248,13 +257,18 @@ struct LiveInput::Impl final : LiveFrameSink {
                         // A connection that has said nothing for a while gives way to a new one.
                         auto idle = std::min_element(senders.begin(), senders.end(), [](const auto& a, const auto& b) { return a.second.lastSeen < b.second.lastSeen; });
                         if (idle != senders.end() && now - idle->second.lastSeen > std::chrono::seconds(2)) {
+                            note("a connection quiet for over 2 s was closed to make room for a new one (an input takes " +
+                                 std::to_string(options.maxSenders) + ")");
                             ::close(idle->second.fd);
                             senders.erase(idle);
                             full = false;
                         }
                     }
                     if (full) {
+                        // Counted as a packet too, so that the drops stay part of the total.
                         ::close(c);
+                        ++packets;
+                        lastPacket = now.time_since_epoch().count();
                         ++flooded;
                         explain("connections", "a connection beyond the " + std::to_string(options.maxSenders) +
                                                    " this input takes was closed (counted as flooding) until one is quiet for 2 s");
@@ -271,6 +285,7 @@ struct LiveInput::Impl final : LiveFrameSink {
                 if (it == senders.end()) continue;
                 const ssize_t n = ::recv(it->second.fd, buffer.data(), buffer.size(), 0);
                 if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
+                    endStream(it->second, keys[i]);
                     ::close(it->second.fd);
                     senders.erase(it);
                     continue;
@@ -280,14 +295,18 @@ struct LiveInput::Impl final : LiveFrameSink {
         }
     }
 
-    // A stream is split into lines; each line is one packet.
+    // A stream is split into lines; each line is one packet. A line too long is skipped to its
+    // end and then counted oversized with its whole length.
     void readStream(Sender& s, std::span<const unsigned char> bytes, std::uint64_t key) {
         const auto now = LiveClock::now();
         for (unsigned char c : bytes) {
             if (c != '\n') {
-                if (s.skipping) continue;
+                if (s.skipping) {
+                    ++s.skipped;
+                    continue;
+                }
                 if (s.pending.size() >= options.maxPacket) {
-                    arrive({}, s.pending.size() + 1, now, key);
+                    s.skipped = s.pending.size() + 1;
                     s.pending.clear();
                     s.skipping = true;
                     continue;
@@ -297,12 +316,21 @@ struct LiveInput::Impl final : LiveFrameSink {
             }
             if (s.skipping) {
                 s.skipping = false;
+                arrive({}, s.skipped + 1, now, key);
                 continue;
             }
             s.pending.push_back('\n');
             arrive(std::span(reinterpret_cast<const unsigned char*>(s.pending.data()), s.pending.size()), s.pending.size(), now, key);
             s.pending.clear();
         }
+    }
+
+    // A connection that closes: its last line counts even without its newline.
+    void endStream(Sender& s, std::uint64_t key) {
+        if (s.skipping) arrive({}, s.skipped, LiveClock::now(), key);
+        else if (!s.pending.empty()) readStream(s, std::span(reinterpret_cast<const unsigned char*>("\n"), 1), key);
+        s.skipping = false;
+        s.pending.clear();
     }
 };
 

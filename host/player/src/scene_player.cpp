@@ -124,6 +124,12 @@ struct ScenePlayer::Impl {
         Endpoint e = parseEndpoint(o != options.inputEndpoints.end() ? o->second : in.listen, type->defaultPort);
         // --listen for a scene gives the address every input listens on (its port is the input's).
         if (!options.listenHost.empty()) e.host = parseEndpoint(options.listenHost, 0).host;
+        // Two inputs on one port: said with both names, not as the socket's "address in use".
+        for (const auto& other : inputs) {
+            const Endpoint& b = other->bound();
+            if (e.port != 0 && b.port == e.port && b.transport == e.transport && (b.host == e.host || b.host == "0.0.0.0" || e.host == "0.0.0.0"))
+                throw Error("input '" + in.id + "' would listen on " + e.text() + ", where input '" + other->name() + "' listens", scene.file, in.line);
+        }
         inputIndex.emplace(in.id, inputs.size());
         inputs.push_back(std::make_unique<LiveInput>(in.id, *type, e, options.live));
         latency.push_back(std::make_unique<LatencySamples>());
