@@ -33,7 +33,7 @@ public:
     LiveLinkDecoder() : values_(liveLinkChannels().size()) {}
 
     LiveDecode decode(std::span<const unsigned char> packet, LiveFrameSink& sink, std::string* problem) override {
-        auto fail = [&](LiveDecode d, const char* why) {
+        auto fail = [&](LiveDecode d, const std::string& why) {
             if (problem) *problem = why;
             return d;
         };
@@ -58,7 +58,10 @@ public:
         // The app sends the header and frame time alone while it has lost the face: no frame.
         if (r.left() == 0) return LiveDecode::Consumed;
         r.u8(count);
-        if (count > values_.size()) return fail(LiveDecode::Malformed, "more than 61 blendshapes");
+        // The app sends 61 values, or the 52 blendshapes alone: another count is no Live Link Face
+        // packet (a blendshape taken for another would move the wrong part of the face).
+        if (count != values_.size() && count != 52)
+            return fail(LiveDecode::Malformed, "a Live Link Face packet holds 61 values (52 without the rotations), not " + std::to_string(count));
         if (r.left() < 4u * count) return fail(LiveDecode::Truncated, "the packet ends in the blendshapes");
         if (r.left() > 4u * count) return fail(LiveDecode::Malformed, "bytes after the blendshapes");
         for (std::size_t i = 0; i < count; ++i) {

@@ -7,6 +7,21 @@
 namespace chartoon::live {
 namespace {
 
+// What liblo's reader says when it refuses a message (its error numbers, lo_errors.h, as
+// lo_message_deserialise gives them), for a sender's developer to read.
+std::string loProblem(int code) {
+    switch (code) {
+    case LO_ESIZE: return "its arguments do not fill the message (bytes left over, or too few for the type tags)";
+    case LO_EINVALIDPATH: return "an address not ended by a zero and padded to 4 bytes";
+    case LO_ENOTYPE: return "no type tag string after the address";
+    case LO_EINVALIDTYPE: return "a type tag string not ended by a zero and padded to 4 bytes";
+    case LO_EBADTYPE: return "a type tag string that does not start with ','";
+    case LO_EINVALIDARG: return "an argument that does not fit the message or is of no OSC type";
+    case LO_EALLOC: return "out of memory";
+    default: return "error " + std::to_string(code);
+    }
+}
+
 constexpr int maxDepth = 8;
 
 std::uint32_t bigEndian32(const unsigned char* p) {
@@ -37,7 +52,7 @@ bool walk(std::span<const unsigned char> bytes, int depth, const std::function<v
     int result = 0;
     std::unique_ptr<std::remove_pointer_t<lo_message>, void (*)(lo_message)> m(
         lo_message_deserialise(scratch.data(), scratch.size(), &result), lo_message_free);
-    if (!m) return problem = "an OSC message liblo cannot read (error " + std::to_string(result) + ")", false;
+    if (!m) return problem = "an OSC message liblo cannot read: " + loProblem(result), false;
     // The path is the first string of the message, checked by liblo to end inside it.
     message(reinterpret_cast<const char*>(scratch.data()), m.get());
     return true;

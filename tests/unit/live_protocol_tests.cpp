@@ -321,6 +321,12 @@ TEST_CASE("Live Link Face: broken packets are truncated or malformed, a header a
     short52[75] = 52;
     CHECK(d->decode(short52, s, nullptr) == LiveDecode::Frames);
     CHECK(std::isnan(s.frames.back()["HeadYaw"]));
+    // Any other count is no packet the app sends: the values would be taken for the wrong shapes.
+    Bytes short30(good.begin(), good.begin() + 76 + 30 * 4);
+    short30[75] = 30;
+    std::string problem;
+    CHECK(d->decode(short30, s, &problem) == LiveDecode::Malformed);
+    CHECK(problem == "a Live Link Face packet holds 61 values (52 without the rotations), not 30");
 }
 
 TEST_CASE("Live Link Face: the encoder's packets have the app's layout and read back") {
@@ -511,6 +517,13 @@ TEST_CASE("VMC: what is not OSC, or not VMC's arguments, is malformed") {
     Bytes cut = oscBundle({oscMessage("/VMC/Ext/Blend/Apply", "", {}, {})});
     cut.pop_back();
     CHECK(decode(*d, cut, s, &problem) == LiveDecode::Malformed);
+    // What liblo refuses is said in words, not its error number.
+    CHECK(decode(*d, text(std::string("/a\0\0ff\0\0", 8)), s, &problem) == LiveDecode::Malformed);
+    CHECK(problem == "an OSC message liblo cannot read: a type tag string that does not start with ','");
+    Bytes longer = oscMessage("/VMC/Ext/Blend/Apply", "", {}, {});
+    longer.insert(longer.end(), 4, 0);
+    CHECK(decode(*d, longer, s, &problem) == LiveDecode::Malformed);
+    CHECK(problem == "an OSC message liblo cannot read: its arguments do not fill the message (bytes left over, or too few for the type tags)");
     Bytes huge = oscBundle({});
     be32(huge, 0x7ffffff0);
     CHECK(decode(*d, huge, s, &problem) == LiveDecode::Malformed);
