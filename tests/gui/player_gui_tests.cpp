@@ -117,6 +117,14 @@ TEST_CASE("the overlay is toggled with O; Space pauses, Home goes to the start")
     CHECK(px[0] + px[1] + px[2] < 3 * 90);
     const auto lines = overlayLines(w.frame->player(), {60, 0, 0, false});
     CHECK_THAT(lines.front(), Catch::Contains("fps") && Catch::Contains("dropped") && Catch::Contains("paused"));
+    // Frames drawn at once for packets are told apart from the rate's.
+    CHECK(overlayLines(w.frame->player(), {60, 0, 0, true, 60}).front() == "60.0 fps   0 dropped   playing 0.00 s");
+    CHECK(overlayLines(w.frame->player(), {60, 0, 0, true, 110}).front() ==
+          "60.0 fps   0 dropped   playing 0.00 s   (110 drawn a second, with those for packets)");
+    // The rate is in the status bar.
+    CHECK(keyUntil('3', [&] { return w.frame->GetStatusBar()->GetStatusText(0).utf8_string().find("2×") != std::string::npos; }));
+    CHECK(keyUntil('1', [&] { return w.frame->GetStatusBar()->GetStatusText(0).utf8_string().find("½×") != std::string::npos; }));
+    CHECK(keyUntil('2', [&] { return w.frame->GetStatusBar()->GetStatusText(0).utf8_string().find("×") == std::string::npos; }));
     CHECK(keyUntil('o', [&] { return !w.frame->overlayShown(); }));
     CHECK(differingPixels(with, w.frame->view().shown()) > 100);
     // Paused, nothing advances.

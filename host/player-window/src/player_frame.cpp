@@ -1,6 +1,7 @@
 #include "player_frame.hpp"
 
 #include <chartoon/wx/raster_to_wx.hpp>
+#include <chartoon/xml.hpp>
 
 #include <cairo.h>
 
@@ -165,6 +166,7 @@ void PlayerFrame::setRate(double rate) {
     clock_->setRate(rate);
     const int id = rate < 1 ? HalfRate : rate > 1 ? DoubleRate : NormalRate;
     if (auto* item = GetMenuBar() ? GetMenuBar()->FindItem(id) : nullptr) item->Check();
+    updateStatus(clock_->time());
 }
 
 void PlayerFrame::setOverlay(bool on) {
@@ -199,7 +201,9 @@ void PlayerFrame::step() {
     seenPackets_ = packets;
     // Paused, a scene without live inputs does not change: nothing to draw.
     if (!clock_->playing() && !player_->hasLiveInputs() && !newPacket) return;
+    onTick_ = newTick;
     draw(clock_->time());
+    onTick_ = false;
 }
 
 void PlayerFrame::draw(double t) {
@@ -213,9 +217,11 @@ void PlayerFrame::draw(double t) {
     player_->paintChanges(canvas_, box.scale);
     const auto now = player::LiveClock::now();
     recent_.push_back(now);
-    while (!recent_.empty() && now - recent_.front() > std::chrono::seconds(1)) recent_.erase(recent_.begin());
+    if (onTick_) ticked_.push_back(now);
+    for (auto* q : {&recent_, &ticked_})
+        while (!q->empty() && now - q->front() > std::chrono::seconds(1)) q->pop_front();
     if (overlay_) {
-        FrameRate r{static_cast<double>(recent_.size()), dropped_, t, clock_->playing()};
+        FrameRate r{static_cast<double>(ticked_.size()), dropped_, t, clock_->playing(), static_cast<double>(recent_.size())};
         cairo_t* cr = cairo_create(canvas_.surface());
         auto lines = overlayLines(*player_, r);
         if (web_) {
@@ -237,8 +243,11 @@ void PlayerFrame::draw(double t) {
 
 void PlayerFrame::updateStatus(double t) {
     char buf[96];
-    if (clock_->duration() > 0) std::snprintf(buf, sizeof buf, "%s  %.2f / %.2f s%s", clock_->playing() ? "▶" : "‖", t, clock_->duration(), clock_->loop() ? "  loop" : "");
-    else std::snprintf(buf, sizeof buf, "%s  %.2f s  live", clock_->playing() ? "▶" : "‖", t);
+    const double rate = clock_->rate();
+    const std::string speed = rate == 1 ? "" : rate == 0.5 ? "  ½×" : "  " + formatNumber(rate) + "×";
+    if (clock_->duration() > 0)
+        std::snprintf(buf, sizeof buf, "%s  %.2f / %.2f s%s%s", clock_->playing() ? "▶" : "‖", t, clock_->duration(), clock_->loop() ? "  loop" : "", speed.c_str());
+    else std::snprintf(buf, sizeof buf, "%s  %.2f s  live%s", clock_->playing() ? "▶" : "‖", t, speed.c_str());
     SetStatusText(wxString::FromUTF8(buf), 0);
     if (slider_ && !sliding_ && clock_->duration() > 0) slider_->SetValue(static_cast<int>(std::lround(t / clock_->duration() * sliderSteps)));
 }

@@ -14,6 +14,7 @@
 #include <wx/slider.h>
 #include <wx/timer.h>
 
+#include <deque>
 #include <memory>
 
 namespace chartoon::playerui {
@@ -68,7 +69,8 @@ private:
     long lastTick_ = -1;
     player::LiveClock::time_point started_;
     std::size_t shown_ = 0, dropped_ = 0;
-    std::vector<player::LiveClock::time_point> recent_; // when the last frames were shown, for fps
+    std::deque<player::LiveClock::time_point> recent_, ticked_; // when the last frames were drawn (all, and on ticks), for fps
+    bool onTick_ = false; // the frame being drawn is a tick's
     bool sliding_ = false;
     std::unique_ptr<websocket::FrameServer> web_;
 };

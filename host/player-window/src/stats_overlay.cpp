@@ -13,6 +13,11 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
     char buf[256];
     std::snprintf(buf, sizeof buf, "%.1f fps   %zu dropped   %s %.2f s", rate.fps, rate.dropped, rate.playing ? "playing" : "paused", rate.time);
     lines.emplace_back(buf);
+    // Frames drawn at once for packets, between the ticks, are not frames of the rate.
+    if (rate.drawn > rate.fps + 0.5) {
+        std::snprintf(buf, sizeof buf, "   (%.0f drawn a second, with those for packets)", rate.drawn);
+        lines.front() += buf;
+    }
     for (const auto& v : player.inputs()) {
         const auto s = v.input->stats();
         std::snprintf(buf, sizeof buf, "%s (%s %s): %llu packets, %llu dropped", v.input->name().c_str(), v.input->type().protocol.c_str(),

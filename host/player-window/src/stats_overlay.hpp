@@ -12,10 +12,11 @@ typedef struct _cairo cairo_t;
 namespace chartoon::playerui {
 
 struct FrameRate {
-    double fps = 0;        // frames shown per second, over the last second
+    double fps = 0;        // frames shown on the clock's ticks per second, over the last second
     std::size_t dropped = 0;
     double time = 0;       // play time
     bool playing = false;
+    double drawn = 0;      // frames drawn per second: the ticks' and those drawn at once for packets
 };
 
 // The overlay's lines of text, top to bottom.
