@@ -38,17 +38,21 @@ struct PlayOptions {
 };
 
 std::atomic<bool> stopRequested{false};
+
+// "1 packet", "2 packets".
+std::string counted(std::uint64_t n, const std::string& what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
 void requestStop(int) { stopRequested = true; }
 
 void printStats(const player::ScenePlayer& p, const player::PlayLoopStats& s, std::ostream& out) {
     out << std::fixed << std::setprecision(1);
-    out << "frames: " << s.ticks << " at " << (s.seconds > 0 ? static_cast<double>(s.ticks) / s.seconds : 0.0) << " fps, "
+    // n ticks span n − 1 frame times (the first at 0 s).
+    out << "frames: " << s.ticks << " at " << (s.seconds > 0 && s.ticks > 1 ? static_cast<double>(s.ticks - 1) / s.seconds : 0.0) << " fps, "
         << s.dropped << " dropped, " << s.drawn << " drawn, busy " << (s.seconds > 0 ? 100 * s.busySeconds / s.seconds : 0.0)
         << "% of " << s.seconds << " s\n";
     for (const auto& v : p.inputs()) {
         const auto st = v.input->stats();
         out << "input " << v.input->name() << " (" << v.input->type().protocol << " on " << v.input->bound().text() << "): "
-            << st.packets << " packets, " << st.frames << " frames, dropped " << st.malformed << " malformed, " << st.truncated
+            << counted(st.packets, "packet") << ", " << counted(st.frames, "frame") << ", dropped " << st.malformed << " malformed, " << st.truncated
             << " truncated, " << st.oversized << " oversized, " << st.flooded << " flooding";
         if (v.latency->count() > 0)
             out << std::setprecision(2) << "; latency median " << 1000 * v.latency->median() << " ms, p99 " << 1000 * v.latency->quantile(0.99)

@@ -76,7 +76,9 @@ public:
             if (n < 0) {
                 if (errno == EINTR) continue;
                 if (!tcp_ && errno == ECONNREFUSED) return false;
-                throw UserError(std::string("sending failed: ") + std::strerror(errno));
+                // Not the command line's mistake: the other end went (exit 1, not 2).
+                if (tcp_ && (errno == EPIPE || errno == ECONNRESET)) throw Error("the player closed the connection");
+                throw Error(std::string("sending failed: ") + std::strerror(errno));
             }
             off += static_cast<std::size_t>(n);
             if (!tcp_ || p.empty()) break;
@@ -103,6 +105,7 @@ Action addSendCommand(CLI::App& app) {
     cmd->add_option("--duration", o->duration, "Stop after this many seconds");
     cmd->add_flag("-q,--quiet", o->quiet, "No summary");
     return [o, cmd] {
+        if (cmd->count("--duration") > 0 && !(o->duration >= 0)) throw UserError("--duration is 0 or more seconds");
         // Given, it is checked (0 included: it is not "the default").
         if ((cmd->count("--rate") > 0 || o->rate != 0) && !(o->rate >= 0.001 && o->rate <= 1000))
             throw UserError("--rate must be from 0.001 to 1000 frames a second");
@@ -142,7 +145,15 @@ Action addSendCommand(CLI::App& app) {
             std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period * static_cast<double>(k)));
             encoder->encode(static_cast<double>(i) / frames.fps, frames.rows[i], packets);
             for (const auto& p : packets) {
-                if (!connection.send(p)) ++refused;
+                bool delivered;
+                try {
+                    delivered = connection.send(p);
+                } catch (const Error& e) {
+                    std::signal(SIGINT, previousInt);
+                    std::signal(SIGTERM, previousTerm);
+                    throw Error(std::string(e.what()) + " after " + std::to_string(sent) + " frames");
+                }
+                if (!delivered) ++refused;
                 ++packetCount;
                 bytes += p.size();
             }
@@ -154,7 +165,11 @@ Action addSendCommand(CLI::App& app) {
         if (!o->quiet)
             std::cerr << "sent " << sent << " frames (" << packetCount << " packets, " << bytes << " bytes) of " << o->file << " as "
                       << type->protocol << " to " << to.text() << " in " << formatNumber(std::round(seconds * 100) / 100) << " s at "
-                      << formatNumber(frames.fps) << " fps" << (refused ? ", " + std::to_string(refused) + " refused (nothing was listening)" : "") << "\n";
+                      << formatNumber(frames.fps) << " fps"
+                      // The system tells of a datagram nobody took only on a later send, so the
+                      // count is of refusals seen, not of packets lost.
+                      << (refused ? "; nothing was listening there for some or all of the time (" + std::to_string(refused) + " sends refused)" : "")
+                      << "\n";
         return 0;
     };
 }

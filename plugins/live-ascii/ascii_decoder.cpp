@@ -105,7 +105,8 @@ private:
     Line row(LiveFrameSink& sink, std::string& why) {
         if (!haveHeader_) return bad(why, "a row of values before any header naming the channels");
         if (cells_.size() != columns_.size())
-            return bad(why, "a row of " + std::to_string(cells_.size()) + " values under a header of " + std::to_string(columns_.size()));
+            return bad(why, "a row of " + std::to_string(cells_.size()) + (cells_.size() == 1 ? " value" : " values") + " under a header of " +
+                                std::to_string(columns_.size()));
         std::fill(values_.begin(), values_.end(), unset);
         double time = unset;
         for (std::size_t i = 0; i < cells_.size(); ++i) {

@@ -57,6 +57,10 @@ fs::path resolveLinks(const fs::path& named) {
     for (int hops = 0; hops < 40; ++hops) {
         std::error_code ec;
         if (!fs::is_symlink(fs::symlink_status(p, ec))) return p;
+        // A link to a pipe, socket or device (/dev/stdout, /proc/self/fd/1 → "pipe:[…]") is
+        // written through as it is: its target may be no path at all.
+        const fs::file_status through = fs::status(p, ec);
+        if (!ec && fs::exists(through) && !fs::is_regular_file(through) && !fs::is_directory(through)) return p;
         fs::path to = fs::read_symlink(p, ec);
         if (ec) throw Error("cannot follow the link: " + ec.message(), named.string());
         p = to.is_absolute() ? to : p.parent_path() / to;

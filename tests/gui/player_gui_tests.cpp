@@ -213,7 +213,7 @@ TEST_CASE("a live packet shows in the window at once") {
     CHECK(w.frame->player().values(0).get("mouth.open") == 1);
     CHECK(views[0].input->stats().frames == 1);
     CHECK(differingPixels(before, w.frame->view().shown()) > 200);
-    CHECK_THAT(overlayLines(w.frame->player(), {}).at(1), Catch::Contains("1 packets, 0 dropped") && Catch::Contains("latency"));
+    CHECK_THAT(overlayLines(w.frame->player(), {}).at(1), Catch::Contains("1 packet, 0 dropped") && Catch::Contains("latency"));
     // A face played alone is named in the title for the face.
     CHECK(w.frame->GetTitle().utf8_string() == "CharToon Player — Default");
     // Two bad packets: the overlay says why, with the latest reason.

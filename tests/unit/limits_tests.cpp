@@ -227,6 +227,10 @@ TEST_CASE("saving keeps what the user had: links, modes, read-only files and dev
     // A device is written, not replaced.
     CHECK_NOTHROW(writeFileAtomically("/dev/null", "gone"));
     CHECK(fs::is_character_file("/dev/null"));
+    // Standard output through /dev/stdout, when it is a pipe (its /proc link names no path).
+    auto piped = test::runChartoon("profile " + q(face) + " -o /dev/stdout");
+    CHECK(piped.status == 0);
+    CHECK_THAT(piped.out, Catch::StartsWith("<?xml") && Catch::Contains("<chartoon-profile"));
     // No temporaries left behind.
     for (const auto& e : fs::directory_iterator(dir)) CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
 }

@@ -20,8 +20,8 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
     }
     for (const auto& v : player.inputs()) {
         const auto s = v.input->stats();
-        std::snprintf(buf, sizeof buf, "%s (%s %s): %llu packets, %llu dropped", v.input->name().c_str(), v.input->type().protocol.c_str(),
-                      v.input->bound().text().c_str(), static_cast<unsigned long long>(s.packets),
+        std::snprintf(buf, sizeof buf, "%s (%s %s): %llu packet%s, %llu dropped", v.input->name().c_str(), v.input->type().protocol.c_str(),
+                      v.input->bound().text().c_str(), static_cast<unsigned long long>(s.packets), s.packets == 1 ? "" : "s",
                       static_cast<unsigned long long>(s.dropped()));
         std::string line = buf;
         if (s.dropped() > 0) {
