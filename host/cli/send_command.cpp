@@ -151,7 +151,7 @@ Action addSendCommand(CLI::App& app) {
                 } catch (const Error& e) {
                     std::signal(SIGINT, previousInt);
                     std::signal(SIGTERM, previousTerm);
-                    throw Error(std::string(e.what()) + " after " + std::to_string(sent) + " frames");
+                    throw Error(std::string(e.what()) + " after " + std::to_string(sent) + " frames", to.text());
                 }
                 if (!delivered) ++refused;
                 ++packetCount;
