@@ -21,10 +21,12 @@
 #include <csignal>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <memory>
 
 namespace chartoon::cli {
@@ -114,6 +116,10 @@ Action addPlayCommand(CLI::App& app) {
         if (!o->headless) {
             if (!o->record.empty() || o->stats || cmd->count("--duration") > 0 || o->onPacket || o->noPaint)
                 throw UserError("--record, --stats, --duration, --on-packet and --no-draw are for --headless (the window shows its figures with O)");
+            const char* display = std::getenv("DISPLAY");
+            const char* wayland = std::getenv("WAYLAND_DISPLAY");
+            if ((!display || !*display) && (!wayland || !*wayland))
+                throw std::runtime_error("no display to open the player window on (DISPLAY is not set); --headless plays without a window");
             return openWindow(playArgc, playArgv);
         }
         if (cmd->count("--duration") > 0 && !(o->duration >= 0)) throw UserError("--duration is 0 or more seconds");

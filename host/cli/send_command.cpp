@@ -64,7 +64,8 @@ public:
         if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
             const std::string why = std::strerror(errno);
             ::close(fd_);
-            throw UserError("cannot reach " + e.text() + ": " + why + (tcp_ ? " (is the player listening there with tcp://?)" : ""));
+            // Nothing listening is not the command line's mistake (exit 1, as a connection lost is).
+            throw Error("cannot reach it: " + why + (tcp_ ? " (is the player listening there with tcp://?)" : ""), e.text());
         }
     }
     ~Connection() { ::close(fd_); }
@@ -163,7 +164,7 @@ Action addSendCommand(CLI::App& app) {
         std::signal(SIGTERM, previousTerm);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!o->quiet)
-            std::cerr << "sent " << sent << " frames (" << packetCount << " packets, " << bytes << " bytes) of " << o->file << " as "
+            std::cerr << "sent " << sent << (sent == 1 ? " frame (" : " frames (") << packetCount << (packetCount == 1 ? " packet, " : " packets, ") << bytes << " bytes) of " << o->file << " as "
                       << type->protocol << " to " << to.text() << " in " << formatNumber(std::round(seconds * 100) / 100) << " s at "
                       << formatNumber(frames.fps) << " fps"
                       // The system tells of a datagram nobody took only on a later send, so the

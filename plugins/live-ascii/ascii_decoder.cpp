@@ -55,7 +55,12 @@ private:
         // A carriage return ends a line (CRLF); anywhere else it is a control character.
         for (std::size_t i = 0; i < line.size(); ++i) {
             const auto c = static_cast<unsigned char>(line[i]);
-            if ((c < 0x20 && c != '\t' && !(c == '\r' && i + 1 == line.size())) || c == 0x7f) return bad(why, "a control character in a line of text");
+            if ((c < 0x20 && c != '\t' && !(c == '\r' && i + 1 == line.size())) || c == 0x7f) {
+                static const char hex[] = "0123456789abcdef";
+                const std::string at = " at character " + std::to_string(i + 1) + " of a line";
+                if (c == '\r') return bad(why, "a carriage return inside a line (only \\r\\n ends one)" + at);
+                return bad(why, std::string("a control character (0x") + hex[c >> 4] + hex[c & 15] + ")" + at);
+            }
         }
         if (!isUtf8(line)) return bad(why, "a line that is not UTF-8 text");
         if (!splitCells(line, cells_, maxChannels + 2)) return bad(why, "more than " + std::to_string(maxChannels) + " cells in a line");

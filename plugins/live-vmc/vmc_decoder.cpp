@@ -72,10 +72,12 @@ private:
         lo_arg** argv = lo_message_get_argv(m);
         const int argc = lo_message_get_argc(m);
         if (std::strcmp(path, "/VMC/Ext/Blend/Val") == 0) {
-            if (argc != 2 || types[0] != LO_STRING || std::isnan(number(static_cast<lo_type>(types[1]), argv[1])))
+            // The type tells a name and a number from other arguments; a NaN float is a number's
+            // type with no number in it, said as such.
+            if (argc != 2 || types[0] != LO_STRING || std::strchr("fdi", types[1]) == nullptr)
                 return fail("/VMC/Ext/Blend/Val takes a name and a number");
             const double v = number(static_cast<lo_type>(types[1]), argv[1]);
-            if (!std::isfinite(v)) return fail("a blendshape value that is not a number");
+            if (!std::isfinite(v)) return fail("a blendshape value that is not a finite number (NaN or infinite)");
             set(text(argv[0]), v);
         } else if (std::strcmp(path, "/VMC/Ext/Blend/Apply") == 0) {
             emit(sink);

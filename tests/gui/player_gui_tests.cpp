@@ -17,6 +17,8 @@
 #include <wx/image.h>
 #include <wx/uiaction.h>
 
+#include <cairo.h>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -120,7 +122,20 @@ TEST_CASE("the overlay is toggled with O; Space pauses, Home goes to the start")
     // Frames drawn at once for packets are told apart from the rate's.
     CHECK(overlayLines(w.frame->player(), {60, 0, 0, true, 60}).front() == "60.0 fps   0 dropped   playing 0.00 s");
     CHECK(overlayLines(w.frame->player(), {60, 0, 0, true, 110}).front() ==
-          "60.0 fps   0 dropped   playing 0.00 s   (110 drawn a second, with those for packets)");
+          "60.0 fps   0 dropped   playing 0.00 s   (110 drawn a second in all, for packets too)");
+    // In a narrow window a long line is broken between words, not cut off.
+    {
+        cairo_surface_t* narrow = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 300, 200);
+        cairo_t* cr = cairo_create(narrow);
+        const std::vector<std::string> longLine = {
+            "live (ascii udp://127.0.0.1:7000): 3 packets, 2 dropped (2 malformed, 0 truncated, 0 oversized, 0 flooding), latency 0.5 ms (p99 0.9 ms)"};
+        const PixelRect whole = drawOverlay(cr, longLine), fitted = drawOverlay(cr, longLine, 300);
+        CHECK(whole.x1 > 300);
+        CHECK(fitted.x1 <= 301); // the box and its antialiased edge
+        CHECK(fitted.y1 - fitted.y0 >= 3 * 17);
+        cairo_destroy(cr);
+        cairo_surface_destroy(narrow);
+    }
     // The rate is in the status bar.
     CHECK(keyUntil('3', [&] { return w.frame->GetStatusBar()->GetStatusText(0).utf8_string().find("2×") != std::string::npos; }));
     CHECK(keyUntil('1', [&] { return w.frame->GetStatusBar()->GetStatusText(0).utf8_string().find("½×") != std::string::npos; }));

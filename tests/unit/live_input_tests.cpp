@@ -341,7 +341,11 @@ TEST_CASE("TCP: a line too long is oversized by its whole length and a last line
     CHECK(in.stats().malformed == 0);
     const auto m = in.messages();
     CHECK(std::count(m.begin(), m.end(), "oversized packet dropped: 5001 bytes, over the 1000 this input takes") == 1);
-    CHECK(std::count(m.begin(), m.end(), "a connection beyond the 2 this input takes was closed (counted as flooding) until one is quiet for 2 s") == 1);
+    // Named by its peer's address, as a UDP sender is.
+    CHECK(std::count_if(m.begin(), m.end(), [](const std::string& x) {
+              return x.rfind("the connection from 127.0.0.1:", 0) == 0 &&
+                     x.find(", beyond the 2 this input takes, was closed (counted as flooding) until one is quiet for 2 s") != std::string::npos;
+          }) == 1);
 }
 
 TEST_CASE("a UDP sender beyond the limit is turned away; the senders already heard keep their headers") {
@@ -517,6 +521,8 @@ TEST_CASE("play and send: a protocol, a listening address, an input or a rate th
         {"play " + face + " --headless --duration -1", "--duration is 0 or more seconds"},
         {"play " + face + " --live ascii --headless --duration 0 --hold -2", "--hold is seconds from 0 to 3600, or -1 for never, not -2"},
         {"play " + scene + " --input a=udp://127.0.0.1:0 --input a=udp://127.0.0.1:0 --headless --duration 0", "--input a is given twice"},
+        {"play " + scene + " --input ann=tcp://127.0.0.1:0 --headless --duration 0", "--input ann: livelink does not run over tcp"},
+        {"send " + src + "/repertoire/animations/default.ctanim --to udp://127.0.0.1:9 --duration -1", "--duration is 0 or more seconds"},
         {"play " + scene + " --listen udp://0.0.0.0:5000 --headless --duration 0", "for a scene, --listen is an address for all its inputs (0.0.0.0)"},
         // A recording that could not be kept is refused before the performance, not after it.
         {"play " + face + " " + src + "/repertoire/animations/default.ctanim --headless --record /nonexistent-folder/x.mp4", "--record: the folder /nonexistent-folder does not exist"},
@@ -536,6 +542,36 @@ TEST_CASE("play and send: a protocol, a listening address, an input or a rate th
         CHECK_THAT(r.err, Catch::Contains(c.says));
         CHECK(r.err.find("listening for") == std::string::npos); // refused before anything listens
     }
+}
+
+TEST_CASE("play and send: what is not the command line's fault exits 1, saying what") {
+    const std::string src = CHARTOON_SOURCE_DIR;
+    // Nothing listening on a TCP port (an ephemeral one taken and let go: nobody has it).
+    int port = 0;
+    {
+        const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
+        REQUIRE(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+        socklen_t len = sizeof a;
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+        port = ntohs(a.sin_port);
+        ::close(fd);
+    }
+    const auto r = test::runChartoon("send " + src + "/repertoire/animations/default.ctanim --to tcp://127.0.0.1:" + std::to_string(port));
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("tcp://127.0.0.1:" + std::to_string(port) + ": cannot reach it: Connection refused"));
+    // No display for the window.
+    std::vector<std::pair<std::string, std::string>> kept;
+    for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"})
+        if (const char* v = std::getenv(name)) kept.emplace_back(name, v);
+    ::unsetenv("DISPLAY");
+    ::unsetenv("WAYLAND_DISPLAY");
+    const auto w = test::runChartoon("play " + src + "/repertoire/faces/default.ctface");
+    for (const auto& [name, v] : kept) ::setenv(name.c_str(), v.c_str(), 1);
+    CHECK(w.status == 1);
+    CHECK_THAT(w.err, Catch::Contains("no display to open the player window on (DISPLAY is not set); --headless plays without a window"));
 }
 
 TEST_CASE("play --headless --loop plays its files again from the start until its --duration") {

@@ -185,7 +185,8 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
         // A channel given twice in pairs, as in a header.
         {"a=1 b=2 a=0\n", "channel 'a' is given twice in the line"},
         // A bare carriage return inside a line (only CRLF's ends one).
-        {"mouth.open\rgaze.x\n", "a control character in a line of text"},
+        {"mouth.open\rgaze.x\n", "a carriage return inside a line (only \\r\\n ends one) at character 11 of a line"},
+        {"a\x07" "b\n", "a control character (0x07) at character 2 of a line"},
         // A name too long says so.
         {std::string(257, 'n') + " b\n", "a channel name is at most 256 characters, this one 257"},
         {"0.5=1\n", "'0.5' reads as a number, not a channel name"},
@@ -537,6 +538,7 @@ TEST_CASE("VMC: what is not OSC, or not VMC's arguments, is malformed") {
     Bytes bad = oscMessage("/VMC/Ext/Blend/Val", "sf", {"A"}, {0});
     std::memcpy(bad.data() + bad.size() - 4, "\x7f\xc0\x00\x00", 4);
     CHECK(decode(*d, bad, s, &problem) == LiveDecode::Malformed);
+    CHECK(problem == "a blendshape value that is not a finite number (NaN or infinite)");
     CHECK(s.frames.empty());
     // Other addresses are VMC too, and ignored.
     CHECK(decode(*d, oscMessage("/VMC/Ext/Root/Pos", "sfffffff", {"root"}, {0, 0, 0, 0, 0, 0, 1}), s) == LiveDecode::Consumed);

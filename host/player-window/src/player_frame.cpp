@@ -218,8 +218,9 @@ void PlayerFrame::draw(double t) {
     const auto now = player::LiveClock::now();
     recent_.push_back(now);
     if (onTick_) ticked_.push_back(now);
+    // The last second, its start left out: 60 ticks a second count 60, not 61.
     for (auto* q : {&recent_, &ticked_})
-        while (!q->empty() && now - q->front() > std::chrono::seconds(1)) q->pop_front();
+        while (!q->empty() && now - q->front() >= std::chrono::seconds(1)) q->pop_front();
     if (overlay_) {
         FrameRate r{static_cast<double>(ticked_.size()), dropped_, t, clock_->playing(), static_cast<double>(recent_.size())};
         cairo_t* cr = cairo_create(canvas_.surface());
@@ -230,7 +231,7 @@ void PlayerFrame::draw(double t) {
             if (ws.dropped > 0) line += ", " + std::to_string(ws.dropped) + " frames dropped for pages behind";
             lines.push_back(line);
         }
-        player_->drawnOver(drawOverlay(cr, lines));
+        player_->drawnOver(drawOverlay(cr, lines, canvas_.width()));
         cairo_destroy(cr);
         cairo_surface_flush(canvas_.surface());
     }

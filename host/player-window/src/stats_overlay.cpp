@@ -15,7 +15,7 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
     lines.emplace_back(buf);
     // Frames drawn at once for packets, between the ticks, are not frames of the rate.
     if (rate.drawn > rate.fps + 0.5) {
-        std::snprintf(buf, sizeof buf, "   (%.0f drawn a second, with those for packets)", rate.drawn);
+        std::snprintf(buf, sizeof buf, "   (%.0f drawn a second in all, for packets too)", rate.drawn);
         lines.front() += buf;
     }
     for (const auto& v : player.inputs()) {
@@ -32,7 +32,7 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
             line += buf;
         }
         if (v.latency->count() > 0) {
-            std::snprintf(buf, sizeof buf, ", latency %.1f ms (p99 %.1f)", 1000 * v.latency->median(), 1000 * v.latency->quantile(0.99));
+            std::snprintf(buf, sizeof buf, ", latency %.1f ms (p99 %.1f ms)", 1000 * v.latency->median(), 1000 * v.latency->quantile(0.99));
             line += buf;
         }
         if (s.sinceLastPacket < 0) line += ", waiting";
@@ -44,17 +44,52 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
     return lines;
 }
 
-PixelRect drawOverlay(cairo_t* cr, const std::vector<std::string>& lines) {
+namespace {
+
+double advance(cairo_t* cr, const std::string& text) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text.c_str(), &e);
+    return e.x_advance;
+}
+
+// Lines wider than `room` broken after a ", " or a space that fits, the rest indented: a
+// narrow window shows every figure rather than cutting the line off.
+std::vector<std::string> wrapped(cairo_t* cr, const std::vector<std::string>& lines, double room) {
+    std::vector<std::string> out;
+    for (std::string line : lines) {
+        const std::size_t indent = line.find_first_not_of(' ') == std::string::npos ? 0 : line.find_first_not_of(' ');
+        const std::string more(indent + 4, ' ');
+        while (advance(cr, line) > room) {
+            std::size_t cut = std::string::npos;
+            // Past the continuation's indent, so that every piece takes some of the text.
+            for (std::size_t at = line.find(' ', more.size() + 1); at != std::string::npos; at = line.find(' ', at + 1)) {
+                if (advance(cr, line.substr(0, at)) > room) break;
+                cut = at;
+            }
+            const std::size_t rest = cut == std::string::npos ? cut : line.find_first_not_of(' ', cut);
+            if (rest == std::string::npos) break; // one word wider than the room: left whole
+            out.push_back(line.substr(0, cut));
+            line = more + line.substr(rest);
+        }
+        out.push_back(line);
+    }
+    return out;
+}
+
+} // namespace
+
+PixelRect drawOverlay(cairo_t* cr, const std::vector<std::string>& given, double canvasWidth) {
     cairo_save(cr);
     cairo_select_font_face(cr, "monospace", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, 13);
+    const double lineHeight = 17, pad = 8;
+    const auto lines = canvasWidth > 0 ? wrapped(cr, given, canvasWidth - 12 - 2 * pad) : given;
     double width = 0;
     for (const auto& l : lines) {
         cairo_text_extents_t e;
         cairo_text_extents(cr, l.c_str(), &e);
         width = std::max(width, e.x_advance);
     }
-    const double lineHeight = 17, pad = 8;
     const double boxWidth = width + 2 * pad, boxHeight = static_cast<double>(lines.size()) * lineHeight + 2 * pad - 4;
     cairo_rectangle(cr, 6, 6, boxWidth, boxHeight);
     cairo_set_source_rgba(cr, 0, 0, 0, 0.65);

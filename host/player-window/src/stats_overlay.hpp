@@ -21,7 +21,8 @@ struct FrameRate {
 
 // The overlay's lines of text, top to bottom.
 std::vector<std::string> overlayLines(const player::ScenePlayer& player, const FrameRate& rate);
-// Returns the pixels it covered.
-PixelRect drawOverlay(cairo_t* cr, const std::vector<std::string>& lines);
+// Lines wider than the canvas (when its width is given) are broken between words. Returns the
+// pixels it covered.
+PixelRect drawOverlay(cairo_t* cr, const std::vector<std::string>& lines, double canvasWidth = 0);
 
 } // namespace chartoon::playerui

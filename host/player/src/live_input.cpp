@@ -35,7 +35,14 @@ struct Sender {
     double tokens = 0;
     LiveClock::time_point refilled{};
     std::string floodReason; // made once: a flood is many packets, each told this
+    std::string peer;        // TCP: the connection's address and port
 };
+
+std::string addressText(const sockaddr_in& a) {
+    const std::uint32_t ip = ntohl(a.sin_addr.s_addr);
+    return std::to_string(ip >> 24) + "." + std::to_string((ip >> 16) & 255) + "." + std::to_string((ip >> 8) & 255) + "." +
+           std::to_string(ip & 255) + ":" + std::to_string(ntohs(a.sin_port));
+}
 
 std::uint64_t senderKey(const sockaddr_in& a) {
     return (std::uint64_t(ntohl(a.sin_addr.s_addr)) << 16) | ntohs(a.sin_port);
@@ -63,12 +70,12 @@ struct LiveInput::Impl final : LiveFrameSink {
 
     Impl(const LiveSourceType& t, Endpoint e, LiveInputOptions o) : type(t), endpoint(std::move(e)), options(o) {}
 
-    // For messages: a UDP sender's address and port, a TCP connection's number.
-    std::string senderName(std::uint64_t key) const {
-        if (endpoint.transport == "tcp") return "connection " + std::to_string(key);
-        const auto ip = static_cast<std::uint32_t>(key >> 16);
-        return std::to_string(ip >> 24) + "." + std::to_string((ip >> 16) & 255) + "." + std::to_string((ip >> 8) & 255) + "." +
-               std::to_string(ip & 255) + ":" + std::to_string(key & 0xffff);
+    // For messages: a UDP sender's address and port (its key); a TCP connection's are its peer's.
+    static std::string senderName(std::uint64_t key) {
+        sockaddr_in a{};
+        a.sin_addr.s_addr = htonl(static_cast<std::uint32_t>(key >> 16));
+        a.sin_port = htons(static_cast<std::uint16_t>(key & 0xffff));
+        return addressText(a);
     }
 
     void note(const std::string& m) {
@@ -98,7 +105,7 @@ struct LiveInput::Impl final : LiveFrameSink {
     // The sender's decoder, made for a new one; nullptr when the input has as many senders as
     // it takes and none has been quiet for 2 s: the newcomer is turned away, not the others
     // (evicting the oldest, 17 senders in turn would each lose its header every time).
-    Sender* senderFor(std::uint64_t key, LiveClock::time_point now) {
+    Sender* senderFor(std::uint64_t key, LiveClock::time_point now, const std::string& peer = {}) {
         auto it = senders.find(key);
         if (it != senders.end()) {
             it->second.lastSeen = now;
@@ -126,7 +133,8 @@ struct LiveInput::Impl final : LiveFrameSink {
         s.decoder = type.createDecoder();
         s.lastSeen = now;
         s.tokens = options.maxPacketsPerSecond;
-        s.floodReason = "packet dropped for flooding: " + senderName(key) + " sent more than " +
+        s.peer = peer;
+        s.floodReason = "packet dropped for flooding: " + (peer.empty() ? senderName(key) : "the connection from " + peer) + " sent more than " +
                         std::to_string(static_cast<long long>(options.maxPacketsPerSecond)) + " a second (a burst of up to a second's worth passes)";
         ++senderCount;
         return &senders.emplace(key, std::move(s)).first->second;
@@ -248,8 +256,11 @@ struct LiveInput::Impl final : LiveFrameSink {
                 }
             if (::poll(fds.data(), fds.size(), pollMilliseconds) <= 0) continue;
             if (fds[0].revents & POLLIN) {
-                const int c = ::accept4(listenFd, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
+                sockaddr_in from{};
+                socklen_t fromLength = sizeof from;
+                const int c = ::accept4(listenFd, reinterpret_cast<sockaddr*>(&from), &fromLength, SOCK_CLOEXEC | SOCK_NONBLOCK);
                 if (c >= 0) {
+                    const std::string peer = addressText(from);
                     const auto now = LiveClock::now();
                     bool full = std::count_if(senders.begin(), senders.end(), [](const auto& s) { return s.second.fd >= 0; }) >=
                                 static_cast<long>(std::max<std::size_t>(1, options.maxSenders));
@@ -257,8 +268,8 @@ struct LiveInput::Impl final : LiveFrameSink {
                         // A connection that has said nothing for a while gives way to a new one.
                         auto idle = std::min_element(senders.begin(), senders.end(), [](const auto& a, const auto& b) { return a.second.lastSeen < b.second.lastSeen; });
                         if (idle != senders.end() && now - idle->second.lastSeen > std::chrono::seconds(2)) {
-                            note("a connection quiet for over 2 s was closed to make room for a new one (an input takes " +
-                                 std::to_string(options.maxSenders) + ")");
+                            note("the connection from " + idle->second.peer + ", quiet for over 2 s, was closed to make room for one from " + peer +
+                                 " (an input takes " + std::to_string(options.maxSenders) + ")");
                             ::close(idle->second.fd);
                             senders.erase(idle);
                             full = false;
@@ -270,11 +281,11 @@ struct LiveInput::Impl final : LiveFrameSink {
                         ++packets;
                         lastPacket = now.time_since_epoch().count();
                         ++flooded;
-                        explain("connections", "a connection beyond the " + std::to_string(options.maxSenders) +
-                                                   " this input takes was closed (counted as flooding) until one is quiet for 2 s");
+                        explain("connections", "the connection from " + peer + ", beyond the " + std::to_string(options.maxSenders) +
+                                                   " this input takes, was closed (counted as flooding) until one is quiet for 2 s");
                     } else {
                         // Room was made above: a connection always gets its decoder.
-                        if (Sender* s = senderFor(nextKey++, now)) s->fd = c;
+                        if (Sender* s = senderFor(nextKey++, now, peer)) s->fd = c;
                         else ::close(c);
                     }
                 }
