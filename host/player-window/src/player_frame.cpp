@@ -218,11 +218,16 @@ void PlayerFrame::draw(double t) {
     const auto now = player::LiveClock::now();
     recent_.push_back(now);
     if (onTick_) ticked_.push_back(now);
-    // The last second, its start left out: 60 ticks a second count 60, not 61.
     for (auto* q : {&recent_, &ticked_})
-        while (!q->empty() && now - q->front() >= std::chrono::seconds(1)) q->pop_front();
+        while (!q->empty() && now - q->front() > std::chrono::seconds(1)) q->pop_front();
+    // Frames over the time they span, not frames in a second: the timer's jitter would put 61
+    // ticks of a 60 fps clock in some seconds.
+    auto perSecond = [](const std::deque<player::LiveClock::time_point>& q) {
+        const double span = q.size() > 1 ? std::chrono::duration<double>(q.back() - q.front()).count() : 0;
+        return span > 0 ? static_cast<double>(q.size() - 1) / span : 0.0;
+    };
     if (overlay_) {
-        FrameRate r{static_cast<double>(ticked_.size()), dropped_, t, clock_->playing(), static_cast<double>(recent_.size())};
+        FrameRate r{perSecond(ticked_), dropped_, t, clock_->playing(), perSecond(recent_)};
         cairo_t* cr = cairo_create(canvas_.surface());
         auto lines = overlayLines(*player_, r);
         if (web_) {

@@ -14,7 +14,7 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
     std::snprintf(buf, sizeof buf, "%.1f fps   %zu dropped   %s %.2f s", rate.fps, rate.dropped, rate.playing ? "playing" : "paused", rate.time);
     lines.emplace_back(buf);
     // Frames drawn at once for packets, between the ticks, are not frames of the rate.
-    if (rate.drawn > rate.fps + 0.5) {
+    if (rate.drawn > rate.fps * 1.05 + 1) { // a redraw for a key or a resize is not worth a mention
         std::snprintf(buf, sizeof buf, "   (%.0f drawn a second in all, for packets too)", rate.drawn);
         lines.front() += buf;
     }
