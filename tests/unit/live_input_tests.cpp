@@ -390,7 +390,8 @@ TEST_CASE("a UDP sender beyond the limit is turned away; the senders already hea
     CHECK(in.stats().flooded == 3);
     CHECK(in.stats().senders == 17);
     bool said = false;
-    for (const auto& m : in.messages()) said = said || m.find("a sender beyond the 16 this input takes was turned away") != std::string::npos;
+    for (const auto& m : in.messages())
+        said = said || (m.rfind("the sender 127.0.0.1:", 0) == 0 && m.find(", beyond the 16 this input takes, was turned away") != std::string::npos);
     CHECK(said);
     const auto latest = in.latestProblems();
     REQUIRE(latest.size() == 1);

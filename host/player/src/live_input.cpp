@@ -119,8 +119,8 @@ struct LiveInput::Impl final : LiveFrameSink {
             const auto gone = evicted.find(key);
             const bool madeRoom = gone != evicted.end() && now - gone->second < std::chrono::seconds(60);
             if (now - oldest->second.lastSeen <= std::chrono::seconds(2) || madeRoom) {
-                explain("senders", "a sender beyond the " + std::to_string(options.maxSenders) +
-                                       " this input takes was turned away (counted as flooding) until one is quiet for 2 s");
+                explain("senders", "the sender " + (peer.empty() ? senderName(key) : peer) + ", beyond the " + std::to_string(options.maxSenders) +
+                                       " this input takes, was turned away (counted as flooding) until one is quiet for 2 s");
                 return nullptr;
             }
             if (oldest->second.fd >= 0) ::close(oldest->second.fd);
