@@ -40,8 +40,14 @@ public:
 private:
     enum class Line { Frame, Other, Bad };
 
-    // A cell as a message quotes it: at most 40 characters.
-    static std::string cut(std::string_view cell) { return cell.size() > 40 ? std::string(cell.substr(0, 40)) + "…" : std::string(cell); }
+    // A cell as a message quotes it: at most 40 bytes, cut between UTF-8 characters (the
+    // overlay draws messages, and Cairo draws nothing of text that is not UTF-8).
+    static std::string cut(std::string_view cell) {
+        if (cell.size() <= 40) return std::string(cell);
+        std::size_t n = 40;
+        while (n > 0 && (static_cast<unsigned char>(cell[n]) & 0xC0) == 0x80) --n;
+        return std::string(cell.substr(0, n)) + "…";
+    }
 
     static std::string notAValue(std::string_view cell) {
         const auto like = numberLike(cell);
@@ -133,7 +139,7 @@ private:
         double time = unset;
         for (const auto c : cells_) {
             const auto eq = c.find('=');
-            if (eq == std::string_view::npos || eq == 0) return bad(why, "'" + std::string(c.substr(0, 40)) + "' is not id=value");
+            if (eq == std::string_view::npos || eq == 0) return bad(why, "'" + cut(c) + "' is not id=value");
             const auto id = c.substr(0, eq);
             auto v = parseNumber(c.substr(eq + 1));
             if (!v) return bad(why, notAValue(c.substr(eq + 1)) + " (in " + cut(id) + "=…)");

@@ -187,6 +187,8 @@ TEST_CASE("ascii: what cannot be read is malformed, says why, and changes nothin
         // A bare carriage return inside a line (only CRLF's ends one).
         {"mouth.open\rgaze.x\n", "a carriage return inside a line (only \\r\\n ends one) at character 11 of a line"},
         {"a\x07" "b\n", "a control character (0x07) at character 2 of a line"},
+        // A long cell is quoted cut between characters, never inside one (39 bytes and a 2-byte é).
+        {"a=1 " + std::string(39, 'x') + "\xc3\xa9\n", "'" + std::string(39, 'x') + "…' is not id=value"},
         // A name too long says so.
         {std::string(257, 'n') + " b\n", "a channel name is at most 256 characters, this one 257"},
         {"0.5=1\n", "'0.5' reads as a number, not a channel name"},

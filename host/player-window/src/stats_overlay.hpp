@@ -12,7 +12,7 @@ typedef struct _cairo cairo_t;
 namespace chartoon::playerui {
 
 struct FrameRate {
-    double fps = 0;        // frames shown on the clock's ticks per second, over the last second
+    double fps = 0;        // frames shown on the clock's ticks per second (those of the last second, over their span)
     std::size_t dropped = 0;
     double time = 0;       // play time
     bool playing = false;
