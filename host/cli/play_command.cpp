@@ -21,7 +21,6 @@
 #include <csignal>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -116,9 +115,7 @@ Action addPlayCommand(CLI::App& app) {
         if (!o->headless) {
             if (!o->record.empty() || o->stats || cmd->count("--duration") > 0 || o->onPacket || o->noPaint)
                 throw UserError("--record, --stats, --duration, --on-packet and --no-draw are for --headless (the window shows its figures with O)");
-            const char* display = std::getenv("DISPLAY");
-            const char* wayland = std::getenv("WAYLAND_DISPLAY");
-            if ((!display || !*display) && (!wayland || !*wayland))
+            if (!player::displayGiven())
                 throw std::runtime_error("no display to open the player window on (DISPLAY is not set); --headless plays without a window");
             return openWindow(playArgc, playArgv);
         }

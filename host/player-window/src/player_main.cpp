@@ -85,9 +85,7 @@ int main(int argc, char** argv) {
         std::cerr << "chartoon-player: " << e.what() << "\n";
         return 2;
     }
-    const char* display = std::getenv("DISPLAY");
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    if ((!display || !*display) && (!wayland || !*wayland)) {
+    if (!chartoon::player::displayGiven()) {
         std::cerr << "chartoon-player: no display to open the window on (DISPLAY is not set); `chartoon play --headless` plays without a window\n";
         return 1;
     }
@@ -95,6 +93,7 @@ int main(int argc, char** argv) {
     if (PlayerApp::exitCode) return PlayerApp::exitCode;
     if (!PlayerApp::started) {
         // wx could not start (it said why): most often a display that cannot be opened.
+        const char* display = std::getenv("DISPLAY");
         std::cerr << "chartoon-player: the window could not be opened on display '" << (display ? display : "") << "'; `chartoon play --headless` plays without a window\n";
         return 1;
     }

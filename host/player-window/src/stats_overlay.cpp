@@ -52,26 +52,44 @@ double advance(cairo_t* cr, const std::string& text) {
     return e.x_advance;
 }
 
-// Lines wider than `room` broken after a ", " or a space that fits, the rest indented: a
-// narrow window shows every figure rather than cutting the line off.
+// Lines wider than `room` broken between words, the rest indented: a narrow window shows
+// every figure rather than cutting the line off. Each word is measured once: Cairo's text
+// API sets glyphs at their advances, without kerning, so a line's width is its pieces' sum.
 std::vector<std::string> wrapped(cairo_t* cr, const std::vector<std::string>& lines, double room) {
+    const double space = advance(cr, " ");
     std::vector<std::string> out;
-    for (std::string line : lines) {
-        const std::size_t indent = line.find_first_not_of(' ') == std::string::npos ? 0 : line.find_first_not_of(' ');
-        const std::string more(indent + 4, ' ');
-        while (advance(cr, line) > room) {
-            std::size_t cut = std::string::npos;
-            // Past the continuation's indent, so that every piece takes some of the text.
-            for (std::size_t at = line.find(' ', more.size() + 1); at != std::string::npos; at = line.find(' ', at + 1)) {
-                if (advance(cr, line.substr(0, at)) > room) break;
-                cut = at;
-            }
-            const std::size_t rest = cut == std::string::npos ? cut : line.find_first_not_of(' ', cut);
-            if (rest == std::string::npos) break; // one word wider than the room: left whole
-            out.push_back(line.substr(0, cut));
-            line = more + line.substr(rest);
+    for (const std::string& line : lines) {
+        if (advance(cr, line) <= room) {
+            out.push_back(line);
+            continue;
         }
-        out.push_back(line);
+        const std::size_t indent = std::min(line.find_first_not_of(' '), line.size());
+        std::string current = line.substr(0, indent);
+        double width = static_cast<double>(indent) * space;
+        bool empty = true; // no word on the current piece yet
+        for (std::size_t at = indent; at < line.size();) {
+            // A word and the run of spaces before it (kept, inside a piece: "fps   0 dropped").
+            const std::size_t word = std::min(line.find_first_not_of(' ', at), line.size());
+            const std::size_t next = std::min(line.find(' ', word), line.size());
+            const std::string gap = line.substr(at, word - at), text = line.substr(word, next - word);
+            const double w = advance(cr, text);
+            at = next;
+            if (text.empty()) break;
+            if (!empty && width + static_cast<double>(gap.size()) * space + w > room) {
+                out.push_back(current);
+                current.assign(indent + 4, ' ');
+                width = static_cast<double>(indent + 4) * space;
+                empty = true;
+            }
+            if (!empty) {
+                current += gap;
+                width += static_cast<double>(gap.size()) * space;
+            }
+            current += text;
+            width += w;
+            empty = false;
+        }
+        out.push_back(current);
     }
     return out;
 }

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <optional>
 
 namespace chartoon::player {
 
@@ -34,7 +35,8 @@ struct Sender {
     // Each sender's own rate limit: one that floods does not silence the others.
     double tokens = 0;
     LiveClock::time_point refilled{};
-    std::string floodReason; // made once: a flood is many packets, each told this
+    std::string floodReason; // made once, told when a flood starts (not for each packet of it)
+    bool flooding = false;   // its last packet was over the limit
     std::string peer;        // TCP: the connection's address and port
 };
 
@@ -57,6 +59,7 @@ struct LiveInput::Impl final : LiveFrameSink {
     std::vector<std::unique_ptr<LiveBinding>> bindings;
     std::map<std::uint64_t, Sender> senders;
     std::map<std::uint64_t, LiveClock::time_point> evicted; // senders that made room, and when
+    std::optional<std::uint64_t> lastTurnedAway;              // the sender told it was turned away last
     int listenFd = -1;
     std::thread thread;
     std::atomic<bool> stopping{false};
@@ -119,8 +122,11 @@ struct LiveInput::Impl final : LiveFrameSink {
             const auto gone = evicted.find(key);
             const bool madeRoom = gone != evicted.end() && now - gone->second < std::chrono::seconds(60);
             if (now - oldest->second.lastSeen <= std::chrono::seconds(2) || madeRoom) {
-                explain("senders", "the sender " + (peer.empty() ? senderName(key) : peer) + ", beyond the " + std::to_string(options.maxSenders) +
-                                       " this input takes, was turned away (counted as flooding) until one is quiet for 2 s");
+                // Said when another is turned away, not for each packet of the same one.
+                if (key != lastTurnedAway)
+                    explain("senders", "the sender " + (peer.empty() ? senderName(key) : peer) + ", beyond the " + std::to_string(options.maxSenders) +
+                                           " this input takes, was turned away (counted as flooding) until one is quiet for 2 s");
+                lastTurnedAway = key;
                 return nullptr;
             }
             if (oldest->second.fd >= 0) ::close(oldest->second.fd);
@@ -192,9 +198,12 @@ struct LiveInput::Impl final : LiveFrameSink {
         }
         if (!admit(*sender, now)) {
             ++flooded;
-            explain("flooding", sender->floodReason);
+            // Said once a flood, not once a packet: a flood is the path that must stay cheap.
+            if (!sender->flooding) explain("flooding", sender->floodReason);
+            sender->flooding = true;
             return;
         }
+        sender->flooding = false;
         decode(*sender, bytes, now);
     }
 

@@ -5,6 +5,7 @@
 #include <chartoon/xml.hpp>
 
 #include <charconv>
+#include <cstdlib>
 #include <set>
 
 namespace chartoon::player {
@@ -101,6 +102,12 @@ ScenePlayerOptions playerOptionsFor(const PlayRequest& r, const Scene& scene) {
 std::filesystem::path audioFor(const PlayRequest& r, const Scene& scene) {
     if (!r.audio.empty()) return r.audio;
     return scene.audio.empty() ? std::filesystem::path() : scene.resolve(scene.audio);
+}
+
+bool displayGiven() {
+    for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY"})
+        if (const char* v = std::getenv(name); v && *v) return true;
+    return false;
 }
 
 } // namespace chartoon::player

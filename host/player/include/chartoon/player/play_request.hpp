@@ -31,5 +31,8 @@ Scene sceneFor(const PlayRequest& request, const Registry& registry, Diagnostics
 ScenePlayerOptions playerOptionsFor(const PlayRequest& request, const Scene& scene);
 // The sound to play: --audio, else the scene's (resolved), else none.
 std::filesystem::path audioFor(const PlayRequest& request, const Scene& scene);
+// Whether a window can be opened at all (DISPLAY or WAYLAND_DISPLAY is set): asked before the
+// player window starts, to point to --headless rather than fail inside GTK.
+bool displayGiven();
 
 } // namespace chartoon::player
