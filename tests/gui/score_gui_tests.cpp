@@ -71,6 +71,33 @@ const std::vector<Knot>& knots(ScoreCanvas* c, const std::string& p) {
 
 } // namespace
 
+TEST_CASE("score: a release where the last move did not reach ends the drag there") {
+    Studio s(repertoire / "faces/default.ctface");
+    ScoreCanvas* c = showScore(s, s.frame->score()->newAnimation());
+    wxUIActionSimulator sim;
+    click(sim, onStaff(c, "brow.left.y", 1.0, 0.5));
+    REQUIRE(knots(c, "brow.left.y").size() == 1);
+    const Knot first = knots(c, "brow.left.y")[0];
+    // The mouse's events handed to the canvas itself: a press on the knot, one move half way,
+    // and the release at 1.6 s with no move there before it (as when a busy machine drops it).
+    auto send = [&](wxEventType type, wxPoint screen, bool down) {
+        wxMouseEvent e(type);
+        const wxPoint at = c->ScreenToClient(screen);
+        e.m_x = at.x;
+        e.m_y = at.y;
+        e.m_leftDown = down;
+        e.SetEventObject(c);
+        c->GetEventHandler()->ProcessEvent(e);
+    };
+    send(wxEVT_LEFT_DOWN, onStaff(c, "brow.left.y", 1.0, first.value), true);
+    send(wxEVT_MOTION, onStaff(c, "brow.left.y", 1.3, first.value), true);
+    send(wxEVT_LEFT_UP, onStaff(c, "brow.left.y", 1.6, first.value), false);
+    REQUIRE(knots(c, "brow.left.y").size() == 1);
+    CHECK(knots(c, "brow.left.y")[0].time == Approx(1.6).margin(1e-9)); // 300 px a second: 1.6 s is 90 px on, 40 ms a frame
+    CHECK(knots(c, "brow.left.y")[0].value == first.value);
+    CHECK(c->document().undoDescription() == "Move a knot");
+}
+
 TEST_CASE("score: a click on a staff adds a knot, a drag moves it snapped to frames, one undo takes the drag back, the saved file reads back") {
     Studio s(repertoire / "faces/default.ctface");
     ScoreCanvas* c = showScore(s, s.frame->score()->newAnimation());

@@ -342,7 +342,7 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
     if (e.LeftDown() || e.LeftDClick()) {
         SetFocus();
         if (!HasCapture()) CaptureMouse();
-        pressAt_ = p;
+        pressAt_ = lastDragAt_ = p;
         moved_ = false;
         band_.reset();
         if (L.overview().contains(p.x, p.y)) {
@@ -436,7 +436,11 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
         }
         SetCursor(wxCursor(shape));
     }
-    if (e.Dragging() && gesture_ != Gesture::None) {
+    // A release where the last move did not reach (a busy machine may not deliver that move
+    // before the release) ends the drag there: the knot lands under the pointer.
+    const bool finalMove = e.LeftUp() && gesture_ != Gesture::None && p != lastDragAt_;
+    if ((e.Dragging() || finalMove) && gesture_ != Gesture::None) {
+        lastDragAt_ = p;
         if (std::abs(p.x - pressAt_.x) + std::abs(p.y - pressAt_.y) > 3) moved_ = true;
         switch (gesture_) {
         case Gesture::Overview: {
@@ -509,7 +513,7 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
             break;
         case Gesture::None: break;
         }
-        return;
+        if (!finalMove) return;
     }
     if (e.LeftUp()) {
         if (HasCapture()) ReleaseMouse();

@@ -112,7 +112,7 @@ private:
     // The gesture under way.
     enum class Gesture { None, Cursor, RulerSlice, Overview, MoveKnots, Pending, Band, MoveLabel };
     Gesture gesture_ = Gesture::None;
-    wxPoint pressAt_;
+    wxPoint pressAt_, lastDragAt_; // where the press was, and where the drag was last applied
     bool moved_ = false;
     std::string pressStaff_;
     std::vector<core::KnotRef> dragRefs_;

@@ -419,6 +419,7 @@ void ScorePanel::play(bool sliceOnly) {
     }
     clock.play();
     tick_.Start(15);
+    tick(); // the cursor at the start at once, not after the first tick
     updateControls();
 }
 
