@@ -15,10 +15,12 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <random>
 #include <cmath>
 #include <thread>
 
@@ -214,6 +216,47 @@ TEST_CASE("100,000 malformed packets are counted exactly and change nothing") {
     CHECK(latest[0].second == "malformed packet dropped: channel 'a' is named twice in the header");
 }
 
+// The process's resident memory, from /proc/self/statm.
+std::size_t residentBytes() {
+    std::ifstream in("/proc/self/statm");
+    std::size_t pages = 0, resident = 0;
+    in >> pages >> resident;
+    return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+TEST_CASE("a sender of endless new channel names leaves the player's memory flat") {
+    // Headers of 20 new random names each, with a row, as a hostile sender without a map sends
+    // them: every name noted as not the face's would be kept for ever (600 MB in 30 s).
+    LiveMixer mixer(face().profile);
+    LiveInputOptions o;
+    o.maxPacketsPerSecond = 0;
+    LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0), o);
+    in.addTarget(target(mixer));
+    std::mt19937_64 random(7);
+    auto flood = [&](int packets) {
+        std::string packet;
+        for (int p = 0; p < packets; ++p) {
+            packet.clear();
+            for (int c = 0; c < 20; ++c) packet += (c ? " n" : "n") + std::to_string(random()) + "x" + std::to_string(random());
+            packet += "\n1";
+            for (int c = 1; c < 20; ++c) packet += " 1";
+            packet += "\n";
+            in.receive(bytes(packet), LiveClock::now());
+        }
+    };
+    flood(5000); // past every table's bound
+    const std::size_t before = residentBytes();
+    flood(40000); // 800,000 names more: about 80 MB if they were kept
+    const std::size_t after = residentBytes();
+    CHECK(in.stats().frames == 45000);
+    CHECK(in.stats().malformed == 0);
+    INFO("resident memory before " << before / 1024 << " KiB, after " << after / 1024 << " KiB");
+    CHECK(after < before + (8u << 20));
+    // What was said: names up to the bound, then once that further ones are not named.
+    const auto m = in.messages();
+    CHECK(std::count_if(m.begin(), m.end(), [](const std::string& x) { return x.find("further ones are not named") != std::string::npos; }) == 1);
+}
+
 TEST_CASE("a flood beyond the rate limit is dropped and counted; an oversized packet too") {
     LiveMixer mixer(face().profile);
     LiveInputOptions o;
@@ -269,6 +312,194 @@ TEST_CASE("a sender that floods is held back alone: the other senders' packets a
     CHECK(s.frames == 1999 + static_cast<std::uint64_t>(performed));
     const auto m = in.messages();
     CHECK(std::count(m.begin(), m.end(), "packet dropped for flooding: 127.0.0.1:4000 sent more than 1000 a second (a burst of up to a second's worth passes)") == 1);
+}
+
+TEST_CASE("sixteen squatters sending a packet a second give way to performers, and strangers never replace a performer named in a scene") {
+    // A tick every 1/30 s for 6 s. Squatters send one frame a second from the start; from 3.5 s
+    // on, 20 newcomers send a frame every tick, as performers do. Times are the packets' own
+    // (receive()), so the counts are exact.
+    const auto t0 = LiveClock::now();
+    const auto at = [&](int tick) { return t0 + std::chrono::microseconds(tick * 1000000 / 30); };
+    const std::uint64_t squatter = 1000, newcomer = 2000;
+
+    SECTION("by fairness: a sender decoding fewer than 5 frames a second makes room") {
+        LiveMixer mixer(face().profile);
+        LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));
+        in.addTarget(target(mixer));
+        for (int tick = 0; tick <= 180; ++tick) {
+            if (tick % 30 == 0)
+                for (std::uint64_t k = 0; k < 16; ++k) in.receive(bytes("mouth.open=0.1\n"), at(tick), squatter + k);
+            if (tick >= 105)
+                for (std::uint64_t k = 0; k < 20; ++k) in.receive(bytes("gaze.x=0.5\n"), at(tick), newcomer + k);
+        }
+        // Each newcomer sends 76 frames (ticks 105 to 180). The first 16 replace the 16
+        // squatters, whose 3 later packets each are turned away, as are the 4 newcomers that
+        // find only newcomers, too new to judge and then too busy to replace.
+        const auto st = in.stats();
+        CHECK(st.frames == 16 * 4 + 16 * 76);
+        CHECK(st.flooded == 16 * 3 + 4 * 76);
+        CHECK(st.senders == 32);
+        CHECK(mixer.snapshot().get("gaze.x") == 0.5);
+        const auto m = in.messages();
+        CHECK(std::count_if(m.begin(), m.end(), [](const std::string& x) {
+                  return x.find(", sending fewer than 5 frames a second, made room for ") != std::string::npos;
+              }) >= 1);
+    }
+
+    SECTION("a performer a face is bound to by name is never replaced, however slow") {
+        const LiveSourceType& liveLink = *test::plugins().liveSourceFor("livelink");
+        auto encoder = liveLink.createEncoder({"JawOpen"}, nullptr);
+        std::vector<std::vector<unsigned char>> packets;
+        encoder->encode(0, std::vector<double>{0.5}, packets);
+        const std::vector<unsigned char> performer = packets.at(0);
+        // The same frame from a subject no face is bound to (the encoder names its subject
+        // "chartoon"; a stranger's has another name of the same length).
+        std::vector<unsigned char> stranger = performer;
+        const std::string name = "chartoon";
+        auto it = std::search(stranger.begin(), stranger.end(), name.begin(), name.end());
+        REQUIRE(it != stranger.end());
+        it = std::search(it + 1, stranger.end(), name.begin(), name.end()); // the device id comes first
+        if (it == stranger.end()) it = std::search(stranger.begin(), stranger.end(), name.begin(), name.end());
+        std::copy_n(std::string("stranger").begin(), 8, it);
+
+        LiveMixer mixer(face().profile);
+        LiveInput in("performer", liveLink, parseEndpoint("udp://127.0.0.1:0", 0));
+        LiveTarget t = target(mixer);
+        t.subject = "chartoon";
+        in.addTarget(std::move(t));
+        for (int tick = 0; tick <= 180; ++tick) {
+            if (tick % 30 == 0) {
+                in.receive(performer, at(tick), squatter);
+                for (std::uint64_t k = 1; k < 16; ++k) in.receive(stranger, at(tick), squatter + k);
+            }
+            if (tick >= 105)
+                for (std::uint64_t k = 0; k < 20; ++k) in.receive(stranger, at(tick), newcomer + k);
+        }
+        // The performer's 7 frames all pass; 15 newcomers replace the 15 strangers and 5 stay out.
+        const auto st = in.stats();
+        CHECK(st.frames == 7 + 15 * 4 + 15 * 76);
+        CHECK(st.flooded == 15 * 3 + 5 * 76);
+        CHECK(st.senders == 31);
+    }
+}
+
+TEST_CASE("UDP: what the kernel drops when the input cannot keep up is counted, and every datagram is accounted for") {
+    LiveMixer mixer(face().profile);
+    LiveInputOptions o;
+    o.receiveBuffer = 4096; // a few datagrams: a burst overflows it
+    o.maxPacketsPerSecond = 0;
+    LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0), o);
+    in.addTarget(target(mixer));
+    in.start();
+    const std::string big = "mouth.open=0.5\n# " + std::string(1000, 'x') + "\n"; // a frame and a comment
+    {
+        Sender s(in.bound());
+        for (int i = 0; i < 20000; ++i) s.send(big);
+        // Drops are reported with the next datagram the socket receives.
+        std::this_thread::sleep_for(200ms);
+        s.send("mouth.open=0.75\n");
+        REQUIRE(eventually([&] { return in.stats().packets + in.stats().kernelDropped == 20001; }));
+    }
+    in.stop();
+    const auto st = in.stats();
+    INFO(st.packets << " read, " << st.kernelDropped << " dropped by the kernel");
+    CHECK(st.kernelDropped > 0);
+    CHECK(st.dropped() == st.kernelDropped);
+    CHECK(mixer.snapshot().get("mouth.open") == 0.75);
+    const auto latest = in.latestProblems();
+    REQUIRE(latest.size() == 1);
+    CHECK(latest[0].first == "kernel");
+}
+
+TEST_CASE("UDP: a sender of large valid datagrams does not starve a performer") {
+    // The attacker's datagrams are valid: a header of 3000 channels and a row, 22 KB each, sent
+    // as fast as one core can for the 2 s the performer sends a frame every 1/50 s.
+    LiveMixer mixer(face().profile);
+    LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));
+    in.addTarget(target(mixer));
+    in.start();
+    std::string header, row;
+    for (int c = 0; c < 3000; ++c) {
+        header += (c ? " c" : "c") + std::to_string(c);
+        row += c ? " 1" : "1";
+    }
+    const std::string attack = header + "\n" + row + "\n";
+    std::atomic<bool> done{false};
+    std::atomic<long> attacks{0};
+    std::thread attacker([&] {
+        Sender s(in.bound());
+        while (!done) {
+            s.send(attack);
+            ++attacks;
+        }
+    });
+    const auto pushedBefore = mixer.version();
+    {
+        Sender performer(in.bound());
+        performer.send("mouth.open\n");
+        for (int i = 0; i < 100; ++i) {
+            performer.send(std::to_string(0.25 + 0.5 * (i % 2)) + "\n");
+            std::this_thread::sleep_for(20ms);
+        }
+    }
+    done = true;
+    attacker.join();
+    std::this_thread::sleep_for(200ms);
+    in.stop();
+    const auto st = in.stats();
+    // The performer's rows each push its value into the face (the attacker's channels are not
+    // the face's: they push nothing).
+    const auto performed = mixer.version() - pushedBefore;
+    INFO(attacks << " attacking datagrams sent; " << st.packets << " read, " << st.frames << " frames, " << st.flooded << " flooding, "
+                 << st.kernelDropped << " dropped by the kernel; the performer's values: " << performed << " of 100");
+    // Before the input drained its socket in batches and limited bytes, a third came through.
+    CHECK(performed >= 98);
+    CHECK(st.flooded + st.kernelDropped > 0); // the attacker is counted, not invisible
+}
+
+TEST_CASE("TCP: out of file descriptors the input waits instead of spinning, and accepts again afterwards") {
+    LiveMixer mixer(face().profile);
+    LiveInput in("ascii", ascii(), parseEndpoint("tcp://127.0.0.1:0", 0));
+    in.addTarget(target(mixer));
+    in.start();
+    // Clients' sockets made before the limit and connected after it: the kernel completes their
+    // handshakes, the input's accept() cannot.
+    std::vector<int> clients;
+    for (int i = 0; i < 4; ++i) clients.push_back(::socket(AF_INET, SOCK_STREAM, 0));
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(in.bound().port));
+    ::inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
+    rlimit saved{};
+    REQUIRE(::getrlimit(RLIMIT_NOFILE, &saved) == 0);
+    const int lowestFree = ::dup(0);
+    REQUIRE(lowestFree >= 0);
+    ::close(lowestFree);
+    rlimit none = saved;
+    none.rlim_cur = static_cast<rlim_t>(lowestFree); // no descriptor can be made
+    REQUIRE(::setrlimit(RLIMIT_NOFILE, &none) == 0);
+    for (int c : clients) CHECK(::connect(c, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    auto cpu = [] {
+        rusage u{};
+        ::getrusage(RUSAGE_SELF, &u);
+        return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    };
+    const double before = cpu();
+    std::this_thread::sleep_for(1s);
+    const double spent = cpu() - before;
+    REQUIRE(::setrlimit(RLIMIT_NOFILE, &saved) == 0);
+    INFO("CPU time over 1 s without descriptors: " << spent << " s");
+    CHECK(spent < 0.2); // it spun a whole core before
+    // Descriptors back, the waiting connections are taken and heard.
+    const std::string line = "mouth.open=0.75\n";
+    CHECK(::send(clients[0], line.data(), line.size(), 0) == static_cast<ssize_t>(line.size()));
+    CHECK(eventually([&] { return in.stats().frames == 1; }));
+    for (int c : clients) ::close(c);
+    CHECK(mixer.snapshot().get("mouth.open") == 0.75);
+    in.stop();
+    bool said = false;
+    for (const auto& m : in.messages()) said = said || m.find("a connection could not be accepted (Too many open files); trying again in") != std::string::npos;
+    CHECK(said);
 }
 
 TEST_CASE("over loopback UDP and TCP, each sender with its own header") {

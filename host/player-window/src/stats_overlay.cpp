@@ -26,10 +26,15 @@ std::vector<std::string> overlayLines(const player::ScenePlayer& player, const F
         std::string line = buf;
         if (s.dropped() > 0) {
             // Which kinds, so a bad sender is told from a flood.
-            std::snprintf(buf, sizeof buf, " (%llu malformed, %llu truncated, %llu oversized, %llu flooding)", static_cast<unsigned long long>(s.malformed),
+            std::snprintf(buf, sizeof buf, " (%llu malformed, %llu truncated, %llu oversized, %llu flooding", static_cast<unsigned long long>(s.malformed),
                           static_cast<unsigned long long>(s.truncated), static_cast<unsigned long long>(s.oversized),
                           static_cast<unsigned long long>(s.flooded));
             line += buf;
+            if (s.kernelDropped > 0) {
+                std::snprintf(buf, sizeof buf, ", %llu by the kernel", static_cast<unsigned long long>(s.kernelDropped));
+                line += buf;
+            }
+            line += ")";
         }
         if (v.latency->count() > 0) {
             std::snprintf(buf, sizeof buf, ", latency %.1f ms (p99 %.1f ms)", 1000 * v.latency->median(), 1000 * v.latency->quantile(0.99));

@@ -44,13 +44,13 @@ void LiveBinding::bind(const LiveFrame& f) {
             for (std::size_t c = 0; c < channels.size() && c < 5; ++c) some += (c ? ", '" : "'") + channels[c] + "'";
             if (channels.size() > 5) some += " …";
             note_(target_.name + ": no channel is named as a parameter of the face (" + some + "; give the source a map)");
-            for (const auto& c : channels) unknownSaid_.insert(c);
+            for (const auto& c : channels) rememberUnknown(c);
         } else {
             // A misspelt id would otherwise do nothing, silently: each is named once.
             std::string unknown;
             int count = 0;
             for (std::size_t c = 0; c < channels.size(); ++c) {
-                if (byName_[c] >= 0 || !unknownSaid_.insert(channels[c]).second) continue;
+                if (byName_[c] >= 0 || unknownSaid_.count(channels[c]) || !rememberUnknown(channels[c])) continue;
                 if (++count <= 5) unknown += (count > 1 ? ", '" : "'") + channels[c] + "'";
             }
             if (count > 5) unknown += " and " + std::to_string(count - 5) + " more";
@@ -60,6 +60,15 @@ void LiveBinding::bind(const LiveFrame& f) {
     for (auto i : source_->claimIndices(wanted)) note_(target_.name + ": parameter '" + profile[i].id + "' is driven by another source");
     for (auto i : source_->owned()) mine_[i] = 1;
     push_.reserve(profile.size());
+}
+
+bool LiveBinding::rememberUnknown(const std::string& channel) {
+    if (unknownSaid_.size() < maxUnknownNames) return unknownSaid_.insert(channel).second;
+    if (!unknownFull_)
+        note_(target_.name + ": more than " + std::to_string(maxUnknownNames) +
+              " channel names that are not the face's parameters were sent; further ones are not named");
+    unknownFull_ = true;
+    return false;
 }
 
 void LiveBinding::frame(const LiveFrame& f) {

@@ -19,8 +19,13 @@ public:
     void setArrival(LiveClock::time_point t) { arrival_ = t; }
     void frame(const LiveFrame& f) override;
 
+    // How many names not the face's are remembered (each named once); beyond, none is.
+    static constexpr std::size_t maxUnknownNames = 1024;
+
 private:
     void bind(const LiveFrame& f);
+    // Remembers a name not the face's; false when it was known or there is no more room.
+    bool rememberUnknown(const std::string& channel);
 
     LiveTarget target_;
     std::function<void(const std::string&)> note_;
@@ -30,7 +35,10 @@ private:
     bool bound_ = false;
     std::optional<mapping::Mapper> mapper_;
     std::vector<long> byName_; // per channel: the profile index it sets, -1 none (no map)
-    std::set<std::string> unknownSaid_; // channels already noted as not the face's
+    // Channels already noted as not the face's: a set with a bound, since a sender without a
+    // map may send headers of endless new names (it would keep every one of them).
+    std::set<std::string> unknownSaid_;
+    bool unknownFull_ = false; // the bound was reached and said so
     std::vector<double> last_; // per channel: the last value said
     std::vector<char> mine_;   // per profile index: pushed by this binding
     ParameterValues scratch_;

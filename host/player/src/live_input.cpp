@@ -1,6 +1,7 @@
 #include "live_binding.hpp"
 
 #include <chartoon/error.hpp>
+#include <chartoon/input_file.hpp>
 #include <chartoon/player/live_input.hpp>
 
 #include <arpa/inet.h>
@@ -8,10 +9,14 @@
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/uio.h>
+#include <linux/sock_diag.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -35,10 +40,27 @@ struct Sender {
     // Each sender's own rate limit: one that floods does not silence the others.
     double tokens = 0;
     LiveClock::time_point refilled{};
+    std::string who;         // for messages: its address, or its connection's
     std::string floodReason; // made once, told when a flood starts (not for each packet of it)
     bool flooding = false;   // its last packet was over the limit
     std::string peer;        // TCP: the connection's address and port
+    // UDP: `fd` is the sender's own socket, once tried; the kernel's drops on it seen so far.
+    bool ownTried = false;
+    std::uint32_t dropsSeen = 0;
+    // Its bytes' own rate limit, as for packets: large valid packets cost the most to decode.
+    double byteTokens = 0;
+    // How useful it is, for choosing whom a newcomer replaces when the input is full: frames
+    // decoded, decaying with a time constant of fairnessSeconds.
+    LiveClock::time_point firstSeen{}, activityAt{};
+    double activity = 0;
+    bool named = false; // it sent frames of a performer a face is bound to by name (a scene's subject)
 };
+
+constexpr double fairnessSeconds = 2;
+// A sender that decodes fewer frames a second than this, once heard for fairnessSeconds, gives
+// way to a newcomer when the input is full: a performer sends a frame every video frame, a
+// squatter keeping a place one packet a second does not.
+constexpr double minFramesPerSecond = 5;
 
 std::string addressText(const sockaddr_in& a) {
     const std::uint32_t ip = ntohl(a.sin_addr.s_addr);
@@ -63,8 +85,14 @@ struct LiveInput::Impl final : LiveFrameSink {
     int listenFd = -1;
     std::thread thread;
     std::atomic<bool> stopping{false};
-    std::atomic<std::uint64_t> packets{0}, frames{0}, malformed{0}, truncated{0}, oversized{0}, flooded{0}, senderCount{0};
+    std::atomic<std::uint64_t> packets{0}, frames{0}, malformed{0}, truncated{0}, oversized{0}, flooded{0}, senderCount{0}, kernelDropped{0};
+    Sender* current = nullptr; // whose packet is being decoded
+    LiveClock::time_point acceptRestUntil{};       // TCP: out of descriptors, accept() waits until then
+    std::chrono::milliseconds acceptRest{0};
+    std::vector<std::string> subjects; // the performers faces are bound to by name
     std::atomic<LiveClock::rep> lastPacket{0};
+    std::uint32_t listenDropsSeen = 0;
+    LiveClock::time_point dropsCounted{};
     mutable std::mutex messagesMutex;
     std::vector<std::string> messages;
     std::map<std::string, int> problemCounts;
@@ -88,21 +116,60 @@ struct LiveInput::Impl final : LiveFrameSink {
 
     void frame(const LiveFrame& f) override {
         ++frames;
+        if (current) {
+            current->activity = frameActivity(*current, arrivalNow) + 1;
+            current->activityAt = arrivalNow;
+            if (!f.subject.empty() && std::find(subjects.begin(), subjects.end(), f.subject) != subjects.end()) current->named = true;
+        }
         for (auto& b : bindings) b->frame(f);
+    }
+
+    LiveClock::time_point arrivalNow{};
+
+    // Its frames a second lately (decayed to `now`).
+    static double frameActivity(const Sender& s, LiveClock::time_point now) {
+        if (s.activityAt == LiveClock::time_point{}) return 0;
+        const double age = std::max(0.0, std::chrono::duration<double>(now - s.activityAt).count());
+        return s.activity * std::exp(-age / fairnessSeconds);
+    }
+
+    // Whom a newcomer replaces when the input is full, if anyone: a sender silent for 2 s, else
+    // the one decoding the fewest frames a second if that is below minFramesPerSecond and it
+    // has been heard long enough to tell. A performer a face is bound to by name is never
+    // replaced by a stranger while it sends.
+    std::map<std::uint64_t, Sender>::iterator giveWay(LiveClock::time_point now) {
+        auto silent = senders.end(), slow = senders.end();
+        double slowest = minFramesPerSecond;
+        for (auto it = senders.begin(); it != senders.end(); ++it) {
+            const Sender& s = it->second;
+            if (now - s.lastSeen > std::chrono::seconds(2)) {
+                if (silent == senders.end() || s.lastSeen < silent->second.lastSeen) silent = it;
+                continue;
+            }
+            if (s.named || now - s.firstSeen < std::chrono::duration<double>(fairnessSeconds)) continue;
+            const double rate = frameActivity(s, now) / fairnessSeconds;
+            if (rate < slowest) slowest = rate, slow = it;
+        }
+        return silent != senders.end() ? silent : slow;
     }
 
     // A token bucket per sender: a steady stream up to the limit passes, a burst of up to a
     // second's worth too.
-    bool admit(Sender& s, LiveClock::time_point now) const {
-        if (options.maxPacketsPerSecond <= 0) return true;
+    enum class Admit { Yes, TooManyPackets, TooManyBytes };
+    Admit admit(Sender& s, std::size_t size, LiveClock::time_point now) const {
+        if (options.maxPacketsPerSecond <= 0) return Admit::Yes;
         if (s.refilled != LiveClock::time_point{}) {
-            s.tokens = std::min(options.maxPacketsPerSecond,
-                                s.tokens + std::chrono::duration<double>(now - s.refilled).count() * options.maxPacketsPerSecond);
+            const double elapsed = std::chrono::duration<double>(now - s.refilled).count();
+            s.tokens = std::min(options.maxPacketsPerSecond, s.tokens + elapsed * options.maxPacketsPerSecond);
+            if (options.maxBytesPerSecond > 0)
+                s.byteTokens = std::min(options.maxBytesPerSecond, s.byteTokens + elapsed * options.maxBytesPerSecond);
         }
         s.refilled = now;
-        if (s.tokens < 1) return false;
+        if (s.tokens < 1) return Admit::TooManyPackets;
+        if (options.maxBytesPerSecond > 0 && s.byteTokens < static_cast<double>(size)) return Admit::TooManyBytes;
         s.tokens -= 1;
-        return true;
+        if (options.maxBytesPerSecond > 0) s.byteTokens -= static_cast<double>(size);
+        return Admit::Yes;
     }
 
     // The sender's decoder, made for a new one; nullptr when the input has as many senders as
@@ -115,32 +182,42 @@ struct LiveInput::Impl final : LiveFrameSink {
             return &it->second;
         }
         if (senders.size() >= std::max<std::size_t>(1, options.maxSenders)) {
-            auto oldest = std::min_element(senders.begin(), senders.end(),
-                                           [](const auto& a, const auto& b) { return a.second.lastSeen < b.second.lastSeen; });
             // A sender that made room and comes back is turned away too: making room in its
             // turn, it would take another quiet sender's header, and that one the next's.
             const auto gone = evicted.find(key);
             const bool madeRoom = gone != evicted.end() && now - gone->second < std::chrono::seconds(60);
-            if (now - oldest->second.lastSeen <= std::chrono::seconds(2) || madeRoom) {
+            const auto victim = madeRoom ? senders.end() : giveWay(now);
+            if (victim == senders.end()) {
                 // Said when another is turned away, not for each packet of the same one.
                 if (key != lastTurnedAway)
                     explain("senders", "the sender " + (peer.empty() ? senderName(key) : peer) + ", beyond the " + std::to_string(options.maxSenders) +
-                                           " this input takes, was turned away (counted as flooding) until one is quiet for 2 s");
+                                           " this input takes, was turned away (counted as flooding) until one is quiet for 2 s or sends fewer than " +
+                                           std::to_string(static_cast<int>(minFramesPerSecond)) + " frames a second");
                 lastTurnedAway = key;
                 return nullptr;
             }
-            if (oldest->second.fd >= 0) ::close(oldest->second.fd);
+            const bool silent = now - victim->second.lastSeen > std::chrono::seconds(2);
+            note("the sender " + (victim->second.peer.empty() ? senderName(victim->first) : victim->second.peer) +
+                 (silent ? ", quiet for over 2 s," : ", sending fewer than " + std::to_string(static_cast<int>(minFramesPerSecond)) + " frames a second,") +
+                 " made room for " + (peer.empty() ? senderName(key) : peer) + " (an input takes " + std::to_string(options.maxSenders) + ")");
+            if (victim->second.fd >= 0) {
+                countKernelDrops(true); // its socket's drops, before it closes
+                ::close(victim->second.fd);
+            }
             if (evicted.size() >= 256) evicted.clear();
-            evicted[oldest->first] = now;
-            senders.erase(oldest);
+            evicted[victim->first] = now;
+            senders.erase(victim);
         }
         evicted.erase(key);
         Sender s;
         s.decoder = type.createDecoder();
         s.lastSeen = now;
+        s.firstSeen = now;
         s.tokens = options.maxPacketsPerSecond;
+        s.byteTokens = options.maxBytesPerSecond;
         s.peer = peer;
-        s.floodReason = "packet dropped for flooding: " + (peer.empty() ? senderName(key) : "the connection from " + peer) + " sent more than " +
+        s.who = peer.empty() ? senderName(key) : "the connection from " + peer;
+        s.floodReason = "packet dropped for flooding: " + s.who + " sent more than " +
                         std::to_string(static_cast<long long>(options.maxPacketsPerSecond)) + " a second (a burst of up to a second's worth passes)";
         ++senderCount;
         return &senders.emplace(key, std::move(s)).first->second;
@@ -167,6 +244,8 @@ struct LiveInput::Impl final : LiveFrameSink {
 
     void decode(Sender& s, std::span<const unsigned char> bytes, LiveClock::time_point arrival) {
         for (auto& b : bindings) b->setArrival(arrival);
+        current = &s;
+        arrivalNow = arrival;
         problem.clear();
         LiveDecode d;
         try {
@@ -178,6 +257,7 @@ struct LiveInput::Impl final : LiveFrameSink {
             d = LiveDecode::Malformed;
             problem = "the decoder failed";
         }
+        current = nullptr;
         if (d == LiveDecode::Malformed || d == LiveDecode::Truncated) count(d, problem);
     }
 
@@ -196,10 +276,15 @@ struct LiveInput::Impl final : LiveFrameSink {
             ++flooded;
             return;
         }
-        if (!admit(*sender, now)) {
+        if (const Admit a = admit(*sender, realSize, now); a != Admit::Yes) {
             ++flooded;
             // Said once a flood, not once a packet: a flood is the path that must stay cheap.
-            if (!sender->flooding) explain("flooding", sender->floodReason);
+            if (!sender->flooding) {
+                if (a == Admit::TooManyPackets) explain("flooding", sender->floodReason);
+                else
+                    explain("flooding", "packet dropped for flooding: " + sender->who + " sent more than " + formatBytes(static_cast<std::uintmax_t>(options.maxBytesPerSecond)) +
+                                            " a second (a burst of up to a second's worth passes)");
+            }
             sender->flooding = true;
             return;
         }
@@ -207,22 +292,51 @@ struct LiveInput::Impl final : LiveFrameSink {
         decode(*sender, bytes, now);
     }
 
-    void openSocket() {
-        const bool tcp = endpoint.transport == "tcp";
-        listenFd = ::socket(AF_INET, (tcp ? SOCK_STREAM : SOCK_DGRAM) | SOCK_CLOEXEC, 0);
-        if (listenFd < 0) throw Error("cannot open a socket for " + endpoint.text() + ": " + std::strerror(errno));
-        if (tcp) {
-            int one = 1;
-            ::setsockopt(listenFd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-        } else {
-            // Room for a burst while the thread is busy: dropped by the kernel is dropped uncounted.
-            int bytes = 4 << 20;
-            ::setsockopt(listenFd, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes);
-        }
+    // Room for a burst while the thread is busy. The kernel caps SO_RCVBUF at
+    // net.core.rmem_max (208 KiB by default); SO_RCVBUFFORCE passes it where the process may
+    // (root). What the kernel still drops is counted (countKernelDrops).
+    int sizeReceiveBuffer(int fd, int bytes) {
+        if (bytes > 0 && ::setsockopt(fd, SOL_SOCKET, SO_RCVBUFFORCE, &bytes, sizeof bytes) != 0)
+            ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes);
+        int got = 0;
+        socklen_t gotLength = sizeof got;
+        ::getsockopt(fd, SOL_SOCKET, SO_RCVBUF, &got, &gotLength);
+        return got / 2; // the kernel reports twice what it grants (its bookkeeping's share included)
+    }
+
+    sockaddr_in listenAddress() const {
         sockaddr_in a{};
         a.sin_family = AF_INET;
         a.sin_port = htons(static_cast<std::uint16_t>(endpoint.port));
         ::inet_pton(AF_INET, endpoint.host.c_str(), &a.sin_addr);
+        return a;
+    }
+
+    void openSocket() {
+        const bool tcp = endpoint.transport == "tcp";
+        sockaddr_in a = listenAddress();
+        if (!tcp && endpoint.port != 0) {
+            // The listening socket shares its port with each sender's own (SO_REUSEPORT), so a
+            // second player asking for the same port would share it too, silently: a plain
+            // bind first tells that the port is taken.
+            const int probe = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+            const bool taken = probe >= 0 && ::bind(probe, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0;
+            const std::string why = std::strerror(errno);
+            if (probe >= 0) ::close(probe);
+            if (taken) throw Error("cannot listen on " + endpoint.text() + " for " + type.displayName + ": " + why);
+        }
+        listenFd = ::socket(AF_INET, (tcp ? SOCK_STREAM : SOCK_DGRAM) | SOCK_CLOEXEC, 0);
+        if (listenFd < 0) throw Error("cannot open a socket for " + endpoint.text() + ": " + std::strerror(errno));
+        int one = 1;
+        if (tcp) {
+            ::setsockopt(listenFd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+        } else {
+            ::setsockopt(listenFd, SOL_SOCKET, SO_REUSEPORT, &one, sizeof one);
+            const int bytes = options.receiveBuffer;
+            if (const int got = sizeReceiveBuffer(listenFd, bytes); bytes > 0 && got < bytes / 2)
+                note("the kernel gave the socket " + formatBytes(static_cast<std::uintmax_t>(got)) + " of the " +
+                     formatBytes(static_cast<std::uintmax_t>(bytes)) + " of receive buffer asked for (net.core.rmem_max): bursts may be dropped by the kernel, and are counted");
+        }
         if (::bind(listenFd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || (tcp && ::listen(listenFd, 8) != 0)) {
             const std::string why = std::strerror(errno);
             ::close(listenFd);
@@ -234,21 +348,118 @@ struct LiveInput::Impl final : LiveFrameSink {
         endpoint.port = ntohs(a.sin_port);
     }
 
+    // A UDP sender heard gets a socket of its own, connected to it and bound to the input's
+    // port: the kernel gives a connected socket its peer's datagrams before the listening
+    // socket, so a sender that floods fills its own buffer, not the one every newcomer and
+    // every other performer's datagrams wait in. Without one (out of descriptors), the
+    // sender's datagrams keep arriving on the listening socket.
+    void openOwnSocket(Sender& s, const sockaddr_in& peer) {
+        s.ownTried = true;
+        const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+        if (fd < 0) return;
+        int one = 1;
+        sockaddr_in a = listenAddress();
+        ::setsockopt(fd, SOL_SOCKET, SO_REUSEPORT, &one, sizeof one);
+        sizeReceiveBuffer(fd, std::min(options.receiveBuffer, 2 << 20));
+        if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::connect(fd, reinterpret_cast<const sockaddr*>(&peer), sizeof peer) != 0) {
+            ::close(fd);
+            return;
+        }
+        s.fd = fd;
+    }
+
+    struct Batch {
+        static constexpr unsigned size = 32;
+        std::size_t slot;
+        std::vector<unsigned char> buffer;
+        std::array<mmsghdr, size> headers{};
+        std::array<iovec, size> vectors{};
+        std::array<sockaddr_in, size> from{};
+        explicit Batch(std::size_t maxPacket) : slot(maxPacket + 1), buffer(size * slot) {}
+    };
+
+    // Reads up to `rounds` batches of 32 datagrams from one socket; false when it has no more.
+    bool drain(Batch& b, int fd, int rounds) {
+        for (int round = 0; round < rounds && !stopping; ++round) {
+            for (unsigned i = 0; i < Batch::size; ++i) {
+                b.vectors[i] = iovec{b.buffer.data() + i * b.slot, b.slot};
+                b.headers[i].msg_hdr = msghdr{};
+                b.headers[i].msg_hdr.msg_name = &b.from[i];
+                b.headers[i].msg_hdr.msg_namelen = sizeof b.from[i];
+                b.headers[i].msg_hdr.msg_iov = &b.vectors[i];
+                b.headers[i].msg_hdr.msg_iovlen = 1;
+            }
+            // MSG_TRUNC: each datagram's real size, so an oversized one is known as such.
+            const int n = ::recvmmsg(fd, b.headers.data(), Batch::size, MSG_TRUNC | MSG_DONTWAIT, nullptr);
+            if (n <= 0) return false;
+            const auto now = LiveClock::now();
+            for (int i = 0; i < n; ++i) {
+                const auto k = static_cast<std::size_t>(i);
+                const std::size_t size = b.headers[k].msg_len;
+                const std::uint64_t key = senderKey(b.from[k]);
+                arrive(std::span(b.buffer.data() + k * b.slot, std::min(size, b.slot)), size, now, key);
+                if (fd == listenFd)
+                    if (auto it = senders.find(key); it != senders.end() && it->second.fd < 0 && !it->second.ownTried) openOwnSocket(it->second, b.from[k]);
+            }
+            if (static_cast<unsigned>(n) < Batch::size) return false;
+        }
+        return true;
+    }
+
+    // Every socket is drained in turn, a few batches each, until none has datagrams waiting:
+    // one sender's flood cannot hold the thread from the others' sockets.
     void runUdp() {
-        std::vector<unsigned char> buffer(options.maxPacket + 1);
-        pollfd p{listenFd, POLLIN, 0};
+        Batch batch(options.maxPacket);
+        std::vector<pollfd> fds;
+        std::vector<std::uint64_t> keys;
         while (!stopping) {
-            if (::poll(&p, 1, pollMilliseconds) <= 0) continue;
-            sockaddr_in from{};
-            socklen_t len = sizeof from;
-            // MSG_TRUNC: the datagram's real size, so an oversized one is known as such.
-            const ssize_t n = ::recvfrom(listenFd, buffer.data(), buffer.size(), MSG_TRUNC | MSG_DONTWAIT,
-                                         reinterpret_cast<sockaddr*>(&from), &len);
-            if (n < 0) continue;
-            const auto size = static_cast<std::size_t>(n);
-            arrive(std::span(buffer.data(), std::min(size, buffer.size())), size, LiveClock::now(), senderKey(from));
+            countKernelDrops();
+            fds.assign(1, pollfd{listenFd, POLLIN, 0});
+            keys.assign(1, 0);
+            for (auto& [k, s] : senders)
+                if (s.fd >= 0) {
+                    fds.push_back(pollfd{s.fd, POLLIN, 0});
+                    keys.push_back(k);
+                }
+            if (::poll(fds.data(), fds.size(), pollMilliseconds) <= 0) continue;
+            for (bool more = true; more && !stopping;) {
+                more = false;
+                for (std::size_t i = 0; i < fds.size(); ++i) {
+                    if (i == 0) {
+                        more = drain(batch, listenFd, 4) || more;
+                        continue;
+                    }
+                    // A sender evicted meanwhile has its socket closed with it.
+                    auto it = senders.find(keys[i]);
+                    if (it == senders.end() || it->second.fd != fds[i].fd) continue;
+                    more = drain(batch, it->second.fd, 4) || more;
+                }
+            }
         }
     }
+
+    // What the kernel dropped on each socket (its receive buffer full), read from the socket's
+    // counters (SO_MEMINFO) at most every 20 ms: drops are told even when nothing arrives after.
+    void countKernelDrops(bool now = false) {
+        if (endpoint.transport != "udp") return;
+        const auto t = LiveClock::now();
+        if (!now && t - dropsCounted < std::chrono::milliseconds(20)) return;
+        dropsCounted = t;
+        auto read = [&](int fd, std::uint32_t& seen) {
+            std::uint32_t info[SK_MEMINFO_VARS] = {};
+            socklen_t length = sizeof info;
+            if (fd < 0 || ::getsockopt(fd, SOL_SOCKET, SO_MEMINFO, info, &length) != 0 || length < sizeof(std::uint32_t) * (SK_MEMINFO_DROPS + 1)) return;
+            const std::uint32_t total = info[SK_MEMINFO_DROPS];
+            if (total == seen) return;
+            const bool first = kernelDropped == 0;
+            kernelDropped += static_cast<std::uint32_t>(total - seen);
+            seen = total;
+            if (first) explain("kernel", "datagrams dropped by the kernel: they came faster than the input read them (its receive buffer was full)");
+        };
+        read(listenFd, listenDropsSeen);
+        for (auto& [k, snd] : senders) read(snd.fd, snd.dropsSeen);
+    }
+
 
     void runTcp() {
         std::vector<unsigned char> buffer(64 * 1024);
@@ -256,7 +467,10 @@ struct LiveInput::Impl final : LiveFrameSink {
         std::vector<std::uint64_t> keys;
         std::uint64_t nextKey = 1;
         while (!stopping) {
-            fds.assign(1, pollfd{listenFd, POLLIN, 0});
+            // Out of descriptors, the listening socket stays readable and accept() fails at
+            // once: it is left out of the poll for a while instead of spinning.
+            const bool resting = LiveClock::now() < acceptRestUntil;
+            fds.assign(1, pollfd{resting ? -1 : listenFd, POLLIN, 0});
             keys.assign(1, 0);
             for (auto& [k, s] : senders)
                 if (s.fd >= 0) {
@@ -268,17 +482,25 @@ struct LiveInput::Impl final : LiveFrameSink {
                 sockaddr_in from{};
                 socklen_t fromLength = sizeof from;
                 const int c = ::accept4(listenFd, reinterpret_cast<sockaddr*>(&from), &fromLength, SOCK_CLOEXEC | SOCK_NONBLOCK);
-                if (c >= 0) {
+                if (c < 0 && (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM)) {
+                    const std::string why = std::strerror(errno);
+                    acceptRest = std::clamp(acceptRest * 2, std::chrono::milliseconds(50), std::chrono::milliseconds(1000));
+                    acceptRestUntil = LiveClock::now() + acceptRest;
+                    explain("connections", "a connection could not be accepted (" + why + "); trying again in " + std::to_string(acceptRest.count()) + " ms");
+                } else if (c >= 0) {
+                    acceptRest = std::chrono::milliseconds(0);
                     const std::string peer = addressText(from);
                     const auto now = LiveClock::now();
                     bool full = std::count_if(senders.begin(), senders.end(), [](const auto& s) { return s.second.fd >= 0; }) >=
                                 static_cast<long>(std::max<std::size_t>(1, options.maxSenders));
                     if (full) {
-                        // A connection that has said nothing for a while gives way to a new one.
-                        auto idle = std::min_element(senders.begin(), senders.end(), [](const auto& a, const auto& b) { return a.second.lastSeen < b.second.lastSeen; });
-                        if (idle != senders.end() && now - idle->second.lastSeen > std::chrono::seconds(2)) {
-                            note("the connection from " + idle->second.peer + ", quiet for over 2 s, was closed to make room for one from " + peer +
-                                 " (an input takes " + std::to_string(options.maxSenders) + ")");
+                        // A connection quiet for a while, or sending too few frames to be a
+                        // performer, gives way to a new one.
+                        if (auto idle = giveWay(now); idle != senders.end()) {
+                            const bool silent = now - idle->second.lastSeen > std::chrono::seconds(2);
+                            note("the connection from " + idle->second.peer +
+                                 (silent ? ", quiet for over 2 s," : ", sending fewer than " + std::to_string(static_cast<int>(minFramesPerSecond)) + " frames a second,") +
+                                 " was closed to make room for one from " + peer + " (an input takes " + std::to_string(options.maxSenders) + ")");
                             ::close(idle->second.fd);
                             senders.erase(idle);
                             full = false;
@@ -366,6 +588,7 @@ LiveInput::~LiveInput() { stop(); }
 void LiveInput::addTarget(LiveTarget target) {
     if (impl_->thread.joinable()) throw Error("live input '" + name_ + "': faces are added before it starts");
     if (!target.mixer || !target.profile) throw Error("live input '" + name_ + "': a target needs a face's mixer and profile");
+    if (!target.subject.empty()) impl_->subjects.push_back(target.subject);
     impl_->bindings.push_back(std::make_unique<LiveBinding>(std::move(target), [this](const std::string& m) { impl_->note(m); }));
 }
 
@@ -381,6 +604,7 @@ void LiveInput::stop() {
     if (!impl_) return;
     impl_->stopping = true;
     if (impl_->thread.joinable()) impl_->thread.join();
+    impl_->countKernelDrops(true);
     for (auto& [k, s] : impl_->senders)
         if (s.fd >= 0) ::close(s.fd);
     impl_->senders.clear();
@@ -399,6 +623,7 @@ LiveInputStats LiveInput::stats() const {
     s.oversized = impl_->oversized;
     s.flooded = impl_->flooded;
     s.senders = impl_->senderCount;
+    s.kernelDropped = impl_->kernelDropped;
     if (const auto last = impl_->lastPacket.load(); last != 0)
         s.sinceLastPacket = std::chrono::duration<double>(LiveClock::now().time_since_epoch() - LiveClock::duration(last)).count();
     return s;

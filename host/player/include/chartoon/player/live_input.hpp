@@ -24,6 +24,8 @@ namespace chartoon::player {
 struct LiveInputOptions {
     std::size_t maxPacket = 65507;     // bytes (a UDP datagram's most); longer ones are oversized
     double maxPacketsPerSecond = 4000; // beyond this (a second's burst) packets are flooding
+    double maxBytesPerSecond = 8 << 20; // and beyond this many bytes a second (0: no limit on bytes)
+    int receiveBuffer = 8 << 20;       // UDP: the socket's receive buffer asked of the kernel (bytes)
     std::size_t maxSenders = 16;       // UDP senders or TCP connections, each with its own decoder
 };
 
@@ -32,8 +34,11 @@ struct LiveInputStats {
     std::uint64_t frames = 0;    // frames decoded
     std::uint64_t malformed = 0, truncated = 0, oversized = 0, flooded = 0;
     std::uint64_t senders = 0;   // senders (connections) seen
+    // UDP datagrams the kernel dropped because the socket's buffer was full: they never
+    // arrived, so they are not among `packets`, but they are among the dropped.
+    std::uint64_t kernelDropped = 0;
     double sinceLastPacket = -1; // seconds; -1 before the first
-    std::uint64_t dropped() const { return malformed + truncated + oversized + flooded; }
+    std::uint64_t dropped() const { return malformed + truncated + oversized + flooded + kernelDropped; }
 };
 
 // A face an input drives.
