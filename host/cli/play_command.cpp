@@ -55,6 +55,7 @@ void printStats(const player::ScenePlayer& p, const player::PlayLoopStats& s, st
         out << "input " << v.input->name() << " (" << v.input->type().protocol << " on " << v.input->bound().text() << "): "
             << counted(st.packets, "packet") << ", " << counted(st.frames, "frame") << ", dropped " << st.malformed << " malformed, " << st.truncated
             << " truncated, " << st.oversized << " oversized, " << st.flooded << " flooding";
+        if (st.kernelDropped > 0) out << ", " << st.kernelDropped << " by the kernel (its receive buffer was full)";
         if (v.latency->count() > 0)
             out << std::setprecision(2) << "; latency median " << 1000 * v.latency->median() << " ms, p99 " << 1000 * v.latency->quantile(0.99)
                 << " ms" << std::setprecision(1);
@@ -183,7 +184,9 @@ Action addPlayCommand(CLI::App& app) {
         if (!o->request.serveWs.empty()) {
             Diagnostics serveWarnings;
             try {
-                web = std::make_unique<websocket::FrameServer>(registry(), p.face(0).profile, o->request.serveWs, &serveWarnings);
+                websocket::BroadcastOptions wo;
+                wo.origins = o->request.wsOrigins;
+                web = std::make_unique<websocket::FrameServer>(registry(), p.face(0).profile, o->request.serveWs, &serveWarnings, wo);
             } catch (const Error& e) {
                 throw UserError("--serve-ws: " + e.message());
             }
@@ -265,7 +268,10 @@ Action addPlayCommand(CLI::App& app) {
         if (web) {
             const auto ws = web->stats();
             std::cerr << "web pages: " << ws.accepted << (ws.accepted == 1 ? " connection" : " connections") << " in all, " << ws.sent
-                      << " messages sent, " << ws.dropped << " dropped for pages behind\n";
+                      << " messages sent, " << ws.dropped << " dropped for pages behind";
+            if (ws.refused) std::cerr << ", " << ws.refused << " refused or closed";
+            std::cerr << "\n";
+            for (const auto& why : web->refusals()) std::cerr << "  " << why << "\n";
         }
         if (o->stats) printStats(p, stats, std::cout);
         else std::cerr << stats.ticks << " frames, " << stats.dropped << " dropped\n";

@@ -37,7 +37,10 @@ public:
             if (!request.serveWs.empty()) {
                 chartoon::Diagnostics serveWarnings;
                 try {
-                    frame->serveTo(std::make_unique<chartoon::websocket::FrameServer>(registry_, frame->player().face(0).profile, request.serveWs, &serveWarnings));
+                    chartoon::websocket::BroadcastOptions wo;
+                    wo.origins = request.wsOrigins;
+                    frame->serveTo(std::make_unique<chartoon::websocket::FrameServer>(registry_, frame->player().face(0).profile, request.serveWs,
+                                                                                      &serveWarnings, wo));
                 } catch (const chartoon::Error& e) {
                     frame->Destroy();
                     throw chartoon::Error("--serve-ws: " + e.message());

@@ -27,6 +27,10 @@ std::pair<int, int> size(const std::string& text) {
 void checkOptions(const PlayRequest& r) {
     // -2 is "not given" (the scene's own); -1 is "never".
     if (r.hold != -2 && r.hold != -1 && !(r.hold >= 0 && r.hold <= 3600)) throw Error("--hold is seconds from 0 to 3600, or -1 for never, not " + formatNumber(r.hold));
+    if (!r.wsOrigins.empty() && r.serveWs.empty()) throw Error("--ws-origin says which pages may read what --serve-ws sends; give --serve-ws with it");
+    for (const auto& o : r.wsOrigins)
+        if (o != "*" && o != "null" && !o.starts_with("http://") && !o.starts_with("https://"))
+            throw Error("--ws-origin " + o + " is not an origin as browsers send it (http://HOST[:PORT], https://HOST[:PORT], null or *)");
     std::set<std::string> replaced;
     for (const auto& i : r.inputs) {
         const auto id = i.substr(0, i.find('='));

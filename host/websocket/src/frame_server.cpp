@@ -10,7 +10,7 @@
 
 namespace chartoon::websocket {
 
-FrameServer::FrameServer(const Registry& registry, const Profile& profile, const std::string& where, Diagnostics* warnings) {
+FrameServer::FrameServer(const Registry& registry, const Profile& profile, const std::string& where, Diagnostics* warnings, BroadcastOptions options) {
     // The page's own URL is fine too: ws://ADDR:PORT/.
     std::string at = where;
     if (at.starts_with("ws://")) at = at.substr(5);
@@ -29,7 +29,7 @@ FrameServer::FrameServer(const Registry& registry, const Profile& profile, const
     std::vector<std::string> channels;
     for (const auto& p : profile.parameters()) channels.push_back(p.id);
     encoder_ = ascii->createEncoder(channels, warnings);
-    broadcaster_ = std::make_unique<Broadcaster>(host, static_cast<unsigned short>(*n));
+    broadcaster_ = std::make_unique<Broadcaster>(host, static_cast<unsigned short>(*n), std::move(options));
     host_ = host.find(':') == std::string::npos ? host : "[" + host + "]";
 }
 

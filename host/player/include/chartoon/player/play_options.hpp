@@ -31,6 +31,10 @@ inline void addPlayOptions(CLI::App& cmd, PlayRequest& r) {
                    "Send every frame's values (of the scene's first face) to web pages over a WebSocket, in the ascii protocol, for "
                    "the web player's live mode: [ADDR:]PORT (or ws://ADDR:PORT/), on 127.0.0.1 unless ADDR says otherwise (docs/web.md)")
         ->type_name("[ADDR:]PORT");
+    cmd.add_option("--ws-origin", r.wsOrigins,
+                   "With --serve-ws: let pages of this origin read the stream, besides this machine's (e.g. https://studio.example:8443; "
+                   "null for pages opened from files; * for any site) (repeatable)")
+        ->type_name("ORIGIN");
     cmd.add_option("--hold", r.hold, "Seconds a silent live source holds its values before fading them to neutral (default: the scene's, 1; -1: never)");
 }
 

@@ -14,6 +14,7 @@ struct PlayRequest {
     std::string target;              // a .ctscene or a .ctface
     std::string source, map, live, listen, audio, size; // size: WxH, for a face (default 1280x720)
     std::string serveWs;             // [ADDR:]PORT: the first face's frames to web pages (docs/web.md)
+    std::vector<std::string> wsOrigins; // pages of other origins let in to read them ("*": any)
     std::vector<std::string> with;   // hand-made animations over a face's sources
     std::vector<std::string> inputs; // a scene's inputs replaced: ID=FILE or ID=udp://…
     double fps = 0, hold = -2;

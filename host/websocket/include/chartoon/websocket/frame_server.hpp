@@ -25,13 +25,15 @@ public:
     // `where` is [ADDR:]PORT, on 127.0.0.1 unless ADDR says otherwise (port 0: one the system
     // picks). Throws chartoon::Error saying what is wrong: not a port, cannot listen there, no
     // ascii plugin loaded. Channels the protocol cannot carry are warned about.
-    FrameServer(const Registry& registry, const Profile& profile, const std::string& where, Diagnostics* warnings = nullptr);
+    FrameServer(const Registry& registry, const Profile& profile, const std::string& where, Diagnostics* warnings = nullptr,
+                BroadcastOptions options = {});
     ~FrameServer();
     // One frame: every parameter of the profile at play time `time`. Returns at once.
     void frame(double time, const ParameterValues& values);
     // ws://ADDR:PORT/ with the port actually listened on.
     std::string url() const;
     BroadcastStats stats() const { return broadcaster_->stats(); }
+    std::vector<std::string> refusals() const { return broadcaster_->refusals(); }
 
 private:
     std::unique_ptr<Broadcaster> broadcaster_;
