@@ -6,6 +6,8 @@
 
 #include <chartoon/importer.hpp>
 
+#include <filesystem>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -13,8 +15,11 @@ namespace chartoon::live {
 
 ImporterType llvRecordingImporter();
 
-// The datagrams of a recording's (unzipped) bytes; throws Error naming `file` for a container
-// that ends early or says more than it holds.
-std::vector<std::span<const unsigned char>> llvDatagrams(std::span<const unsigned char> bytes, const std::string& file);
+// Reads a recording as a stream, handing each datagram to `datagram` in turn: nothing but the
+// datagram at hand is held, and the unzipped bytes are counted before any is read, so a gzip
+// bomb is refused after 1 GiB of reading, not after 2 GiB of memory. Throws Error naming
+// `file` for a file that is not gzip, a container that ends early or says more than it holds,
+// or a datagram larger than any Live Link Face packet.
+void readLlvDatagrams(const std::filesystem::path& file, const std::function<void(std::span<const unsigned char>)>& datagram);
 
 } // namespace chartoon::live

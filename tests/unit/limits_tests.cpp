@@ -16,6 +16,10 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
+
+#include <zlib.h>
 
 using namespace chartoon;
 namespace fs = std::filesystem;
@@ -306,4 +310,41 @@ TEST_CASE("limits: nesting hidden behind comments, processing instructions or de
     REQUIRE(back.root.children.size() == 1);
     CHECK(back.root.children[0].name == "a.b");
     CHECK(*back.root.children[0].attribute("c.d") == "1");
+}
+
+TEST_CASE("limits: a gzip bomb in an LLV recording is refused after 1 GiB of reading, in bounded memory") {
+    // gzip members may follow each other in one file, and read as one stream: one member holds
+    // the recording's header, and one small member of a whole 65,507-byte datagram of zeros is
+    // repeated 17,000 times, 1.1 GiB unzipped from a file of about 1 MB.
+    const fs::path bomb = scratch("bomb.gesichter");
+    auto member = [](const std::string& bytes) {
+        const fs::path tmp = test::outputDir() / "limits" / "member.gz";
+        gzFile z = gzopen(tmp.c_str(), "wb9");
+        REQUIRE(z);
+        gzwrite(z, bytes.data(), static_cast<unsigned>(bytes.size()));
+        gzclose(z);
+        std::ifstream in(tmp, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string header = member(std::string("\x06\x00\x1e\x84\x80", 5)); // version 6, 2,000,000 datagrams
+    const std::string datagram = member(std::string("\x00\x00\xff\xe3", 4) + std::string(65507, '\0'));
+    {
+        std::ofstream out(bomb, std::ios::binary);
+        out << header;
+        for (int i = 0; i < 17000; ++i) out << datagram;
+    }
+    REQUIRE(fs::file_size(bomb) < (4u << 20));
+    // In 1 GiB of address space: the recording used to be unzipped whole into memory, its
+    // buffer doubling past 2 GiB before the cap was checked.
+    const std::string command = "ulimit -v 1048576; exec '" + std::string(CHARTOON_CLI) + "' channels " + q(bomb) + " 2>&1";
+    FILE* pipe = ::popen(("bash -c \"" + command + "\"").c_str(), "r");
+    REQUIRE(pipe);
+    std::string out;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+    const int status = ::pclose(pipe);
+    INFO(out);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK_THAT(out, Catch::Contains("bomb.gesichter: the recording unzips to more than 1 GiB"));
 }
