@@ -18,11 +18,16 @@ include(GNUInstallDirs)
 # The build tree mirrors the installed layout (bin/, lib/, lib/chartoon/plugins/) so the
 # SDK finds its plugins beside itself in both.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CHARTOON_PLUGIN_SUBDIR chartoon/plugins)
-set(CHARTOON_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/${CHARTOON_PLUGIN_SUBDIR})
+set(CHARTOON_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${CHARTOON_PLUGIN_SUBDIR})
+# Programs and plugins find the SDK relative to themselves ($ORIGIN), the same in the build
+# tree as installed, so the build's RUNPATH is the installed one: CMake's build RPATH would
+# hold the build folder padded with ':' for rewriting at install, and an empty entry is read
+# by the loader as the working directory (a library left there would be loaded).
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 
 # Warnings for project code only; -Werror is left to developers who ask for it. Schemas
 # (operator arguments, properties) are aggregates whose trailing fields are left to their

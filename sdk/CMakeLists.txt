@@ -48,6 +48,7 @@ add_library(chartoon-sdk SHARED ${CHARTOON_SDK_PORTABLE_SOURCES}
   src/cairo_renderer.cpp
   src/svg_renderer.cpp
   src/plugin_loader.cpp
+  src/elf_exports.cpp
 )
 add_library(CharToon::sdk ALIAS chartoon-sdk)
 target_include_directories(chartoon-sdk PUBLIC

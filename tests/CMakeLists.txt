@@ -91,6 +91,9 @@ target_link_libraries(speech-tests PRIVATE chartoon-speech chartoon-core PkgConf
 chartoon_add_test_suite(live-tests unit/live_protocol_tests.cpp unit/live_input_tests.cpp unit/scene_tests.cpp)
 target_link_libraries(live-tests PRIVATE chartoon-player ZLIB::ZLIB)
 
+chartoon_add_test_suite(websocket-tests unit/websocket_tests.cpp)
+target_link_libraries(websocket-tests PRIVATE chartoon-websocket)
+
 chartoon_add_test_suite(player-tests unit/player_tests.cpp)
 target_link_libraries(player-tests PRIVATE chartoon-player)
 
@@ -106,7 +109,7 @@ add_dependencies(plugin-tests chartoon-test-plugins)
 set_source_files_properties(plugins/builtin_good.cpp plugins/builtin_bad.cpp PROPERTIES COMPILE_DEFINITIONS CHARTOON_STATIC_PLUGINS)
 
 chartoon_add_test_suite(cli-tests unit/cli_tests.cpp unit/limits_tests.cpp)
-target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json chartoon-player)
+target_link_libraries(cli-tests PRIVATE nlohmann_json::nlohmann_json chartoon-player ZLIB::ZLIB)
 add_dependencies(cli-tests chartoon chartoon-test-plugins)
 
 # Every suite needs the first-party plugins built.
@@ -127,6 +130,12 @@ add_test(NAME out-of-tree-plugin
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/out_of_tree_plugin_test.cmake)
 set_tests_properties(out-of-tree-plugin PROPERTIES TIMEOUT 600)
+
+# No binary, built or installed, loads libraries from the working directory.
+add_test(NAME runpath
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runpath
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/runpath_test.cmake)
+set_tests_properties(runpath PROPERTIES TIMEOUT 300)
 
 # The tutorials of docs/plugins.md, taken from the page, built against the installed SDK and
 # run: the documentation cannot drift from what works.

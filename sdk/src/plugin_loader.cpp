@@ -2,6 +2,7 @@
 #include <chartoon/plugin.hpp>
 #include <chartoon/plugin_loader.hpp>
 
+#include "elf_exports.hpp"
 #include "plugin_registration.hpp"
 
 #include <boost/dll/runtime_symbol_info.hpp>
@@ -46,8 +47,10 @@ std::vector<fs::path> defaultPluginDirectories() {
         while (!rest.empty()) {
             auto colon = rest.find(':');
             const fs::path named(std::string(rest.substr(0, colon)));
-            // A folder the user names is kept even when it is not there: loadPlugins() says so.
-            if (!named.empty() && !fs::is_directory(named, ec)) dirs.push_back(named);
+            // A folder the user names is kept even when it is not there: loadPlugins() says so;
+            // so is a relative one, which loadPlugins() refuses. (An empty entry is no folder:
+            // it is not read as the working directory, as the loader's paths would read it.)
+            if (!named.empty() && (named.is_relative() || !fs::is_directory(named, ec))) dirs.push_back(named);
             else keep(named);
             rest = colon == std::string_view::npos ? std::string_view{} : rest.substr(colon + 1);
         }
@@ -68,6 +71,12 @@ bool loadPlugin(Registry& registry, const fs::path& file) {
         if (!in.read(magic, 4)) return reject("cannot be loaded: it is empty or cannot be read");
         if (std::memcmp(magic, "\x7f" "ELF", 4) != 0) return reject("not a shared library (it does not start with an ELF header)");
     }
+    // A library's constructors run as it loads: one that is no plugin (no manifest among its
+    // symbols), or is for another machine, is refused from its file, before any code of it runs.
+    const elf::Inspection elf = elf::inspect(file, CHARTOON_PLUGIN_ENTRY);
+    if (!elf.problem.empty()) return reject(elf.problem);
+    if (elf.symbol == elf::Exports::No)
+        return reject("not a CharToon plugin: it exports no '" + std::string(CHARTOON_PLUGIN_ENTRY) + "' (read from the file; nothing of it was run)");
     std::shared_ptr<boost::dll::shared_library> lib;
     try {
         lib = std::make_shared<boost::dll::shared_library>(
@@ -97,6 +106,13 @@ bool loadPlugin(Registry& registry, const fs::path& file) {
 void loadPlugins(Registry& registry, const std::vector<fs::path>& directories) {
     for (const auto& dir : directories) {
         std::error_code ec;
+        if (dir.is_relative()) {
+            // Resolved against wherever the program was started, it would load any *.so left
+            // in that folder.
+            registry.recordRejected({dir.string(), "is a relative folder: CHARTOON_PLUGIN_PATH and plugin folders are absolute paths "
+                                                   "(a relative one would load the plugins of whatever folder the program is started in)"});
+            continue;
+        }
         if (!fs::is_directory(dir, ec)) {
             registry.recordRejected({dir.string(), fs::exists(dir, ec) ? "is not a folder (named in CHARTOON_PLUGIN_PATH or given as a plugin folder)"
                                                                        : "no such folder (named in CHARTOON_PLUGIN_PATH or given as a plugin folder)"});

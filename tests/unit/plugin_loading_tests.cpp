@@ -118,6 +118,34 @@ TEST_CASE("registering a type twice in one registry is refused") {
     CHECK_THROWS_WITH(r.addComponentType(bad), Catch::Contains("no factory"));
 }
 
+TEST_CASE("a library without a manifest is refused from its file: its constructors never run") {
+    const fs::path mark = test::outputDir() / "constructor-ran";
+    fs::remove(mark);
+    ::setenv("CHARTOON_TEST_CONSTRUCTOR_MARK", mark.c_str(), 1);
+    Registry r;
+    loadPlugins(r, {CHARTOON_BAD_PLUGIN_DIR});
+    ::unsetenv("CHARTOON_TEST_CONSTRUCTOR_MARK");
+    CHECK(rejection(r, badPlugin("test-constructor-no-manifest")) ==
+          "not a CharToon plugin: it exports no 'chartoon_plugin_manifest' (read from the file; nothing of it was run)");
+    CHECK_FALSE(fs::exists(mark));
+    // A real plugin's manifest is found the same way, and it loads.
+    CHECK(rejection(r, badPlugin("test-star")) == "(not rejected)");
+}
+
+TEST_CASE("relative folders in CHARTOON_PLUGIN_PATH are refused, and empty entries are not the working directory") {
+    ::setenv("CHARTOON_PLUGIN_PATH", "::plugins:./here:", 1);
+    const auto dirs = defaultPluginDirectories();
+    ::unsetenv("CHARTOON_PLUGIN_PATH");
+    Registry r;
+    loadPlugins(r, dirs);
+    std::vector<std::string> refused;
+    for (const auto& rej : r.rejectedPlugins()) refused.push_back(rej.file + ": " + rej.reason);
+    REQUIRE(refused.size() == 2);
+    CHECK_THAT(refused[0], Catch::StartsWith("plugins: is a relative folder: CHARTOON_PLUGIN_PATH and plugin folders are absolute paths"));
+    CHECK_THAT(refused[1], Catch::StartsWith("./here: is a relative folder"));
+    CHECK(r.componentType("chartoon.polygon")); // the build's own folder still loads
+}
+
 TEST_CASE("CHARTOON_PLUGIN_PATH adds folders to the search path") {
     ::setenv("CHARTOON_PLUGIN_PATH", (std::string(CHARTOON_BAD_PLUGIN_DIR) + ":/no/such/dir").c_str(), 1);
     auto dirs = defaultPluginDirectories();
