@@ -83,4 +83,13 @@ Face loadFaceWarning(const std::filesystem::path& file) {
     return face;
 }
 
+std::string soundNamedBy(const std::filesystem::path& animation) {
+    try {
+        const auto doc = readXmlFile(animation);
+        if (const XmlElement* audio = doc.root.child("audio")) return animation.string() + ":" + std::to_string(audio->line);
+    } catch (const Error&) {
+    }
+    return animation.string();
+}
+
 } // namespace chartoon::cli

@@ -43,6 +43,9 @@ void checkFrameRateOption(double fps);
 // stderr as "file:line: warning: …"; problems throw as always.
 Face loadFaceWarning(const std::filesystem::path& file);
 
+// "ANIM.ctanim:LINE", where an animation names its sound (its <audio> element), for messages.
+std::string soundNamedBy(const std::filesystem::path& animation);
+
 // Adds the --set option to a subcommand.
 void addSetOption(CLI::App& cmd, std::vector<std::string>& sets);
 

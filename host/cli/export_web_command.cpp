@@ -16,9 +16,16 @@
 #include <chartoon/registry.hpp>
 #include <chartoon/xml.hpp>
 
+#include <chartoon/player/sound_probe.hpp>
+#include <chartoon/raster_image.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -64,21 +71,104 @@ fs::path findWebPlayer(const std::string& given) {
     throw UserError("the web player is not built: `bash scripts/build-web.sh` builds it into build-web/dist (or give --web-dir)");
 }
 
+// A file inside the folder the export fills: a link found there is replaced by the file,
+// never written through (it could point anywhere: `index.html` → a file of the user's), and
+// a linked folder is refused (the files would land outside the site). Links above the
+// folder, or the folder itself given as a link, are the user's own choice and are followed.
+fs::path inside(const fs::path& root, const fs::path& relative) {
+    fs::path at = root;
+    const auto parts = std::vector<fs::path>(relative.begin(), relative.end());
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        at /= parts[i];
+        std::error_code ec;
+        const auto st = fs::symlink_status(at, ec);
+        if (!fs::is_symlink(st)) continue;
+        const fs::path target = fs::read_symlink(at, ec);
+        if (i + 1 < parts.size())
+            throw UserError(at.string() + " is a link (to " + target.string() + "): export-web writes only inside its folder; remove the link");
+        fs::remove(at, ec);
+        if (ec) throw UserError("cannot replace the link " + at.string() + ": " + ec.message());
+        std::cerr << "chartoon: warning: " << at.string() << " was a link (to " << target.string()
+                  << "); it is replaced by the exported file, and what it pointed to is left alone\n";
+    }
+    return at;
+}
+
+// Copied with read(2) and write(2): their errno says why a copy failed ("No space left on
+// device"), where std::filesystem's fallback says "Input/output error" for everything.
 void copyAtomically(const fs::path& from, const fs::path& to) {
     OutputFile out(to);
-    std::error_code ec;
-    fs::copy_file(from, out.path(), fs::copy_options::overwrite_existing, ec);
-    if (ec) throw UserError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+    const int in = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+    if (in < 0) throw Error(std::string("cannot read it: ") + std::strerror(errno), from.string());
     // A copy of a read-only file (the shared data, a system folder) is the export's own: it
     // must be writable, or the next export into the folder could not replace it.
-    fs::permissions(out.path(), fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read,
-                    fs::perm_options::replace, ec);
+    const int o = ::open(out.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (o < 0) {
+        const std::string why = std::strerror(errno);
+        ::close(in);
+        throw Error("cannot write a temporary file beside it: " + why, to.string());
+    }
+    std::vector<char> buffer(1 << 16);
+    std::string problem;
+    for (;;) {
+        const ssize_t n = ::read(in, buffer.data(), buffer.size());
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            problem = "cannot read " + from.string() + ": " + std::strerror(errno);
+            break;
+        }
+        if (n == 0) break;
+        for (ssize_t done = 0; done < n && problem.empty();) {
+            const ssize_t w = ::write(o, buffer.data() + done, static_cast<std::size_t>(n - done));
+            if (w < 0 && errno == EINTR) continue;
+            if (w <= 0) problem = std::string("writing failed: ") + (w < 0 ? std::strerror(errno) : "nothing could be written");
+            else done += w;
+        }
+        if (!problem.empty()) break;
+    }
+    ::close(in);
+    if (::close(o) != 0 && problem.empty()) problem = std::string("writing failed: ") + std::strerror(errno);
+    if (!problem.empty()) throw Error(problem, to.string());
+    ::chmod(out.path().c_str(), 0644);
     out.commit();
 }
 
-std::string replaceAll(std::string s, const std::string& what, const std::string& with) {
-    for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + with.size())) s.replace(at, what.size(), with);
-    return s;
+// The page's template filled in one pass: a title holding "{{FACE}}" stays as it is.
+std::string fillTemplate(const std::string& page, const std::map<std::string, std::string>& values) {
+    std::string out;
+    std::size_t at = 0;
+    while (at < page.size()) {
+        const auto open = page.find("{{", at);
+        if (open == std::string::npos) break;
+        const auto close = page.find("}}", open + 2);
+        if (close == std::string::npos) break;
+        const auto it = values.find(page.substr(open + 2, close - open - 2));
+        out.append(page, at, open - at);
+        if (it == values.end()) out.append(page, open, close + 2 - open);
+        else out += it->second;
+        at = close + 2;
+    }
+    out.append(page, at, std::string::npos);
+    return out;
+}
+
+bool isUtf8(std::string_view s) {
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        std::size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+        if (n == 0 || i + n > s.size()) return false;
+        std::uint32_t code = n == 1 ? c : c & (0x7f >> n);
+        for (std::size_t k = 1; k < n; ++k) {
+            const auto d = static_cast<unsigned char>(s[i + k]);
+            if ((d >> 6) != 2) return false;
+            code = (code << 6) | (d & 0x3f);
+        }
+        // Overlong forms, surrogates and code points beyond Unicode are not UTF-8.
+        if ((n == 2 && code < 0x80) || (n == 3 && code < 0x800) || (n == 4 && (code < 0x10000 || code > 0x10ffff)) || (code >= 0xd800 && code <= 0xdfff))
+            return false;
+        i += n;
+    }
+    return true;
 }
 
 std::string htmlEscape(const std::string& s) {
@@ -103,12 +193,13 @@ std::string webName(const std::string& stem) {
 }
 
 // Every picture a component of the tree uses (its type's file property) goes to
-// face/images/, under a name of its own; the component is pointed there, so that the face
-// saved into face/ names it relative to itself.
-void gatherPictures(std::vector<ComponentPtr>& list, const fs::path& imagesDir, std::map<fs::path, fs::path>& copied,
-                    std::set<std::string>& taken) {
+// face/images/, decoded and written anew as PNG under a name of its own: only the picture
+// travels, not whatever else the file held after it. The component is pointed there, so that
+// the face saved into face/ names it relative to itself.
+void gatherPictures(std::vector<ComponentPtr>& list, const fs::path& out, std::map<fs::path, fs::path>& copied,
+                    std::set<std::string>& taken, std::vector<std::string>& provenance) {
     for (auto& c : list) {
-        if (auto* kids = c->mutableChildren()) gatherPictures(*kids, imagesDir, copied, taken);
+        if (auto* kids = c->mutableChildren()) gatherPictures(*kids, out, copied, taken, provenance);
         const std::string& key = c->type().fileProperty;
         if (key.empty()) continue;
         const auto file = c->property(key);
@@ -117,13 +208,18 @@ void gatherPictures(std::vector<ComponentPtr>& list, const fs::path& imagesDir, 
         const fs::path from = fs::weakly_canonical(*file, ec);
         auto it = copied.find(from);
         if (it == copied.end()) {
-            std::string name = webName(from.stem().string()), ext = from.extension().string();
+            const std::string name = webName(from.stem().string()), ext = ".png";
             std::string candidate = name + ext;
             for (int n = 2; taken.count(candidate); ++n) candidate = name + "-" + std::to_string(n) + ext;
             taken.insert(candidate);
+            const auto picture = RasterImage::load(from); // the face read it: it decodes
+            const fs::path imagesDir = inside(out, "face/images");
             fs::create_directories(imagesDir);
-            copyAtomically(from, imagesDir / candidate);
-            it = copied.emplace(from, fs::absolute(imagesDir / candidate)).first;
+            const fs::path to = inside(out, fs::path("face/images") / candidate);
+            writeFileAtomically(to, picture->encodePng());
+            provenance.push_back("face/images/" + candidate + ": the picture of " + from.string() + " (" + std::to_string(picture->width()) + "x" +
+                                 std::to_string(picture->height()) + ", written anew as PNG)");
+            it = copied.emplace(from, fs::absolute(to)).first;
         }
         if (!c->setProperty(key, it->second.string()))
             throw UserError("component '" + c->id + "': its picture could not be pointed at the exported copy");
@@ -183,47 +279,63 @@ Action addExportWebCommand(CLI::App& app) {
             else if (!made.empty()) std::cerr << "chartoon: warning: " << a->motion << " was made to " << made.string() << ", which is not there; the page is silent\n";
         }
         if (!sound.empty() && a->motion.empty()) throw UserError("--audio plays along an animation: give MOTION too");
-        const std::string soundFile = sound.empty() ? std::string() : webName(sound.stem().string()) + sound.extension().string();
+        // Only a sound goes into the site as its sound: an animation may name any file
+        // (/etc/passwd, ../secret/id_rsa), and `validate` judges it the same way.
+        if (!sound.empty()) {
+            const auto heard = player::checkSound(sound);
+            if (!heard.problem.empty()) {
+                if (!a->audio.empty()) throw Error(heard.problem + "; --audio takes a sound", sound.string());
+                throw Error(heard.problem + " (" + soundNamedBy(a->motion) + " names it as its sound); export-web copies only a sound", sound.string());
+            }
+        }
+        std::string soundFile;
         if (!sound.empty()) {
             std::string ext = sound.extension().string();
             for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-            static const std::set<std::string> heard = {".wav", ".ogg", ".oga", ".opus", ".mp3", ".flac", ".m4a", ".aac", ".webm"};
-            if (!heard.count(ext))
-                std::cerr << "chartoon: warning: " << sound.string() << " does not look like a sound browsers play (WAV, OGG, Opus, MP3, FLAC, AAC); the page will be silent if it is not one\n";
+            if (!isUtf8(ext) || ext.size() > 8 || ext.find_first_not_of(".abcdefghijklmnopqrstuvwxyz0123456789") != std::string::npos) ext = ".sound";
+            soundFile = webName(sound.stem().string()) + ext;
         }
+        if (!isUtf8(a->title)) throw UserError("--title is not UTF-8 text");
 
         fs::create_directories(out, ec);
         if (ec) throw UserError("cannot make the folder " + out.string() + ": " + ec.message());
         for (const char* f : playerFiles)
-            if (std::string(f) != "index.html") copyAtomically(player / f, out / f);
+            if (std::string(f) != "index.html") copyAtomically(player / f, inside(out, f));
 
         std::map<fs::path, fs::path> copied;
         std::set<std::string> taken;
-        gatherPictures(face.mutableComponents(), out / "face" / "images", copied, taken);
+        std::vector<std::string> provenance;
+        gatherPictures(face.mutableComponents(), out, copied, taken, provenance);
         face.bind();
-        fs::create_directories(out / "face");
-        saveFace(face, out / "face" / (name + ".ctface"));
+        fs::create_directories(inside(out, "face"));
+        saveFace(face, inside(out, fs::path("face") / (name + ".ctface")));
         if (motion) {
-            if (motion->frames) saveMovieScript(*motion->frames, out / motionFile);
-            else saveAnimation(motion->animation, out / motionFile);
+            if (motion->frames) saveMovieScript(*motion->frames, inside(out, motionFile));
+            else saveAnimation(motion->animation, inside(out, motionFile));
         }
-        if (!sound.empty()) copyAtomically(sound, out / soundFile);
+        if (!sound.empty()) {
+            copyAtomically(sound, inside(out, soundFile));
+            provenance.push_back(soundFile + ": a copy of " + fs::absolute(sound).lexically_normal().string());
+        }
 
         const double aspect = face.height > 0 ? face.width / face.height : 1;
-        std::string page = readInputFile(player / "index.html", limits::documentBytes, "web page");
-        page = replaceAll(page, "{{TITLE}}", htmlEscape(a->title.empty() ? (face.name.empty() ? name : face.name) : a->title));
-        page = replaceAll(page, "{{FACE}}", "face/" + name + ".ctface");
-        page = replaceAll(page, "{{MOTION}}", (motion ? "animation=\"" + motionFile + "\"" : std::string()) +
-                                                  (sound.empty() ? std::string() : " audio=\"" + soundFile + "\""));
-        page = replaceAll(page, "{{WIDTH}}", formatNumber(std::round(std::min(face.width, 1200.0))));
-        page = replaceAll(page, "{{ASPECT}}", formatNumber(std::round(aspect * 10000) / 10000));
-        writeFileAtomically(out / "index.html", page);
+        const std::string page = readInputFile(player / "index.html", limits::documentBytes, "web page");
+        writeFileAtomically(inside(out, "index.html"),
+                            fillTemplate(page, {{"TITLE", htmlEscape(a->title.empty() ? (face.name.empty() ? name : face.name) : a->title)},
+                                                {"FACE", "face/" + name + ".ctface"},
+                                                {"MOTION", (motion ? "animation=\"" + motionFile + "\"" : std::string()) +
+                                                               (sound.empty() ? std::string() : " audio=\"" + soundFile + "\"")},
+                                                {"WIDTH", formatNumber(std::round(std::min(face.width, 1200.0)))},
+                                                {"ASPECT", formatNumber(std::round(aspect * 10000) / 10000)}}));
 
         std::cout << "wrote " << out.string() << "/: index.html, the web player, face/" << name << ".ctface";
         if (!copied.empty()) std::cout << " with " << copied.size() << (copied.size() == 1 ? " picture" : " pictures");
         if (motion) std::cout << ", " << motionFile;
         if (!sound.empty()) std::cout << " with its sound, " << soundFile;
-        std::cout << "\nserve the folder from any web server, e.g. `python3 -m http.server -d " << out.string() << "`, and open index.html\n";
+        std::cout << "\n";
+        // Where each file that did not come from the web build or the face itself came from.
+        for (const auto& p : provenance) std::cout << "  " << p << "\n";
+        std::cout << "serve the folder from any web server, e.g. `python3 -m http.server -d " << out.string() << "`, and open index.html\n";
         return 0;
     };
 }

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include <chartoon/player/scene_player.hpp>
+#include <chartoon/player/sound_probe.hpp>
 
 #include <chartoon/mapping/map_file.hpp>
 
@@ -74,8 +75,13 @@ Action addValidateCommand(CLI::App& app) {
                 } else if (ext == ".ctanim") {
                     registry().importFile(p, &warnings);
                     // A sound it was made to that is not there is said; the animation still plays.
+                    // One that is there but is no sound is a problem, as export-web judges it.
                     if (const auto audio = loadAnimationFile(p).audio; !audio.empty() && !std::filesystem::exists(audio))
                         warnings.warn(Error("its sound " + audio.string() + " is not there", p.string()));
+                    else if (!audio.empty()) {
+                        if (const auto heard = player::checkSound(audio); !heard.problem.empty())
+                            throw Error("its sound " + audio.string() + " " + heard.problem + " (export-web refuses it)", soundNamedBy(p));
+                    }
                 }
                 else registry().importFile(p, &warnings); // one lookup for every format of values over time
             } catch (const Error& e) {

@@ -3,6 +3,7 @@ add_library(chartoon-player STATIC
   src/value_source.cpp
   src/frame_export.cpp
   src/video_probe.cpp
+  src/sound_probe.cpp
   src/live_mixer.cpp
   src/endpoint.cpp
   src/live_binding.cpp

@@ -7,7 +7,12 @@
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -257,13 +262,23 @@ std::string writeXmlText(const XmlElement& root) {
 
 void writeFileAtomically(const std::filesystem::path& path, const std::string& bytes) {
     OutputFile file(path);
-    {
-        std::ofstream out(file.path(), std::ios::binary | std::ios::trunc);
-        if (!out) throw Error(file.direct() ? "cannot write to it" : "cannot write a temporary file beside it", path.string());
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        out.flush();
-        if (!out) throw Error("writing failed (disk full?)", path.string());
+    // write(2) rather than a stream: its errno says why ("No space left on device"), where a
+    // stream's failure says nothing.
+    const int fd = ::open(file.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0)
+        throw Error((file.direct() ? "cannot write to it: " : "cannot write a temporary file beside it: ") + std::string(std::strerror(errno)), path.string());
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const std::string why = n < 0 ? std::strerror(errno) : "nothing could be written";
+            ::close(fd);
+            throw Error("writing failed: " + why, path.string());
+        }
+        done += static_cast<std::size_t>(n);
     }
+    if (::close(fd) != 0 && !file.direct()) throw Error(std::string("writing failed: ") + std::strerror(errno), path.string());
     file.commit();
 }
 

@@ -695,6 +695,117 @@ TEST_CASE("express and expressions: a timeline becomes an animation chartoon ren
     CHECK_THAT(spoken.err, Catch::Contains("no-such-sound.wav is not there"));
 }
 
+TEST_CASE("export-web copies into a site only what it should: a sound that decodes, pictures written anew, nothing through links") {
+    namespace fs = std::filesystem;
+    const std::string src = CHARTOON_SOURCE_DIR;
+    const fs::path dir = test::outputDir() / "export-web-hostile";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "faces");
+    fs::create_directories(dir / "images");
+    const std::string face = src + "/repertoire/faces/default.ctface";
+    auto read = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+
+    // An animation naming /etc/passwd as its sound: refused, saying which file named it where,
+    // before anything is written; validate gives the same verdict.
+    const fs::path passwd = dir / "passwd.ctanim";
+    std::ofstream(passwd) << "<chartoon-animation format=\"2\">\n  <audio file=\"/etc/passwd\"/>\n"
+                             "  <channel param=\"mouth.open\"><knot t=\"0\" v=\"0\"/><knot t=\"1\" v=\"1\"/></channel>\n</chartoon-animation>\n";
+    const auto refused = test::runChartoon("export-web " + q(face) + " " + q(passwd) + " -o " + q(dir / "site-a"));
+    CHECK(refused.status == 1);
+    CHECK_THAT(refused.err, Catch::Contains("/etc/passwd: is not a sound"));
+    CHECK_THAT(refused.err, Catch::Contains("passwd.ctanim:2 names it as its sound"));
+    CHECK_FALSE(fs::exists(dir / "site-a"));
+    const auto validated = test::runChartoon("validate " + q(passwd));
+    CHECK(validated.status == 1);
+    CHECK_THAT(validated.err, Catch::Contains("passwd.ctanim:2: its sound /etc/passwd is not a sound"));
+    // So is --audio naming a file that is not one.
+    const auto given = test::runChartoon("export-web " + q(face) + " " + q(passwd) + " --audio " + q(passwd) + " -o " + q(dir / "site-a"));
+    CHECK(given.status == 1);
+    CHECK_THAT(given.err, Catch::Contains("passwd.ctanim: is not a sound"));
+
+    // A picture with bytes after it: only the decoded picture is written into the site.
+    fs::copy_file(face, dir / "faces/default.ctface");
+    {
+        std::ofstream png(dir / "images/flower.png", std::ios::binary);
+        png << read(src + "/repertoire/images/flower.png") << "SECRET-AFTER-THE-PICTURE";
+    }
+    // A real sound it keeps: Papagayo's example recording.
+    const fs::path wav = fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo/example1.wav";
+    REQUIRE(fs::exists(wav));
+    const fs::path spoken = dir / "spoken.ctanim";
+    std::ofstream(spoken) << "<chartoon-animation format=\"2\">\n  <audio file=\"" << wav.string()
+                          << "\"/>\n  <channel param=\"mouth.open\"><knot t=\"0\" v=\"0\"/><knot t=\"1\" v=\"1\"/></channel>\n</chartoon-animation>\n";
+
+    // Links in the folder it fills: a linked face/ is refused (the face would land outside the
+    // site); a linked index.html is replaced, its target left alone.
+    const fs::path site = dir / "site";
+    fs::create_directories(site);
+    fs::create_directories(dir / "elsewhere");
+    std::ofstream(dir / "victim.txt") << "the user's own file\n";
+    fs::create_symlink(dir / "elsewhere", site / "face");
+    fs::create_symlink(dir / "victim.txt", site / "index.html");
+    const auto linked = test::runChartoon("export-web " + q(dir / "faces/default.ctface") + " " + q(spoken) + " -o " + q(site));
+    CHECK(linked.status == 2);
+    CHECK_THAT(linked.err, Catch::Contains((site / "face").string() + " is a link (to " + (dir / "elsewhere").string() +
+                                           "): export-web writes only inside its folder; remove the link"));
+    CHECK(fs::is_empty(dir / "elsewhere"));
+    fs::remove(site / "face");
+    const auto r = test::runChartoon("export-web " + q(dir / "faces/default.ctface") + " " + q(spoken) + " -o " + q(site));
+    INFO(r.err << r.out);
+    REQUIRE(r.status == 0);
+    CHECK(read(dir / "victim.txt") == "the user's own file\n");
+    CHECK_FALSE(fs::is_symlink(fs::symlink_status(site / "index.html")));
+    CHECK_THAT(read(site / "index.html"), Catch::Contains("<chartoon-player"));
+    CHECK_THAT(r.err, Catch::Contains((site / "index.html").string() + " was a link (to " + (dir / "victim.txt").string() +
+                                      "); it is replaced by the exported file, and what it pointed to is left alone"));
+    // The picture, decoded and written anew: the bytes after it stayed behind.
+    const std::string picture = read(site / "face/images/flower.png");
+    CHECK(picture.substr(1, 3) == "PNG");
+    CHECK(picture.find("SECRET") == std::string::npos);
+    // Where each file came from is said.
+    CHECK_THAT(r.out, Catch::Contains("face/images/flower.png: the picture of " + (dir / "images/flower.png").string() + " (96x96, written anew as PNG)"));
+    CHECK_THAT(r.out, Catch::Contains("example1.wav: a copy of " + fs::absolute(wav).lexically_normal().string()));
+    CHECK(read(site / "example1.wav") == read(wav));
+}
+
+TEST_CASE("export-web: the title is put in the page as given, once, and must be UTF-8") {
+    namespace fs = std::filesystem;
+    const std::string face = std::string(CHARTOON_SOURCE_DIR) + "/repertoire/faces/default.ctface";
+    const fs::path dir = test::outputDir() / "export-web-title";
+    fs::remove_all(dir);
+    const auto r = test::runChartoon("export-web " + q(face) + " -o " + q(dir / "a") + " --title 'Ann {{FACE}} & co'");
+    REQUIRE(r.status == 0);
+    std::ifstream in(dir / "a/index.html");
+    const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK_THAT(html, Catch::Contains("<title>Ann {{FACE}} &amp; co — CharToon</title>"));
+    CHECK(html.find("Ann face/default.ctface") == std::string::npos);
+    const auto latin1 = test::runChartoon("export-web " + q(face) + " -o " + q(dir / "b") + " --title \"$(printf 'caf\\351')\"");
+    CHECK(latin1.status == 2);
+    CHECK_THAT(latin1.err, Catch::Contains("--title is not UTF-8 text"));
+    CHECK_FALSE(fs::exists(dir / "b"));
+}
+
+TEST_CASE("export-web on a full disk says the disk is full and leaves no temporary file") {
+    namespace fs = std::filesystem;
+    const std::string face = std::string(CHARTOON_SOURCE_DIR) + "/repertoire/faces/default.ctface";
+    const fs::path disk = test::outputDir() / "full-disk";
+    fs::create_directories(disk);
+    // A 256 KiB file system (the web player's module alone is larger); the tests run as root.
+    ::system(("umount " + q(disk) + " 2>/dev/null").c_str());
+    REQUIRE(::system(("mount -t tmpfs -o size=256k tmpfs " + q(disk)).c_str()) == 0);
+    const auto r = test::runChartoon("export-web " + q(face) + " -o " + q(disk / "site"));
+    std::vector<std::string> left;
+    for (const auto& e : fs::recursive_directory_iterator(disk))
+        if (e.path().filename().string().find(".tmp-") != std::string::npos) left.push_back(e.path().string());
+    ::system(("umount " + q(disk)).c_str());
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("No space left on device"));
+    CHECK(left.empty());
+}
+
 TEST_CASE("export-web writes a folder that holds the page, the player, the face with its pictures and the motion") {
     // The browser's side is tested in chromium (web-* tests); here, the folder and the mistakes.
     namespace fs = std::filesystem;
