@@ -110,7 +110,11 @@ ImporterType rhubarbJsonImporter() {
         } catch (const nlohmann::json::parse_error& e) {
             throw Error("not well-formed JSON", name, lineAt(e.byte));
         } catch (const nlohmann::json::exception& e) {
-            throw Error(std::string("a number or string JSON cannot hold: ") + e.what(), name); // 1e999
+            // 1e999: the parser names the number, not where it is; its first appearance is.
+            const std::string what = e.what();
+            const auto quoted = what.find("parsing '");
+            const std::string token = quoted == std::string::npos ? std::string() : what.substr(quoted + 9, what.find('\'', quoted + 9) - quoted - 9);
+            throw Error("a number or string JSON cannot hold: " + what, name, token.empty() ? 1 : lineAt(text.find(token)));
         }
         if (!j.is_object() || !j.contains("mouthCues") || !j["mouthCues"].is_array())
             throw Error("not Rhubarb's JSON: it has no \"mouthCues\" list", name, 1);
@@ -126,7 +130,8 @@ ImporterType rhubarbJsonImporter() {
         std::vector<MouthCue> cues;
         std::size_t n = 0;
         for (const auto& c : j["mouthCues"]) {
-            const int cueLine = n < lines.size() ? lines[n] : 0;
+            // A cue without its "start" has no line of its own: the list's is given.
+            const int cueLine = n < lines.size() ? lines[n] : lineAt(text.find("\"mouthCues\""));
             ++n;
             if (!c.is_object() || !c.contains("start") || !c.contains("end") || !c.contains("value") || !c["start"].is_number() ||
                 !c["end"].is_number() || !c["value"].is_string())

@@ -115,7 +115,8 @@ ImporterType liveLinkCsvImporter() {
             rows.push_back(std::move(r));
             if (rows.size() > limits::frameCount) throw Error("more than " + std::to_string(limits::frameCount) + " frames", name, lineNo);
         }
-        if (rows.empty()) throw Error("the take has no frames", name);
+        // Said where the file ends, after the header, where its frames were looked for.
+        if (rows.empty()) throw Error("the take has no frames", name, std::max(1, lineNo));
         const double fps = rateFromFrames(largestFrame, crossedASecond);
         // Each row in its frame from the first; frames the app skipped are filled in between.
         MovieScript m;

@@ -120,7 +120,8 @@ ImporterType mediaPipeTextProtoImporter() {
             }
         }
         if (inBlock) throw Error("the last classification is not closed with '}'", name, blockLine);
-        if (scores.empty()) throw Error("there are no classifications", name);
+        // Said where the file ends, where one was looked for.
+        if (scores.empty()) throw Error("there are no classifications", name, std::max(1, lineNo));
         MovieScript m;
         m.fps = defaultFps; // one frame: its rate only matters if it is played with others
         addFrame(m, scores, name, 1);
@@ -203,7 +204,11 @@ ImporterType mediaPipeJsonImporter() {
         } catch (const json::parse_error& e) {
             throw Error(std::string("not JSON: ") + e.what(), name, lineAt(text, e.byte));
         } catch (const json::exception& e) {
-            throw Error(std::string("a number or string JSON cannot hold: ") + e.what(), name); // 1e999
+            // 1e999: the parser names the number, not where it is; its first appearance is.
+            const std::string what = e.what();
+            const auto quoted = what.find("parsing '");
+            const std::string token = quoted == std::string::npos ? std::string() : what.substr(quoted + 9, what.find('\'', quoted + 9) - quoted - 9);
+            throw Error("a number or string JSON cannot hold: " + what, name, token.empty() ? 1 : lineAt(text, text.find(token)));
         }
         if (!doc.is_object()) throw Error("expected a JSON object with \"people\", \"frames\" or \"faceBlendshapes\"", name, 1);
         MovieScript m;
@@ -222,7 +227,8 @@ ImporterType mediaPipeJsonImporter() {
                 if (!frames.is_array() || frames.empty()) throw Error("\"frames\" should be a list of frames", name, lines.peek());
                 if (doc.contains("fps")) {
                     if (!doc["fps"].is_number() || !(doc["fps"].get<double>() >= limits::minFrameRate && doc["fps"].get<double>() <= limits::frameRate))
-                        throw Error("\"fps\" should be a frame rate from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate), name);
+                        throw Error("\"fps\" should be a frame rate from " + formatNumber(limits::minFrameRate) + " to " + formatNumber(limits::frameRate), name,
+                                    lineAt(text, text.find("\"fps\"")));
                     m.fps = doc["fps"].get<double>();
                 } else if (frames.size() > 1 && warnings) {
                     warnings->warn(Error("the file gives no frame rate; read at 30 fps", name));

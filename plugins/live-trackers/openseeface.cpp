@@ -3,6 +3,7 @@
 #include "channel_match.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace chartoon::live {
 
@@ -43,14 +44,17 @@ public:
     OpenSeeFaceDecoder() : values_(SlotCount) {}
 
     LiveDecode decode(std::span<const unsigned char> packet, LiveFrameSink& sink, std::string* problem) override {
-        auto fail = [&](LiveDecode d, const char* why) {
-            if (problem) *problem = why;
+        auto fail = [&](LiveDecode d, std::string why) {
+            if (problem) *problem = std::move(why);
             return d;
         };
         if (packet.empty()) return fail(LiveDecode::Truncated, "an empty packet");
-        if (packet.size() % openSeeFaceRecordSize != 0)
-            return fail(packet.size() < openSeeFaceRecordSize ? LiveDecode::Truncated : LiveDecode::Malformed,
-                        "not a whole number of 1785-byte face records");
+        // Whatever its length, a datagram that is not whole records ends in one cut short: one
+        // kind of drop, truncated, not truncated or malformed by how long it happens to be.
+        if (const std::size_t cut = packet.size() % openSeeFaceRecordSize; cut != 0)
+            return fail(LiveDecode::Truncated, "its last face record is cut short: " + std::to_string(cut) + " of " +
+                                                   std::to_string(openSeeFaceRecordSize) + " bytes (after " +
+                                                   std::to_string(packet.size() / openSeeFaceRecordSize) + " whole)");
         // Every record is checked before any is passed on: a datagram is taken whole or not at all.
         for (std::size_t at = 0; at < packet.size(); at += openSeeFaceRecordSize)
             if (const char* why = check(packet.subspan(at, openSeeFaceRecordSize))) return fail(LiveDecode::Malformed, why);

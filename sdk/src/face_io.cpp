@@ -122,6 +122,9 @@ void readParameterList(const XmlElement& list, const XmlReader& r, Profile& prof
             Parameter p = readParameter(pe, r);
             if (auto [it, fresh] = lines.emplace(p.id, pe.line); !fresh)
                 r.fail(pe, "parameter '" + p.id + "' is declared twice (first at line " + std::to_string(it->second) + ")");
+            // Declared in another list of the same file (a second <parameters>): said here, at
+            // its line, rather than by the profile, which knows no lines.
+            if (profile.find(p.id)) r.fail(pe, "parameter '" + p.id + "' is declared twice (also in an earlier list of parameters)");
             if (unreadable) unreadable->erase(p.id);
             profile.add(std::move(p));
         } catch (const Error& e) {
@@ -152,13 +155,18 @@ Face readFace(const XmlDocument& doc, const Registry& registry, const std::files
     face.sourceFile = doc.file;
     Diagnostics diag;
     diag.collect([&] { face.name = r.string(root, "name"); });
-    diag.collect([&] {
-        face.width = r.number(root, "width", face.width);
-        face.height = r.number(root, "height", face.height);
-        if (!(face.width > 0) || !(face.height > 0)) r.fail(root, "width and height must be positive");
-        if (face.width > limits::canvasSide || face.height > limits::canvasSide)
-            r.fail(root, "the canvas may be at most " + formatNumber(limits::canvasSide) + " units on a side");
-    });
+    const double defaultWidth = face.width, defaultHeight = face.height;
+    if (!diag.collect([&] {
+            face.width = r.number(root, "width", face.width);
+            face.height = r.number(root, "height", face.height);
+            if (!(face.width > 0) || !(face.height > 0)) r.fail(root, "width and height must be positive");
+            if (face.width > limits::canvasSide || face.height > limits::canvasSide)
+                r.fail(root, "the canvas may be at most " + formatNumber(limits::canvasSide) + " units on a side");
+        })) {
+        // Said here with its line: the face's own check, which knows no lines, need not say it again.
+        face.width = defaultWidth;
+        face.height = defaultHeight;
+    }
     diag.collect([&] {
         if (const std::string* bg = root.attribute("background")) {
             auto c = Colour::parse(*bg);

@@ -13,3 +13,15 @@ foreach(reader face part profile animation movie xml import map live expression)
       --seconds 8 --seed 1)
   set_tests_properties(fuzz-${reader} PROPERTIES LABELS fuzz TIMEOUT 120)
 endforeach()
+
+# chartoon-netfuzz: the player's network doors (live inputs over UDP and TCP, the WebSocket
+# server) attacked on loopback while a performer or a viewer works; a short run of each in
+# CTest (label "fuzz"; docs/fuzzing.md, "The network").
+add_executable(chartoon-netfuzz fuzz_network.cpp)
+target_link_libraries(chartoon-netfuzz PRIVATE chartoon-sdk chartoon-player chartoon-websocket chartoon-test-support chartoon_warnings)
+add_dependencies(chartoon-netfuzz chartoon-polyline chartoon-polygon chartoon-ellipse chartoon-image chartoon-point-skeleton
+  chartoon-edge-skeleton chartoon-composite chartoon-live-ascii chartoon-live-trackers chartoon-live-vmc)
+foreach(door udp tcp websocket)
+  add_test(NAME fuzz-net-${door} COMMAND chartoon-netfuzz ${door} --seconds 6 --seed 1)
+  set_tests_properties(fuzz-net-${door} PROPERTIES LABELS fuzz TIMEOUT 120)
+endforeach()

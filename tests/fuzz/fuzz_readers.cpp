@@ -1125,6 +1125,16 @@ Options parse(int argc, char** argv) {
 
 } // namespace
 
+// The first of a refusal's problems that names a file but no line in it, if any.
+const Error* withoutLine(const Error& e) {
+    if (const auto* list = dynamic_cast<const ErrorList*>(&e)) {
+        for (const auto& one : list->errors())
+            if (const Error* found = withoutLine(one)) return found;
+        return nullptr;
+    }
+    return !e.file().empty() && e.line() <= 0 ? &e : nullptr;
+}
+
 int main(int argc, char** argv) {
     Options opt = parse(argc, argv);
     gReaderName = opt.readerName.c_str();
@@ -1196,6 +1206,9 @@ int main(int argc, char** argv) {
             if (std::string_view(gPhase) == "read") {
                 ++refused;
                 if (opt.verbose) std::cout << "refused: " << Mutator::printable(std::string(e.what()).substr(0, 200)) << "\n";
+                // Every refusal of a file's content says where in it (docs/fuzzing.md).
+                if (const Error* unplaced = withoutLine(e))
+                    findings.report(gPhase, "a refusal that names its file but no line", unplaced->what(), input, description, save);
             } else findings.report(gPhase, "chartoon::Error after a successful read", e.what(), input, description, save);
         } catch (const std::exception& e) {
             findings.report(gPhase, demangle(typeid(e).name()), e.what(), input, description, save);

@@ -411,10 +411,14 @@ TEST_CASE("OpenSeeFace: a datagram is whole records or nothing") {
     const Bytes good = openSeeFaceRecord(0, 1, -180, 0, 90);
     auto d = protocol("openseeface").createDecoder();
     Sink s;
-    CHECK(d->decode(std::span(good.data(), 1784), s, nullptr) == LiveDecode::Truncated);
+    std::string why;
+    CHECK(d->decode(std::span(good.data(), 1784), s, &why) == LiveDecode::Truncated);
+    CHECK(why == "its last face record is cut short: 1784 of 1785 bytes (after 0 whole)");
+    // One record and a byte more: cut short too, the same kind of drop (not malformed).
     Bytes longer = good;
     longer.push_back(0);
-    CHECK(decode(*d, longer, s) == LiveDecode::Malformed);
+    CHECK(d->decode(longer, s, &why) == LiveDecode::Truncated);
+    CHECK(why == "its last face record is cut short: 1 of 1785 bytes (after 1 whole)");
     Bytes flag = good;
     flag[28] = 2;
     CHECK(decode(*d, flag, s) == LiveDecode::Malformed);
