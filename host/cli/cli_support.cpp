@@ -15,8 +15,12 @@ Registry& registry(bool quiet) {
         Registry reg;
         loadPlugins(reg, defaultPluginDirectories());
         if (!quiet)
-            for (const auto& rej : reg.rejectedPlugins())
-                std::cerr << "chartoon: warning: plugin " << rej.file << " was not loaded: " << rej.reason << "\n";
+            for (const auto& rej : reg.rejectedPlugins()) {
+                // A refused folder (of CHARTOON_PLUGIN_PATH) is no plugin: said as what it is.
+                if (std::filesystem::path(rej.file).extension() != ".so")
+                    std::cerr << "chartoon: warning: plugin folder " << rej.file << " was not read: " << rej.reason << "\n";
+                else std::cerr << "chartoon: warning: plugin " << rej.file << " was not loaded: " << rej.reason << "\n";
+            }
         return reg;
     }();
     return r;

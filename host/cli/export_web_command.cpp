@@ -213,7 +213,7 @@ void gatherPictures(std::vector<ComponentPtr>& list, const fs::path& out, std::m
             for (int n = 2; taken.count(candidate); ++n) candidate = name + "-" + std::to_string(n) + ext;
             taken.insert(candidate);
             const auto picture = RasterImage::load(from); // the face read it: it decodes
-            const fs::path imagesDir = inside(out, "face/images");
+            const fs::path imagesDir = out / "face" / "images"; // not a link: checked before anything was written
             fs::create_directories(imagesDir);
             const fs::path to = inside(out, fs::path("face/images") / candidate);
             writeFileAtomically(to, picture->encodePng());
@@ -276,27 +276,34 @@ Action addExportWebCommand(CLI::App& app) {
         if (sound.empty() && !a->noAudio && fs::path(a->motion).extension() == ".ctanim") {
             const fs::path made = loadAnimationFile(a->motion).audio;
             if (!made.empty() && fs::exists(made)) sound = made;
-            else if (!made.empty()) std::cerr << "chartoon: warning: " << a->motion << " was made to " << made.string() << ", which is not there; the page is silent\n";
+            else if (!made.empty())
+                std::cerr << "chartoon: warning: " << soundNamedBy(a->motion) << ": it was made to " << made.string() << ", which is not there; the page is silent\n";
         }
         if (!sound.empty() && a->motion.empty()) throw UserError("--audio plays along an animation: give MOTION too");
         // Only a sound goes into the site as its sound: an animation may name any file
         // (/etc/passwd, ../secret/id_rsa), and `validate` judges it the same way.
+        std::string soundFile;
         if (!sound.empty()) {
             const auto heard = player::checkSound(sound);
             if (!heard.problem.empty()) {
                 if (!a->audio.empty()) throw Error(heard.problem + "; --audio takes a sound", sound.string());
                 throw Error(heard.problem + " (" + soundNamedBy(a->motion) + " names it as its sound); export-web copies only a sound", sound.string());
             }
-        }
-        std::string soundFile;
-        if (!sound.empty()) {
-            std::string ext = sound.extension().string();
-            for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-            if (!isUtf8(ext) || ext.size() > 8 || ext.find_first_not_of(".abcdefghijklmnopqrstuvwxyz0123456789") != std::string::npos) ext = ".sound";
-            soundFile = webName(sound.stem().string()) + ext;
+            // Named for what it is, not for what its name says: a sound called index.html,
+            // chartoon-player.js or face must not take the place of the page's own files.
+            soundFile = webName(sound.stem().string()) + heard.extension;
         }
         if (!isUtf8(a->title)) throw UserError("--title is not UTF-8 text");
 
+        // Folders the export fills that are links are refused before anything is written.
+        for (const char* folder : {"face", "face/images"}) {
+            const fs::path at = out / folder;
+            if (fs::is_symlink(fs::symlink_status(at, ec)))
+                throw UserError(at.string() + " is a link (to " + fs::read_symlink(at, ec).string() +
+                                "): export-web writes only inside its folder; remove the link");
+            if (fs::exists(fs::symlink_status(at, ec)) && !fs::is_directory(fs::symlink_status(at, ec)))
+                throw UserError(at.string() + " is a file where export-web puts a folder; move it away");
+        }
         fs::create_directories(out, ec);
         if (ec) throw UserError("cannot make the folder " + out.string() + ": " + ec.message());
         for (const char* f : playerFiles)
@@ -307,7 +314,7 @@ Action addExportWebCommand(CLI::App& app) {
         std::vector<std::string> provenance;
         gatherPictures(face.mutableComponents(), out, copied, taken, provenance);
         face.bind();
-        fs::create_directories(inside(out, "face"));
+        fs::create_directories(out / "face");
         saveFace(face, inside(out, fs::path("face") / (name + ".ctface")));
         if (motion) {
             if (motion->frames) saveMovieScript(*motion->frames, inside(out, motionFile));

@@ -13,7 +13,8 @@ Action addPluginsCommand(CLI::App& app) {
     return [] {
         Registry& reg = registry(true);
         std::cout << "Plugin folders:\n";
-        for (const auto& d : defaultPluginDirectories()) std::cout << "  " << d.string() << "\n";
+        for (const auto& d : defaultPluginDirectories())
+            std::cout << "  " << d.string() << (d.is_relative() ? "  (refused: a relative folder)" : "") << "\n";
         std::cout << "Loaded plugins:\n";
         if (reg.loadedPlugins().empty()) std::cout << "  (none)\n";
         for (const auto& p : reg.loadedPlugins()) {

@@ -77,7 +77,7 @@ Action addValidateCommand(CLI::App& app) {
                     // A sound it was made to that is not there is said; the animation still plays.
                     // One that is there but is no sound is a problem, as export-web judges it.
                     if (const auto audio = loadAnimationFile(p).audio; !audio.empty() && !std::filesystem::exists(audio))
-                        warnings.warn(Error("its sound " + audio.string() + " is not there", p.string()));
+                        warnings.warn(Error("its sound " + audio.string() + " is not there", soundNamedBy(p)));
                     else if (!audio.empty()) {
                         if (const auto heard = player::checkSound(audio); !heard.problem.empty())
                             throw Error("its sound " + audio.string() + " " + heard.problem + " (export-web refuses it)", soundNamedBy(p));

@@ -21,9 +21,13 @@ public:
         }
     }
 
-    // The file itself, on the worker: frames are independent of one another.
+    // The file itself, on the worker: frames are independent of one another. A link where a
+    // frame goes is replaced by the frame, never written through: the folder a sequence
+    // fills is the program's to write, what its links point to is not.
     std::shared_ptr<void> prepare(const ExportFrame& f) const override {
         const auto file = sequenceFile(pattern_, f.index);
+        std::error_code ec;
+        if (std::filesystem::is_symlink(std::filesystem::symlink_status(file, ec)) && std::filesystem::remove(file, ec)) ++linksReplaced_;
         if (svg_) writeFileAtomically(file, renderSvg(*f.pose, format_.width, format_.height, format_.view, format_.background));
         else f.pixels->writePng(file);
         return nullptr;
@@ -46,6 +50,8 @@ public:
         const auto after = sequenceFile(pattern_, last_ + 1);
         if (std::filesystem::exists(after, ec))
             d += " (" + after.filename().string() + " and on are left from an earlier export)";
+        if (const std::size_t links = linksReplaced_)
+            d += " (" + std::to_string(links) + (links == 1 ? " link" : " links") + " where frames go replaced by the frames; what they pointed to is left alone)";
         return d;
     }
 
@@ -54,6 +60,7 @@ private:
     bool svg_;
     ExportFormat format_;
     std::size_t written_ = 0, first_ = 0, last_ = 0;
+    mutable std::atomic<std::size_t> linksReplaced_{0};
 };
 
 ExporterType sequence(bool svg) {

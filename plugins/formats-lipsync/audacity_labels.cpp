@@ -7,6 +7,8 @@
 #include <chartoon/xml.hpp>
 
 #include <algorithm>
+#include <cctype>
+#include <utility>
 #include <cmath>
 #include <sstream>
 
@@ -39,6 +41,20 @@ bool labelLine(std::string_view line) {
     return cells.size() >= 2 && seconds(cells[0]).has_value() && (cells.size() == 2 || seconds(cells[1]).has_value());
 }
 
+// A header as scripts and other tools write one above their labels: "start<tab>stop<tab>text",
+// names (not times) in at least the first two cells.
+bool headerLine(std::string_view line) {
+    const auto cells = tabCells(line);
+    if (cells.size() < 2) return false;
+    for (std::size_t i = 0; i < 2; ++i) {
+        const auto c = cells[i];
+        if (c.empty() || !std::isalpha(static_cast<unsigned char>(c.front())) || seconds(c)) return false;
+        for (unsigned char ch : c)
+            if (!std::isalnum(ch) && ch != ' ' && ch != '_' && ch != '-' && ch != '(' && ch != ')' && ch != '.') return false;
+    }
+    return true;
+}
+
 struct Read {
     Label label;
     int line;
@@ -52,22 +68,36 @@ ImporterType audacityLabelsImporter() {
     t.displayName = "Audacity label track (text)";
     t.extensions = {".txt"};
     // .txt says little: the first line must read as a label with two times.
+    // A header line above it may name the columns.
     t.sniff = [](const std::filesystem::path&, std::string_view head) {
         if (head.substr(0, 3) == "\xEF\xBB\xBF") head.remove_prefix(3);
-        const auto eol = head.find('\n');
+        auto eol = head.find('\n');
+        if (headerLine(head.substr(0, eol)) && eol != std::string_view::npos) {
+            head.remove_prefix(eol + 1);
+            eol = head.find('\n');
+        }
         const auto cells = tabCells(head.substr(0, eol));
         return cells.size() >= 2 && seconds(cells[0]) && seconds(cells[1]);
     };
-    t.read = [](const std::filesystem::path& file, Diagnostics*) {
+    t.read = [](const std::filesystem::path& file, Diagnostics* warnings) {
         const std::string name = file.string();
         std::string text = readInputFile(file, limits::documentBytes, "label file");
         if (text.substr(0, 3) == "\xEF\xBB\xBF") text.erase(0, 3);
         std::istringstream in(text);
         std::vector<Read> labels;
         int lineNo = 0;
+        bool first = true;
+        std::vector<std::string_view> header;
+        std::string headerText;
+        int extraLine = 0, extraCount = 0;
         for (std::string line; std::getline(in, line);) {
             ++lineNo;
             if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+            if (std::exchange(first, false) && headerLine(line)) {
+                headerText = line;
+                header = tabCells(headerText);
+                continue;
+            }
             if (line[0] == '\\') {
                 // A frequency range for the label above it (or a later version's extra line).
                 if (labels.empty()) throw Error("a frequency line (starting with \\) comes before any label", name, lineNo);
@@ -76,6 +106,8 @@ ImporterType audacityLabelsImporter() {
             if (!labelLine(line))
                 throw Error("expected a label: a start time, a tab, an end time, a tab and the text, like 1.5<tab>2.25<tab>hello", name, lineNo);
             const auto cells = tabCells(line);
+            // Columns after the text (a speaker, a confidence), as other tools add them.
+            if (cells.size() > 3 && seconds(cells[1]) && extraCount++ == 0) extraLine = lineNo;
             Label l;
             l.start = *seconds(cells[0]);
             // The oldest layout had no end: "start<tab>text".
@@ -88,6 +120,13 @@ ImporterType audacityLabelsImporter() {
             labels.push_back({std::move(l), lineNo});
         }
         if (labels.empty()) throw Error("there are no labels", name);
+        if (extraCount && warnings) {
+            std::string named;
+            for (std::size_t i = 3; i < header.size(); ++i) named += (i > 3 ? ", '" : " ('") + std::string(header[i]) + "'" + (i + 1 == header.size() ? ")" : "");
+            warnings->warn(Error(std::to_string(extraCount) + (extraCount == 1 ? " label has" : " labels have") +
+                                     " more columns than start, end and text; the ones after the text" + named + " are left out",
+                                 name, extraLine));
+        }
         // Audacity keeps its labels sorted and sorts what it imports; so do we.
         std::stable_sort(labels.begin(), labels.end(), [](const Read& a, const Read& b) { return a.label.start < b.label.start; });
 

@@ -89,24 +89,26 @@ ImporterType mpeg4FapImporter() {
     t.id = "mpeg4.fap";
     t.displayName = "MPEG-4 facial animation parameters (FAP)";
     t.extensions = {".fap"};
-    // "2.1 name 25 108": a version, a name, a rate and a frame count.
+    // "2.1 name 25 108": a version, a name, a rate and a frame count. The name is everything
+    // between the version and the last two numbers: writers put a path there, spaces and all.
     t.sniff = [](const std::filesystem::path&, std::string_view head) {
         const auto h = tokens(std::string(head.substr(0, head.find('\n'))));
-        return h.size() == 4 && parseNumber(h[0]) && parseNumber(h[2]) && parseNumber(h[3]) && h[0].find('.') != std::string::npos;
+        return h.size() >= 4 && parseNumber(h[0]) && parseNumber(h[h.size() - 2]) && parseNumber(h.back()) && h[0].find('.') != std::string::npos;
     };
-    t.read = [](const std::filesystem::path& file, Diagnostics*) {
+    t.read = [](const std::filesystem::path& file, Diagnostics* warnings) {
         const std::string name = file.string();
         (void)checkInputFile(file, limits::movieBytes, "FAP file");
         Reader in(file, name);
         std::vector<std::string> tok;
-        if (!in.next(tok)) throw Error("the file is empty", name);
-        if (tok.size() != 4) in.fail("the header should be 'version name fps frames', like '2.1 joy 25 108'");
+        if (!in.next(tok)) throw Error("the file is empty", name, 1);
+        if (tok.size() < 4) in.fail("the header should be 'version name fps frames', like '2.1 joy 25 108'");
         const double version = number(in, tok[0], "the version");
         if (version < 1 || version >= 3) in.fail("version " + tok[0] + " is not a FAP file version this reader knows (2.1)");
-        const double fps = number(in, tok[2], "the frame rate");
-        if (fps < limits::minFrameRate || fps > limits::frameRate) in.fail("frame rate " + tok[2] + " is out of range");
-        const double count = number(in, tok[3], "the frame count");
-        if (count < 0 || std::floor(count) != count || count / fps > limits::duration) in.fail("frame count " + tok[3] + " is not a whole number of frames CharToon can play");
+        const std::string& rate = tok[tok.size() - 2];
+        const double fps = number(in, rate, "the frame rate");
+        if (fps < limits::minFrameRate || fps > limits::frameRate) in.fail("frame rate " + rate + " is out of range");
+        const double count = number(in, tok.back(), "the frame count");
+        if (count < 0 || std::floor(count) != count || count / fps > limits::duration) in.fail("frame count " + tok.back() + " is not a whole number of frames CharToon can play");
         const auto frames = static_cast<std::size_t>(count);
 
         // Columns: every field of every FAP. FAPs 3–68 are all kept (one not set is 0, a
@@ -125,24 +127,45 @@ ImporterType mpeg4FapImporter() {
         std::vector<std::vector<double>> rows;
         std::vector<char> used(columns.size(), 0);
         std::fill(used.begin() + static_cast<std::ptrdiff_t>(visemeFields.size() + expressionFields.size()), used.end(), 1);
+        // Greta's C# writer lays each mask out over its whole array of 69, index 0 (no FAP)
+        // first: 69 flags, and a value for index 0 when its flag is set. The first mask line
+        // tells which layout the file has; every line must then have it.
+        std::size_t maskFlags = 0;
         for (std::size_t f = 0; f < frames; ++f) {
             if (!in.next(tok)) throw Error("the header promises " + std::to_string(frames) + " frames, the file ends after " + std::to_string(f), name, in.line());
-            if (tok.size() != fapCount) in.fail("a mask line has 68 flags (0 or 1), one per FAP; this one has " + std::to_string(tok.size()));
+            if (maskFlags == 0 && (tok.size() == fapCount || tok.size() == fapCount + 1)) {
+                maskFlags = tok.size();
+                if (maskFlags == fapCount + 1 && warnings)
+                    warnings->warn(Error("its mask lines have 69 flags, the first for index 0 before FAPs 1 to 68, as Greta's writer lays them "
+                                         "out: read so, index 0 left out",
+                                         name, in.line()));
+            }
+            if (tok.size() != (maskFlags ? maskFlags : fapCount))
+                in.fail(maskFlags == fapCount + 1 ? "a mask line of this file has 69 flags (index 0, then one per FAP, as its first has); this one has " +
+                                                        std::to_string(tok.size())
+                                                  : "a mask line has 68 flags (0 or 1), one per FAP; this one has " + std::to_string(tok.size()));
+            const std::size_t skip = maskFlags - fapCount; // index 0's flag, in Greta's layout
+            bool dummy = false;
+            if (skip) {
+                if (tok[0] != "0" && tok[0] != "1") in.fail("mask flag 0 (Greta's index 0) is '" + tok[0] + "', not 0 or 1");
+                dummy = tok[0] == "1";
+            }
             std::vector<int> set;
-            std::size_t expected = 1; // the frame number
+            std::size_t expected = 1 + (dummy ? 1 : 0); // the frame number, and index 0's value
             for (int n = 1; n <= fapCount; ++n) {
-                const std::string& m = tok[static_cast<std::size_t>(n - 1)];
+                const std::string& m = tok[static_cast<std::size_t>(n - 1) + skip];
                 if (m != "0" && m != "1") in.fail("mask flag " + std::to_string(n) + " is '" + m + "', not 0 or 1");
                 if (m == "1") set.push_back(n), expected += width(n);
             }
             if (!in.next(tok)) throw Error("frame " + std::to_string(f) + " has a mask line but no values", name, in.line());
             if (tok.size() != expected)
-                in.fail("the mask sets " + std::to_string(set.size()) + " FAPs, so this line should hold the frame number and " +
+                in.fail("the mask sets " + std::to_string(set.size()) + (dummy ? " FAPs and index 0" : " FAPs") + ", so this line should hold the frame number and " +
                         std::to_string(expected - 1) + " values; it holds " + std::to_string(tok.size()) + " numbers");
+            if (dummy) (void)number(in, tok[1], "the value of index 0");
             const double frameNo = number(in, tok[0], "the frame number");
             if (frameNo != static_cast<double>(f)) in.fail("frame " + tok[0] + " comes where frame " + std::to_string(f) + " should");
             std::vector<double> row(columns.size(), 0);
-            std::size_t at = 1;
+            std::size_t at = dummy ? 2 : 1;
             for (int n : set)
                 for (std::size_t k = 0; k < width(n); ++k) {
                     const std::size_t c = firstColumn[static_cast<std::size_t>(n)] + k;

@@ -111,20 +111,27 @@ ImporterType openFaceCsvImporter() {
         if (samples.empty()) throw Error("the file has no frames", name);
         if (faces.size() > 1 && warnings)
             warnings->warn(Error("the file tracks " + std::to_string(faces.size()) + " faces; face " + std::to_string(face) + " (the first) is read", name));
-        // The rate: from the timestamps' usual step. OpenFace writes 1 ms steps for image
-        // sequences given without a rate; such a step is no camera's, and 30 fps is its default.
-        std::vector<double> steps;
-        for (std::size_t i = 1; i < samples.size(); ++i)
-            if (samples[i].frame == samples[i - 1].frame + 1) steps.push_back(samples[i].time - samples[i - 1].time);
+        // The rate: frames over the whole span of their timestamps, so that timestamps
+        // rounded to milliseconds (15 fps: 0.067, 0.133 …) do not bend it; then snapped to a
+        // camera's rate within 0.5 %. OpenFace writes 1 ms steps for image sequences given
+        // without a rate; such a step is no camera's, and 30 fps is its default.
         double fps = 30;
-        if (!steps.empty()) {
-            std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-            const double step = steps[steps.size() / 2];
-            if (step > 0) {
-                const double measured = std::round(1 / step * 1000) / 1000;
-                if (measured <= 240) fps = std::max(measured, limits::minFrameRate);
-                else if (warnings)
-                    warnings->warn(Error("the timestamps step by " + formatNumber(std::round(step * 1e6) / 1e6) + " s, no camera's rate; read at 30 fps, OpenFace's own default", name));
+        const Sample& firstSample = samples.front();
+        const Sample& lastSample = samples.back();
+        const double span = lastSample.time - firstSample.time;
+        const long spanFrames = lastSample.frame - firstSample.frame;
+        if (spanFrames > 0 && span > 0) {
+            const double measured = static_cast<double>(spanFrames) / span;
+            if (measured <= 240) {
+                fps = std::max(std::round(measured * 1000) / 1000, limits::minFrameRate);
+                static constexpr double cameraRates[] = {15, 24, 25, 30000.0 / 1001, 30, 50, 60000.0 / 1001, 60};
+                double nearest = 0.005; // relative distance: 29.97 and 30 are 0.1 % apart, the nearest wins
+                for (const double r : cameraRates)
+                    if (const double d = std::abs(measured - r) / r; d <= nearest) nearest = d, fps = r;
+            } else if (warnings) {
+                warnings->warn(Error("the timestamps step by " + formatNumber(std::round(span / static_cast<double>(spanFrames) * 1e6) / 1e6) +
+                                         " s, no camera's rate; read at 30 fps, OpenFace's own default",
+                                     name));
             }
         }
         // Frames that failed (success 0) or are missing are gaps: filled between the frames

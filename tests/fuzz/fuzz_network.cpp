@@ -219,6 +219,9 @@ int fuzzUdp(const Options& o) {
     std::this_thread::sleep_for(50ms);
     const auto pushedBefore = mixer.version();
     performer.start(performerFd);
+    // The performer is at work when the attack begins (one that comes later finds the places
+    // of an input taken by senders that look like performers: see docs/player.md).
+    for (int i = 0; i < 200 && mixer.version() == pushedBefore; ++i) std::this_thread::sleep_for(10ms);
 
     // 64 hostile sockets (64 senders), round robin over the inputs.
     Attack attack(o.seed);
@@ -282,6 +285,7 @@ int fuzzTcp(const Options& o) {
     const auto pushedBefore = mixer.version();
     Performer performer;
     performer.start(performerFd);
+    for (int i = 0; i < 200 && mixer.version() == pushedBefore; ++i) std::this_thread::sleep_for(10ms);
 
     Attack attack(o.seed);
     std::vector<int> open;

@@ -323,6 +323,20 @@ TEST_CASE("cli: an image sequence's summary names its first and last files") {
     CHECK_THAT(r.out, Catch::StartsWith("wrote " + (dir / "f000.png").string() + " … f005.png: 6 frames"));
 }
 
+TEST_CASE("cli: an image sequence replaces a link where a frame goes, never writing through it") {
+    const fs::path dir = test::outputDir() / "sequence-links";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "frames");
+    test::writeFile(dir / "victim.txt", "the user's own file\n");
+    fs::create_symlink(dir / "victim.txt", dir / "frames/f001.png");
+    const fs::path anim = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim";
+    auto r = test::runChartoon("render " + q(face) + " -a " + q(anim) + " --to 0.2 -o " + q(dir / "frames/f%03d.png"));
+    REQUIRE(r.status == 0);
+    CHECK(test::readFile(dir / "victim.txt") == "the user's own file\n");
+    CHECK_FALSE(fs::is_symlink(fs::symlink_status(dir / "frames/f001.png")));
+    CHECK_THAT(r.out, Catch::Contains("(1 link where frames go replaced by the frames; what they pointed to is left alone)"));
+}
+
 TEST_CASE("cli: a face whose image is missing opens with a warning and draws a placeholder") {
     const fs::path dir = test::outputDir() / "missing-image";
     fs::create_directories(dir);
@@ -769,6 +783,20 @@ TEST_CASE("export-web copies into a site only what it should: a sound that decod
     CHECK_THAT(r.out, Catch::Contains("face/images/flower.png: the picture of " + (dir / "images/flower.png").string() + " (96x96, written anew as PNG)"));
     CHECK_THAT(r.out, Catch::Contains("example1.wav: a copy of " + fs::absolute(wav).lexically_normal().string()));
     CHECK(read(site / "example1.wav") == read(wav));
+
+    // A sound is named for what it is: one called index.html (or face, or the motion's name)
+    // does not take the page's place.
+    fs::copy_file(wav, dir / "index.html");
+    const auto renamed = test::runChartoon("export-web " + q(face) + " " + q(spoken) + " --audio " + q(dir / "index.html") + " -o " + q(dir / "site-b"));
+    INFO(renamed.err);
+    REQUIRE(renamed.status == 0);
+    CHECK_THAT(read(dir / "site-b/index.html"), Catch::Contains("audio=\"index.wav\""));
+    CHECK(read(dir / "site-b/index.wav") == read(wav));
+    // A linked face/ is refused before anything is written.
+    fs::create_directories(dir / "site-c");
+    fs::create_symlink(dir / "elsewhere", dir / "site-c/face");
+    CHECK(test::runChartoon("export-web " + q(face) + " -o " + q(dir / "site-c")).status == 2);
+    CHECK_FALSE(fs::exists(dir / "site-c/chartoon-player.js"));
 }
 
 TEST_CASE("export-web: the title is put in the page as given, once, and must be UTF-8") {

@@ -139,6 +139,46 @@ TEST_CASE("MPEG-4 FAP files: every FAP in its unit at the file's rate") {
     CHECK(at(*a.frames, 10, "raise_l_i_eyebrow") == Approx(-70.0 / 1024));
 }
 
+TEST_CASE("MPEG-4 FAP files as real writers make them: a name with spaces, Greta's 69 mask flags") {
+    REQUIRE(fs::exists(joy));
+    const auto lines = test::linesOf(joy);
+    const MovieScript reference = *test::plugins().importFile(joy).frames;
+    // The name is everything between the version and the last two numbers.
+    auto spaced = lines;
+    spaced[0] = "2.1 my first take.fap 25 108\r";
+    const fs::path named = test::writeFormatLines("spaced-name.fap", spaced);
+    REQUIRE(test::plugins().importerFor(named));
+    CHECK(test::plugins().importerFor(named)->id == "mpeg4.fap");
+    const auto n = test::plugins().importFile(named);
+    CHECK(n.frames->fps == 25);
+    CHECK(n.frames->frames() == 108);
+    CHECK(n.frames->rows == reference.rows);
+
+    // Greta's C# writer: each mask over its array of 69, index 0 (no FAP) first, "1 " or "0 "
+    // per entry; a value for index 0 after the frame number when its flag is set. Made here
+    // the same way from joy's frames: index 0 unset in even frames, set (value 0) in odd ones.
+    auto greta = lines;
+    for (std::size_t f = 0; f < 108; ++f) {
+        std::string& mask = greta[1 + 2 * f];
+        std::string& values = greta[2 + 2 * f];
+        const bool set = f % 2 == 1;
+        mask = (set ? "1 " : "0 ") + mask;
+        if (set) values.insert(values.find(' ') + 1, "0 ");
+    }
+    const fs::path gretaFile = test::writeFormatLines("greta.fap", greta);
+    Diagnostics warnings;
+    const auto g = test::plugins().importFile(gretaFile, &warnings);
+    CHECK(g.frames->columns == reference.columns);
+    CHECK(g.frames->rows == reference.rows);
+    REQUIRE(warnings.warnings().size() == 1);
+    CHECK_THAT(warnings.warnings()[0].what(), Contains("greta.fap:2: its mask lines have 69 flags, the first for index 0 before FAPs 1 to 68, as Greta's writer lays them out"));
+    // A file is one layout or the other: a line of 68 among lines of 69 is refused.
+    auto mixed = greta;
+    mixed[5] = lines[5];
+    CHECK_THAT(test::importError(test::writeFormatLines("mixed.fap", mixed)),
+               Contains("mixed.fap:6: a mask line of this file has 69 flags (index 0, then one per FAP, as its first has); this one has 68"));
+}
+
 TEST_CASE("MPEG-4 FAP files that are broken are refused at their line") {
     REQUIRE(fs::exists(joy));
     const auto lines = test::linesOf(joy);

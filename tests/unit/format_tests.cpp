@@ -191,6 +191,35 @@ TEST_CASE("OpenFace: failed frames are gaps filled from their neighbours, one fa
     CHECK_THROWS_WITH(test::plugins().importFile(failed), failed.string() + ": OpenFace tracked no face in any frame (success is 0 throughout)");
 }
 
+TEST_CASE("OpenFace: the rate comes from the whole span of the timestamps, snapped to a camera's rate") {
+    const fs::path dir = test::outputDir() / "formats";
+    fs::create_directories(dir);
+    // Frames 1…n at `rate`, their timestamps rounded to milliseconds as OpenFace writes them.
+    auto take = [&](const std::string& name, double rate, int frames) {
+        std::string text = "frame, timestamp, confidence, success, AU12_r\n";
+        char row[128];
+        for (int f = 1; f <= frames; ++f) {
+            std::snprintf(row, sizeof row, "%d, %.3f, 0.98, 1, %.1f\n", f, (f - 1) / rate, f % 2 ? 1.0 : 2.0);
+            text += row;
+        }
+        const fs::path p = dir / name;
+        test::writeFile(p, text);
+        return *test::plugins().importFile(p).frames;
+    };
+    // 15 fps: a step of 0.067 s read 14.925 fps, and the last of 46 frames landed 0.1 s late.
+    const MovieScript fifteen = take("of-15.csv", 15, 46);
+    CHECK(fifteen.fps == 15);
+    CHECK(fifteen.frames() == 46);
+    CHECK(static_cast<double>(fifteen.frames() - 1) / fifteen.fps == Approx(3.0)); // its last frame at 3 s, as recorded
+    // 58 fps is no camera rate to snap to: 58 (to the 0.01 % that millisecond timestamps over
+    // 5 s tell), not the 58.8 of a 0.017 s step.
+    CHECK(take("of-58.csv", 58, 300).fps == Approx(58).margin(0.01));
+    // NTSC's 29.97 is 30000/1001 exactly; 30 is 30.
+    CHECK(take("of-2997.csv", 30000.0 / 1001, 300).fps == 30000.0 / 1001);
+    CHECK(take("of-30.csv", 30, 300).fps == 30);
+    CHECK(take("of-24.csv", 24, 100).fps == 24);
+}
+
 TEST_CASE("Rhubarb's mouth cues in all three of its formats: one label track, a channel per shape") {
     const fs::path dir = fs::path(CHARTOON_REALDATA_DIR) / "rhubarb-official-readme-examples";
     REQUIRE(fs::exists(dir / "hi.tsv"));

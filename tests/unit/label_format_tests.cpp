@@ -126,6 +126,32 @@ TEST_CASE("Audacity labels: regions, points, frequency lines, the oldest layout 
     CHECK(t.labels[3] == Label{4, 4, "end"});
 }
 
+TEST_CASE("Audacity labels as scripts write them: a header line and columns after the text") {
+    const fs::path f = test::writeFormatFile("scripted.txt", "start\tstop\ttext\tspeaker\tconfidence\n"
+                                             "0.5\t1.0\thello\tann\t0.9\n"
+                                             "1.2\t1.5\tworld\tbob\t0.8\n");
+    const ImporterType* imp = test::plugins().importerFor(f);
+    REQUIRE(imp);
+    CHECK(imp->id == "audacity.labels");
+    Diagnostics warnings;
+    ImportedData d = test::plugins().importFile(f, &warnings);
+    const LabelTrack& t = track(d, "labels");
+    REQUIRE(t.labels.size() == 2);
+    CHECK(t.labels[0] == Label{0.5, 1.0, "hello"});
+    CHECK(t.labels[1] == Label{1.2, 1.5, "world"});
+    REQUIRE(warnings.warnings().size() == 1);
+    CHECK(std::string(warnings.warnings()[0].what()) ==
+          f.string() + ":2: 2 labels have more columns than start, end and text; the ones after the text ('speaker', 'confidence') are left out");
+    // Without a header, the extra columns are warned about the same way, unnamed.
+    Diagnostics plain;
+    (void)test::plugins().importFile(test::writeFormatFile("extra.txt", "0.5\t1.0\thello\tann\n"), &plain);
+    REQUIRE(plain.warnings().size() == 1);
+    CHECK_THAT(plain.warnings()[0].what(), Contains("extra.txt:1: 1 label has more columns than start, end and text; the ones after the text are left out"));
+    // A header alone is no label track; a header in the middle of one is not a label.
+    CHECK_THAT(test::importError(test::writeFormatFile("header-only.txt", "start\tstop\ttext\n")), Contains("there are no labels"));
+    CHECK_THAT(test::importError(test::writeFormatFile("late-header.txt", "0.5\t1.0\thello\nstart\tstop\ttext\n")), Contains("late-header.txt:2: expected a label"));
+}
+
 TEST_CASE("Audacity labels that name phonemes give the mouth shapes, in the set they are from") {
     // Preston Blair: MBP → A, AI → D, O → E; the gap from 0.5 to 0.7 s is rest.
     ImportedData blair = test::plugins().importFile(test::writeFormatFile("blair.txt", "0\t0.2\tMBP\n0.2\t0.5\tAI\n0.7\t0.9\tO\n"));

@@ -255,6 +255,11 @@ TEST_CASE("a sender of endless new channel names leaves the player's memory flat
     // What was said: names up to the bound, then once that further ones are not named.
     const auto m = in.messages();
     CHECK(std::count_if(m.begin(), m.end(), [](const std::string& x) { return x.find("further ones are not named") != std::string::npos; }) == 1);
+    CHECK(std::count_if(m.begin(), m.end(), [](const std::string& x) { return x.find("no channel is named as a parameter of the face") != std::string::npos; }) == 1);
+    // The notes it made leave room for the reasons packets are dropped.
+    in.receive(bytes(std::string(70000, 'x')), LiveClock::now());
+    const auto later = in.messages();
+    CHECK(std::count(later.begin(), later.end(), "oversized packet dropped: 70000 bytes, over the 65507 this input takes") == 1);
 }
 
 TEST_CASE("a flood beyond the rate limit is dropped and counted; an oversized packet too") {
@@ -409,6 +414,36 @@ TEST_CASE("UDP: what the kernel drops when the input cannot keep up is counted, 
     const auto latest = in.latestProblems();
     REQUIRE(latest.size() == 1);
     CHECK(latest[0].first == "kernel");
+}
+
+TEST_CASE("UDP: another socket joining the input's port gets none of the senders' datagrams") {
+    LiveMixer mixer(face().profile);
+    LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));
+    in.addTarget(target(mixer));
+    in.start();
+    // A program of the same user may join the port's group (the input's own sockets are in
+    // it); the kernel would share the datagrams out between the two.
+    const int squatter = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+    int one = 1;
+    REQUIRE(::setsockopt(squatter, SOL_SOCKET, SO_REUSEPORT, &one, sizeof one) == 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(in.bound().port));
+    ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
+    REQUIRE(::bind(squatter, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+    // 100 senders, one datagram each (each a new source port, hashed apart).
+    for (int i = 0; i < 100; ++i) {
+        Sender s(in.bound());
+        s.send("mouth.open=0.5\n");
+    }
+    REQUIRE(eventually([&] { return in.stats().packets == 100; }));
+    char buf[64];
+    int stolen = 0;
+    while (::recv(squatter, buf, sizeof buf, 0) > 0) ++stolen;
+    ::close(squatter);
+    in.stop();
+    CHECK(stolen == 0);
+    CHECK(in.stats().packets == 100);
 }
 
 TEST_CASE("UDP: a sender of large valid datagrams does not starve a performer") {
@@ -756,6 +791,13 @@ TEST_CASE("play and send: a protocol, a listening address, an input or a rate th
         {"play " + scene + " --input ann=tcp://127.0.0.1:0 --headless --duration 0", "--input ann: livelink does not run over tcp"},
         {"send " + src + "/repertoire/animations/default.ctanim --to udp://127.0.0.1:9 --duration -1", "--duration is 0 or more seconds"},
         {"play " + scene + " --listen udp://0.0.0.0:5000 --headless --duration 0", "for a scene, --listen is an address for all its inputs (0.0.0.0)"},
+        // Origins as browsers send them, or nothing a browser's could ever match.
+        {"play " + face + " --headless --duration 0 --ws-origin https://studio.example", "--ws-origin says which pages may read what --serve-ws sends"},
+        {"play " + face + " --headless --duration 0 --serve-ws 0 --ws-origin https://studio.example/", "an origin has no path, query or '/' at its end ('/')"},
+        {"play " + face + " --headless --duration 0 --serve-ws 0 --ws-origin https://studio.example/app", "an origin has no path, query or '/' at its end ('/app')"},
+        {"play " + face + " --headless --duration 0 --serve-ws 0 --ws-origin http://a:99999", "its port is not a number from 1 to 65535"},
+        {"play " + face + " --headless --duration 0 --serve-ws 0 --ws-origin 'https://a b'", "its host has a ' '"},
+        {"play " + face + " --headless --duration 0 --serve-ws 0 --ws-origin studio.example", "it starts with neither http:// nor https://"},
         // A recording that could not be kept is refused before the performance, not after it.
         {"play " + face + " " + src + "/repertoire/animations/default.ctanim --headless --record /nonexistent-folder/x.mp4", "--record: the folder /nonexistent-folder does not exist"},
         {"play " + face + " " + src + "/repertoire/animations/default.ctanim --headless --record /nonexistent-folder/x.ctmovie", "--record: the folder /nonexistent-folder does not exist"},

@@ -40,10 +40,15 @@ void LiveBinding::bind(const LiveFrame& f) {
                 wanted.push_back(*i);
             }
         if (wanted.empty() && !channels.empty()) {
-            std::string some;
-            for (std::size_t c = 0; c < channels.size() && c < 5; ++c) some += (c ? ", '" : "'") + channels[c] + "'";
-            if (channels.size() > 5) some += " …";
-            note_(target_.name + ": no channel is named as a parameter of the face (" + some + "; give the source a map)");
+            // Said for the first such layout: a sender of endless new names would say it anew
+            // for each, and crowd out what the notes are for.
+            if (!noneNamedSaid_) {
+                std::string some;
+                for (std::size_t c = 0; c < channels.size() && c < 5; ++c) some += (c ? ", '" : "'") + channels[c] + "'";
+                if (channels.size() > 5) some += " …";
+                note_(target_.name + ": no channel is named as a parameter of the face (" + some + "; give the source a map)");
+                noneNamedSaid_ = true;
+            }
             for (const auto& c : channels) rememberUnknown(c);
         } else {
             // A misspelt id would otherwise do nothing, silently: each is named once.

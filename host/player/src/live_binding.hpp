@@ -39,6 +39,7 @@ private:
     // map may send headers of endless new names (it would keep every one of them).
     std::set<std::string> unknownSaid_;
     bool unknownFull_ = false; // the bound was reached and said so
+    bool noneNamedSaid_ = false; // "no channel is named as a parameter" was said
     std::vector<double> last_; // per channel: the last value said
     std::vector<char> mine_;   // per profile index: pushed by this binding
     ParameterValues scratch_;

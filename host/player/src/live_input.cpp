@@ -10,6 +10,7 @@
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/uio.h>
+#include <linux/filter.h>
 #include <linux/sock_diag.h>
 #include <unistd.h>
 
@@ -109,10 +110,16 @@ struct LiveInput::Impl final : LiveFrameSink {
         return addressText(a);
     }
 
+    // What binding and the senders' comings and goings say: half the notes at most, so that
+    // the reasons for drops (explain) always have room among them.
     void note(const std::string& m) {
         std::lock_guard lock(messagesMutex);
-        if (messages.size() < keptMessages && std::find(messages.begin(), messages.end(), m) == messages.end()) messages.push_back(m);
+        if (notes < keptMessages / 2 && std::find(messages.begin(), messages.end(), m) == messages.end()) {
+            messages.push_back(m);
+            ++notes;
+        }
     }
+    std::size_t notes = 0;
 
     void frame(const LiveFrame& f) override {
         ++frames;
@@ -346,6 +353,14 @@ struct LiveInput::Impl final : LiveFrameSink {
         socklen_t len = sizeof a;
         ::getsockname(listenFd, reinterpret_cast<sockaddr*>(&a), &len);
         endpoint.port = ntohs(a.sin_port);
+        if (!tcp) {
+            // The port's group of sockets sends what is not a connected socket's to its first
+            // member, this listening socket, always: another program of the same user joining
+            // the group (SO_REUSEPORT) gets none of the performers' datagrams.
+            sock_filter first[] = {{BPF_RET | BPF_K, 0, 0, 0}};
+            sock_fprog program{1, first};
+            ::setsockopt(listenFd, SOL_SOCKET, SO_ATTACH_REUSEPORT_CBPF, &program, sizeof program);
+        }
     }
 
     // A UDP sender heard gets a socket of its own, connected to it and bound to the input's

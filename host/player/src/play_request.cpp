@@ -6,6 +6,8 @@
 
 #include <charconv>
 #include <cstdlib>
+#include <cctype>
+#include <cmath>
 #include <set>
 
 namespace chartoon::player {
@@ -24,13 +26,46 @@ std::pair<int, int> size(const std::string& text) {
 
 } // namespace
 
+// What is wrong with an origin as --ws-origin takes it; empty when nothing is. Browsers send
+// scheme://host[:port] and nothing after, so a path (even "/") could never match one.
+static std::string originProblem(const std::string& origin) {
+    if (origin == "*" || origin == "null") return {};
+    std::string o = origin;
+    for (auto& c : o) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::string_view rest = o;
+    if (rest.starts_with("http://")) rest.remove_prefix(7);
+    else if (rest.starts_with("https://")) rest.remove_prefix(8);
+    else return "it starts with neither http:// nor https://";
+    std::string_view host = rest, port;
+    if (rest.starts_with("[")) {
+        const auto close = rest.find(']');
+        if (close == std::string_view::npos) return "an IPv6 address without its ']'";
+        host = rest.substr(0, close + 1);
+        rest.remove_prefix(close + 1);
+    } else {
+        host = rest.substr(0, rest.find_first_of(":/?#"));
+        rest.remove_prefix(host.size());
+    }
+    if (host.empty()) return "it names no host";
+    for (char c : host)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '[' && c != ']' && c != ':') return "its host has a '" + std::string(1, c) + "'";
+    if (rest.starts_with(":")) {
+        port = rest.substr(1, rest.find_first_of("/?#") == std::string_view::npos ? std::string_view::npos : rest.find_first_of("/?#") - 1);
+        rest.remove_prefix(1 + port.size());
+        const auto n = parseNumber(port);
+        if (port.empty() || !n || *n != std::floor(*n) || *n < 1 || *n > 65535) return "its port is not a number from 1 to 65535";
+    }
+    if (!rest.empty()) return "an origin has no path, query or '/' at its end ('" + std::string(rest) + "')";
+    return {};
+}
+
 void checkOptions(const PlayRequest& r) {
     // -2 is "not given" (the scene's own); -1 is "never".
     if (r.hold != -2 && r.hold != -1 && !(r.hold >= 0 && r.hold <= 3600)) throw Error("--hold is seconds from 0 to 3600, or -1 for never, not " + formatNumber(r.hold));
     if (!r.wsOrigins.empty() && r.serveWs.empty()) throw Error("--ws-origin says which pages may read what --serve-ws sends; give --serve-ws with it");
     for (const auto& o : r.wsOrigins)
-        if (o != "*" && o != "null" && !o.starts_with("http://") && !o.starts_with("https://"))
-            throw Error("--ws-origin " + o + " is not an origin as browsers send it (http://HOST[:PORT], https://HOST[:PORT], null or *)");
+        if (const std::string why = originProblem(o); !why.empty())
+            throw Error("--ws-origin " + o + " is not an origin as browsers send it (http://HOST[:PORT], https://HOST[:PORT], null or *): " + why);
     std::set<std::string> replaced;
     for (const auto& i : r.inputs) {
         const auto id = i.substr(0, i.find('='));

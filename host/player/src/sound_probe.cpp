@@ -5,8 +5,10 @@ extern "C" {
 #include <libavformat/avformat.h>
 }
 
+#include <cstdio>
+#include <map>
 #include <memory>
-#include <set>
+#include <vector>
 
 namespace chartoon::player {
 
@@ -18,8 +20,43 @@ std::string avText(int err) {
     return buf;
 }
 
-// The containers the web player's browsers play sound from (FFmpeg's demuxer names).
-const std::set<std::string> playedContainers = {"wav", "ogg", "mp3", "flac", "aac", "mov,mp4,m4a,3gp,3g2,mj2", "matroska,webm"};
+// The containers the web player's browsers play sound from (FFmpeg's demuxer names), and the
+// ending a file of each is given.
+const std::map<std::string, std::string> playedContainers = {{"wav", ".wav"},   {"ogg", ".ogg"}, {"mp3", ".mp3"},
+                                                             {"flac", ".flac"}, {"aac", ".aac"}, {"mov,mp4,m4a,3gp,3g2,mj2", ".m4a"},
+                                                             {"matroska,webm", ".webm"}};
+
+// What FFmpeg's own probe takes the file for, by its first bytes ("piped png sequence"), for
+// the message; empty when nothing reads it.
+std::string whatItIs(const std::filesystem::path& file) {
+    std::vector<unsigned char> head(4096 + AVPROBE_PADDING_SIZE, 0);
+    FILE* f = std::fopen(file.c_str(), "rb");
+    if (!f) return {};
+    const std::size_t n = std::fread(head.data(), 1, 4096, f);
+    std::fclose(f);
+    AVProbeData probe{};
+    probe.filename = "";
+    probe.buf = head.data();
+    probe.buf_size = static_cast<int>(n);
+    int score = 0;
+    const AVInputFormat* format = av_probe_input_format2(&probe, 1, &score);
+    // A guess this weak is FFmpeg taking any text for something (ANSI art).
+    if (!format || score < AVPROBE_SCORE_EXTENSION) return {};
+    return format->long_name ? format->long_name : format->name;
+}
+
+// FFmpeg's own messages (the whitelist's refusal) are not the user's: they are told why in
+// words, once. Kept quiet for the call, as it was before.
+class QuietFfmpeg {
+public:
+    QuietFfmpeg() : level_(av_log_get_level()) { av_log_set_level(AV_LOG_QUIET); }
+    ~QuietFfmpeg() { av_log_set_level(level_); }
+    QuietFfmpeg(const QuietFfmpeg&) = delete;
+    QuietFfmpeg& operator=(const QuietFfmpeg&) = delete;
+
+private:
+    int level_;
+};
 
 struct FormatCloser {
     void operator()(AVFormatContext* c) const { avformat_close_input(&c); }
@@ -38,6 +75,7 @@ struct FrameCloser {
 
 SoundCheck checkSound(const std::filesystem::path& file) {
     SoundCheck r;
+    const QuietFfmpeg quiet;
     AVFormatContext* raw = nullptr;
     // Only the demuxers of sound containers are tried, and only this file is opened: FFmpeg's
     // others (text as ANSI art, pictures, playlists that open other files or addresses) are
@@ -48,16 +86,20 @@ SoundCheck checkSound(const std::filesystem::path& file) {
     const int opened = avformat_open_input(&raw, file.c_str(), nullptr, &options);
     av_dict_free(&options);
     if (opened < 0) {
-        r.problem = "is not a sound (it reads as none of WAV, OGG, Opus, MP3, FLAC, AAC or WebM: " + avText(opened) + ")";
+        const std::string is = whatItIs(file);
+        r.problem = is.empty() ? "is not a sound: no sound format reads it (WAV, OGG, Opus, MP3, FLAC, AAC, MP4 or WebM)"
+                               : "is not a sound: FFmpeg reads it as " + is + ", not as WAV, OGG, Opus, MP3, FLAC, AAC, MP4 or WebM";
         return r;
     }
     std::unique_ptr<AVFormatContext, FormatCloser> in(raw);
     r.container = in->iformat->name;
-    if (!playedContainers.count(r.container)) {
+    const auto played = playedContainers.find(r.container);
+    if (played == playedContainers.end()) {
         r.problem = "is not a sound browsers play (it reads as " + std::string(in->iformat->long_name ? in->iformat->long_name : in->iformat->name) +
                     "; WAV, OGG, Opus, MP3, FLAC, AAC or WebM are)";
         return r;
     }
+    r.extension = played->second;
     if (int e = avformat_find_stream_info(in.get(), nullptr); e < 0) {
         r.problem = "is not a sound (" + avText(e) + ")";
         return r;

@@ -117,12 +117,12 @@ public:
         if (queue_.size() == 1) write();
     }
 
-    void close(ws::close_code code = ws::close_code::going_away) {
+    void close(ws::close_reason reason = ws::close_code::going_away) {
         if (closing_) return;
         closing_ = true;
         // The front may be being written: its bytes stay until the write is done.
         if (queue_.size() > 1) queue_.erase(queue_.begin() + 1, queue_.end());
-        ws_.async_close(code, [self = shared_from_this()](beast::error_code) { self->leave(); });
+        ws_.async_close(reason, [self = shared_from_this()](beast::error_code) { self->leave(); });
     }
 
 private:
@@ -192,7 +192,7 @@ private:
             self->buffer_.consume(self->buffer_.size());
             ++self->hub_.closedForSending;
             self->hub_.refuse("closed " + self->peer_ + ": it sent data (a viewer sends none)");
-            self->close(ws::close_code::policy_error);
+            self->close(ws::close_reason(ws::close_code::policy_error, "a viewer sends no data"));
         });
     }
     void write() {

@@ -41,8 +41,11 @@ void FrameServer::frame(double time, const ParameterValues& values) {
     encoder_->encode(time, row_, packets_);
     for (const auto& packet : packets_) {
         std::string text(packet.begin(), packet.end());
-        // A packet with the header (the first, then one a second) greets the pages that join.
-        if (std::count(text.begin(), text.end(), '\n') > 1) broadcaster_->setGreeting(text);
+        // A page that joins is greeted with the latest header and this frame's row, so that it
+        // shows the face as it is now, not as it was when the header was last sent (once a
+        // second).
+        if (std::count(text.begin(), text.end(), '\n') > 1) header_ = text.substr(0, text.find('\n') + 1);
+        if (!header_.empty()) broadcaster_->setGreeting(text.starts_with(header_) ? text : header_ + text);
         broadcaster_->broadcast(std::move(text));
     }
 }

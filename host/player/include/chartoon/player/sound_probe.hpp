@@ -12,6 +12,7 @@ struct SoundCheck {
     std::string problem;   // empty: a sound browsers play, whose first frames decode
     std::string container; // as FFmpeg names it ("wav", "ogg", "mp3", …)
     std::string codec;     // of its sound
+    std::string extension; // the file name's ending for what it is (".wav", ".ogg", ".m4a", …)
 };
 
 // Reads the container and decodes the first frames of its sound. A file of another kind

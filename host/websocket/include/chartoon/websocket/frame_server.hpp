@@ -39,6 +39,7 @@ private:
     std::unique_ptr<Broadcaster> broadcaster_;
     std::unique_ptr<LiveEncoder> encoder_;
     std::string host_;
+    std::string header_; // the latest header line sent
     std::vector<double> row_;
     std::vector<std::vector<unsigned char>> packets_;
 };
