@@ -99,10 +99,15 @@ Action addOpCommand(CLI::App& app) {
         for (const std::string* out : {&a->output, &a->clip})
             if (!out->empty() && std::filesystem::path(*out).extension() != ".ctanim")
                 throw UserError("op writes animations (.ctanim), not '" + *out + "'; `chartoon sample` makes a movie script of one");
-        // A .ctanim's label tracks and sound stay with it: they follow the sound, not the knots.
+        // The label tracks (and a .ctanim's sound) stay with the animation, whatever file it
+        // came from (a Rhubarb file's mouth track too): they follow the sound, not the knots.
         AnimationFile content;
         if (std::filesystem::path(a->anim).extension() == ".ctanim") content = loadAnimationFile(a->anim);
-        else content.animation = readAnimationOrMovie(a->anim);
+        else {
+            ImportedData imported = registry().importFile(a->anim);
+            content.animation = imported.toAnimation();
+            content.labels = std::move(imported.labels);
+        }
         core::AnimationDocument doc(std::move(content), a->anim);
         OperatorCall call;
         call.t0 = a->from.value_or(0);
@@ -141,7 +146,9 @@ Action addOpCommand(CLI::App& app) {
                 std::cerr << "chartoon: warning: the animation has no channel '" << ch << "'\n";
         doc.apply(*op, call);
         saveAnimationFile(doc.content(), a->output);
-        std::cout << doc.undoDescription() << ": wrote " << a->output << "\n";
+        // An operator that found nothing to change made no undo step to describe.
+        const std::string did = doc.undoDescription();
+        std::cout << (did.empty() ? op->id + " changed nothing" : did) << ": wrote " << a->output << "\n";
         if (!a->clip.empty()) {
             saveAnimation(clip, a->clip);
             std::cout << "wrote the clip to " << a->clip << "\n";

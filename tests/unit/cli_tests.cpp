@@ -565,6 +565,19 @@ TEST_CASE("render: an animation made to a sound is rendered with it, and op keep
     CHECK(back.audio == wav);
     CHECK(back.labels == f.labels);
     CHECK(back.animation != f.animation);
+
+    // Any importer's label tracks are kept too: Rhubarb's mouth track, from its TSV.
+    const fs::path rhubarb = fs::path(CHARTOON_REALDATA_DIR) / "rhubarb-official-readme-examples/hi.tsv";
+    const auto cues = test::runChartoon("op smooth " + q(rhubarb) + " -o " + q(dir / "cues-smoothed.ctanim"));
+    INFO(cues.err);
+    REQUIRE(cues.status == 0);
+    const AnimationFile smoothed = loadAnimationFile(dir / "cues-smoothed.ctanim");
+    REQUIRE(smoothed.labels.size() == 1);
+    CHECK(smoothed.labels[0].name == "mouth");
+    CHECK(smoothed.labels[0].labels == std::vector<Label>{{0, 0.05, "X"}, {0.05, 0.27, "D"}, {0.27, 0.31, "C"}, {0.31, 0.43, "B"}, {0.43, 0.47, "X"}});
+    // An operator that changes nothing says so, rather than an empty description.
+    const auto nothing = test::runChartoon("op smooth " + q(dir / "spoken.ctanim") + " --channels no.such.channel -o " + q(dir / "unchanged.ctanim"));
+    CHECK_THAT(nothing.out, Catch::StartsWith("smooth changed nothing: wrote "));
 }
 
 TEST_CASE("lipsync: the Papagayo example's mouth shapes become a mouth's motion, with its words and sound, merged into an animation") {

@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include <espeak-ng/speak_lib.h>
 #include <sndfile.h>
 
@@ -92,11 +94,36 @@ TEST_CASE("speech: phonemes become mouth shapes, and silence that sounds opens t
     std::vector<double> level(18, 0.0); // 40 ms windows to 0.72 s
     level[5] = level[6] = level[7] = 0.2; // 0.2–0.32 s, within the phonemes: ignored
     level[12] = level[13] = 0.2;          // 0.48–0.56 s: 0.5–0.56 is in the silence
-    level[14] = 0.05;                     // 0.56–0.6: a quarter of the loudest, quiet speech: B
+    level[14] = 0.05;                     // 0.56–0.6: a quarter of the loudest (under 35 %), quiet speech: B
     const SoundLipsync s = shapesOf(heard, level, 0.04, 0.7);
     CHECK(s.mouth.labels == std::vector<Label>{{0, 0.2, "X"}, {0.2, 0.3, "C"}, {0.3, 0.56, "D"}, {0.56, 0.6, "B"}, {0.6, 0.7, "X"}});
     CHECK(s.phonemes.labels == std::vector<Label>{{0.2, 0.3, "HH"}, {0.3, 0.5, "AA"}});
     CHECK(s.loudnessShare == Approx(0.1 / 0.7));
+}
+
+TEST_CASE("speech: docs/lipsync.md gives the loudness thresholds the code uses") {
+    // Each figure of the doc's sentence, made from the constants the code decides by.
+    std::ifstream in(std::filesystem::path(CHARTOON_SOURCE_DIR) / "docs/lipsync.md");
+    std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::replace(doc.begin(), doc.end(), '\n', ' ');
+    auto percent = [](double share) { return std::to_string(static_cast<int>(std::lround(share * 100))) + " %"; };
+    const std::string sentence = "up to " + percent(loudnessB) + " of that is B, up to " + percent(loudnessC) + " C, more D; quieter than " +
+                                 percent(speechLoudness) + " of full scale, or " + percent(restLoudness) + " of the loud parts, is rest.";
+    CHECK_THAT(doc, Catch::Contains(sentence));
+    // And the code decides by them: just under and just over each threshold.
+    const double loud = 0.5;
+    std::vector<double> level(20, loud); // the loud parts: their 95th percentile is 0.5
+    const double below[] = {restLoudness, loudnessB, loudnessC};
+    const char* under[] = {"X", "B", "C"};
+    const char* over[] = {"B", "C", "D"};
+    for (int k = 0; k < 3; ++k) {
+        level[0] = loud * (below[k] - 0.01);
+        level[1] = loud * (below[k] + 0.01);
+        const SoundLipsync s = shapesOf({}, level, 0.04, 0.08);
+        REQUIRE(s.mouth.labels.size() == 2);
+        CHECK(s.mouth.labels[0].text == under[k]);
+        CHECK(s.mouth.labels[1].text == over[k]);
+    }
 }
 
 TEST_CASE("speech: the agreement of two tracks of mouth shapes is the share of the time they show the same") {

@@ -24,8 +24,8 @@ SoundLipsync shapesOf(const std::vector<Label>& phonemes, const std::vector<doub
             if (!(next > t)) break; // to within a hair of t: nothing is left
             const double rms = w < level.size() ? level[w] : 0, r = rms / loud;
             std::string shape = "X";
-            if (rms > speechLoudness && r > 0.15) {
-                shape = r < 0.35 ? "B" : r < 0.7 ? "C" : "D";
+            if (rms > speechLoudness && r > restLoudness) {
+                shape = r < loudnessB ? "B" : r < loudnessC ? "C" : "D";
                 out.loudnessShare += next - t;
             }
             out.mouth.labels.push_back({t, next, shape});

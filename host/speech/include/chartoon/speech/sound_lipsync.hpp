@@ -17,6 +17,10 @@ struct SoundLipsync {
 
 // Silence louder than this (RMS, 0 … 1) is taken for speech the recogniser missed.
 constexpr double speechLoudness = 0.02;
+// There, the mouth opens by the loudness relative to the sound's loud parts (its 95th
+// percentile): rest up to restLoudness, B up to loudnessB, C up to loudnessC, D beyond.
+// docs/lipsync.md gives these figures; a test keeps it to them.
+constexpr double restLoudness = 0.15, loudnessB = 0.35, loudnessC = 0.7;
 
 SoundLipsync lipsyncFromSound(const std::filesystem::path& sound, const RecogniserOptions& options, Diagnostics* warnings = nullptr);
 
