@@ -33,6 +33,7 @@ Action addMapCommand(CLI::App& app) {
         ->check(CLI::ExistingFile);
     cmd->add_option("--fps", o->fps, "Frame rate of a movie script made from a source without one (default 25); a source's own rate is kept unless this is given")
         ->each([o](const std::string&) { o->fpsGiven = true; });
+    addAuScaleOption(*cmd, o->request.auScale);
     cmd->add_option("--tolerance", o->tolerance, "For a .ctanim: drop knots that move the curve by at most this much (default 0: keep every frame that is not on a straight line)");
     cmd->add_option("-o,--output", o->output, "OUT.ctanim (knots) or OUT.ctmovie (frames)")->required();
     return [o] {

@@ -7,6 +7,14 @@
 
 namespace chartoon::cli {
 
+void addAuScaleOption(CLI::App& cmd, double& auScale) {
+    cmd.add_option("--au-scale", auScale,
+                   "The source's largest action-unit intensity (AUnn_r): 5 for OpenFace's own, 1 for a pipeline that scales them to 0–1; "
+                   "they are brought to the map's (its au-scale, else 5). Default: told from the take")
+        ->check(CLI::PositiveNumber)
+        ->type_name("MAX");
+}
+
 void printWarnings(const Diagnostics& warnings) {
     for (const auto& w : warnings.warnings()) std::cerr << "chartoon: warning: " << w.what() << "\n";
 }
@@ -29,7 +37,7 @@ ImportedData readMapped(const MapRequest& request, const Profile& profile, mappi
                                     " entries name parameters this face lacks (repertoire/maps/ has a map per face)",
                                 map.file));
     }
-    ImportedData mapped = mapping::applyMap(map, source, profile, handMade ? &*handMade : nullptr, &warnings);
+    ImportedData mapped = mapping::applyMap(map, source, profile, handMade ? &*handMade : nullptr, &warnings, request.auScale);
     printWarnings(warnings);
     if (mapOut) *mapOut = map;
     return mapped;

@@ -6,6 +6,8 @@
 #include <chartoon/mapping/map_file.hpp>
 #include <chartoon/parameter.hpp>
 
+#include <CLI/CLI.hpp>
+
 #include <string>
 
 namespace chartoon::cli {
@@ -13,7 +15,11 @@ namespace chartoon::cli {
 struct MapRequest {
     std::string source, map, with; // `with`: a hand-made animation (any importable file), or ""
     std::string face;              // the face file mapped onto, for saying when the map was made for another
+    double auScale = 0;            // --au-scale: the source's largest action-unit intensity (0: told from the take)
 };
+
+// Adds --au-scale to a command that maps sources.
+void addAuScaleOption(CLI::App& cmd, double& auScale);
 
 // Reads the map (its warnings and the importers' go to stderr) and maps the source onto the
 // profile; `map` receives the map as read.

@@ -26,6 +26,7 @@ namespace {
 
 struct RenderOptions {
     std::string face, output, size, background, animation, audio, map, with, format;
+    double auScale = 0;
     int quality = 75;
     std::vector<std::string> sets;
     double fps = 25, from = 0;
@@ -72,7 +73,7 @@ int runAnimated(const RenderOptions& o) {
     std::unique_ptr<player::ValueSource> source;
     if (!o.map.empty()) {
         // Mapped, every channel the source drives is a parameter of the face: nothing to warn of.
-        source = player::makeValueSource(readMapped({o.animation, o.map, o.with, o.face}, face.profile), face.profile, o.animation);
+        source = player::makeValueSource(readMapped({o.animation, o.map, o.with, o.face, o.auScale}, face.profile), face.profile, o.animation);
     } else {
         if (!o.with.empty()) throw UserError("--with plays a hand-made animation over a mapped source: it needs --map");
         source = player::openValueSource(registry(), o.animation, face.profile, &warnings);
@@ -239,6 +240,7 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--map", o->map, "A .ctmap that maps the source's channels (a tracker's, a lip-sync track's) onto the face's parameters")
         ->check(CLI::ExistingFile)
         ->type_name("MAP");
+    addAuScaleOption(*cmd, o->auScale);
     cmd->add_option("--with", o->with, "With --map: a hand-made animation played over the mapped source, as the map's combine modes say")
         ->check(CLI::ExistingFile)
         ->type_name("ANIM");

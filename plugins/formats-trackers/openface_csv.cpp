@@ -160,6 +160,15 @@ ImporterType openFaceCsvImporter() {
         }
         if (gaps && warnings)
             warnings->warn(Error(std::to_string(gaps) + " frames without a tracked face were filled between the frames around them", name));
+        // OpenFace writes intensities 0 to 5; some pipelines scale them to 0–1 first.
+        double most = -1;
+        for (std::size_t c = 0; c < m.columns.size(); ++c)
+            if (m.columns[c].size() >= 5 && m.columns[c].starts_with("AU") && m.columns[c].ends_with("_r"))
+                for (const auto& row : m.rows) most = std::max(most, row[c]);
+        if (most > 0 && most <= 1 && warnings)
+            warnings->warn(Error("its action-unit intensities (AUnn_r) never exceed 1, where OpenFace's run 0 to 5: they look scaled to 0–1 "
+                                 "(a map that says its au-scale brings them to it; --au-scale 1 says so for one that does not)",
+                                 name));
         ImportedData d;
         d.frames = std::move(m);
         return d;

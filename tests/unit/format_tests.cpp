@@ -218,6 +218,14 @@ TEST_CASE("OpenFace: the rate comes from the whole span of the timestamps, snapp
     CHECK(take("of-2997.csv", 30000.0 / 1001, 300).fps == 30000.0 / 1001);
     CHECK(take("of-30.csv", 30, 300).fps == 30);
     CHECK(take("of-24.csv", 24, 100).fps == 24);
+
+    // Intensities that never exceed 1 are said to look scaled to 0–1 (OpenFace's run 0 to 5).
+    const fs::path scaled = dir / "of-scaled.csv";
+    test::writeFile(scaled, "frame, timestamp, confidence, success, AU12_r\n1, 0.000, 1, 1, 0.25\n2, 0.040, 1, 1, 0.75\n");
+    Diagnostics warnings;
+    (void)test::plugins().importFile(scaled, &warnings);
+    REQUIRE(warnings.warnings().size() == 1);
+    CHECK_THAT(warnings.warnings()[0].what(), Catch::Contains("of-scaled.csv: its action-unit intensities (AUnn_r) never exceed 1, where OpenFace's run 0 to 5"));
 }
 
 TEST_CASE("Rhubarb's mouth cues in all three of its formats: one label track, a channel per shape") {

@@ -153,6 +153,59 @@ TEST_CASE("mapping: value = neutral + offset + gain × deadZone(expression − r
     CHECK(v.get("r") == Approx(0)); // 0.25 + (−2.5 + 0.1) = −2.15, clamped to 0
 }
 
+TEST_CASE("mapping: action-unit intensities are brought to the scale the map says it expects") {
+    // r (0…0…2) = AU12_r × 0.4: an intensity of 5 reaches the top of r's range.
+    const Profile profile = testProfile();
+    const std::string entry = "  <parameter id=\"r\" expr=\"AU12_r * 0.4\"/>\n";
+    auto take = [](std::initializer_list<double> values) {
+        ImportedData d;
+        MovieScript m;
+        m.fps = 30;
+        m.columns = {"AU12_r"};
+        for (double v : values) m.rows.push_back({v});
+        d.frames = std::move(m);
+        return d;
+    };
+    auto r = [&](const ImportedData& mapped, std::size_t frame) { return mapped.frames->rows.at(frame).at(0); };
+    const ImportedData scaled = take({0, 0.5, 1}), own = take({0, 2.5, 5});
+    // A map that says 0–5 gets a 0–1 take multiplied by 5, with a warning; OpenFace's own as it is.
+    {
+        const MapFile m = mapOf(entry, " au-scale=\"5\"");
+        CHECK(m.auScale == 5);
+        Diagnostics w;
+        const ImportedData mapped = applyMap(m, scaled, profile, nullptr, &w);
+        CHECK(r(mapped, 1) == Approx(1.0)); // 0.5 × 5 × 0.4
+        CHECK(r(mapped, 2) == Approx(2.0));
+        REQUIRE(w.warnings().size() == 1);
+        CHECK_THAT(w.warnings()[0].what(), Contains("never exceed 1, where OpenFace's run 0 to 5: they look scaled to 0–1; the map expects 0 to 5 (au-scale), so they are multiplied by 5"));
+        Diagnostics none;
+        CHECK(r(applyMap(m, own, profile, nullptr, &none), 1) == Approx(1.0));
+        CHECK(none.warnings().empty());
+        // --au-scale says what the take is, whatever it looks like: 5 keeps a take that looks 0–1.
+        CHECK(r(applyMap(m, scaled, profile, nullptr, nullptr, 5), 1) == Approx(0.2));
+    }
+    // A map that does not say: the take is read as it is, and the warning says what to do.
+    {
+        const MapFile m = mapOf(entry);
+        Diagnostics w;
+        CHECK(r(applyMap(m, scaled, profile, nullptr, &w), 1) == Approx(0.2));
+        REQUIRE(w.warnings().size() == 1);
+        CHECK_THAT(w.warnings()[0].what(), Contains("the map does not say which it expects (au-scale=\"5\" on its root)"));
+        CHECK(r(applyMap(m, scaled, profile, nullptr, nullptr, 1), 1) == Approx(1.0)); // --au-scale 1: ×5 to OpenFace's 5
+    }
+    // A map for 0–1 given OpenFace's own 0–5: multiplied by 0.2.
+    {
+        const MapFile m = mapOf("  <parameter id=\"r\" expr=\"AU12_r * 2\"/>\n", " au-scale=\"1\"");
+        Diagnostics w;
+        CHECK(r(applyMap(m, own, profile, nullptr, &w), 1) == Approx(1.0)); // 2.5 × 0.2 × 2
+        REQUIRE(w.warnings().size() == 1);
+        CHECK_THAT(w.warnings()[0].what(), Contains("reach 5, beyond the 0 to 1 the map expects (au-scale): taken for OpenFace's 0 to 5 and multiplied by 0.2"));
+    }
+    // A map's au-scale survives a save and a read; a bad one is refused at its line.
+    CHECK(readMapText(writeMapText(mapOf(entry, " au-scale=\"5\"")), "again.ctmap").auScale == 5);
+    CHECK_THAT(errorOf(mapText(entry, " au-scale=\"0\"")), Contains("bad.ctmap:2: au-scale is the largest action-unit intensity the map expects"));
+}
+
 TEST_CASE("mapping: defines, max, min, avg, abs and clamp") {
     const Profile profile = testProfile();
     MapFile m = mapOf("  <define name=\"s\" expr=\"avg(a, b)\"/>\n"

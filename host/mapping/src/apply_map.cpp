@@ -2,7 +2,9 @@
 #include <chartoon/mapping/mapper.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <optional>
 
 namespace chartoon::mapping {
 
@@ -185,8 +187,80 @@ ImportedData mapKnots(const MapFile& map, const ImportedData& source, const Prof
 
 } // namespace
 
-ImportedData applyMap(const MapFile& map, const ImportedData& source, const Profile& profile, const Animation* handMade,
-                      Diagnostics* warnings) {
+bool actionUnitIntensity(const std::string& c) {
+    return c.size() >= 5 && c.starts_with("AU") && c.ends_with("_r") && std::isdigit(static_cast<unsigned char>(c[2]));
+}
+
+namespace {
+
+// The largest action-unit intensity of a source, and whether it has any.
+std::optional<double> largestIntensity(const ImportedData& source) {
+    std::optional<double> most;
+    auto seen = [&](double v) {
+        if (std::isfinite(v)) most = std::max(most.value_or(v), v);
+    };
+    if (source.frames) {
+        const auto& m = *source.frames;
+        for (std::size_t c = 0; c < m.columns.size(); ++c)
+            if (actionUnitIntensity(m.columns[c]))
+                for (const auto& row : m.rows) seen(row[c]);
+    } else {
+        for (const auto& ch : source.animation.channels)
+            if (actionUnitIntensity(ch.parameter))
+                for (const auto& k : ch.knots) seen(k.value);
+    }
+    return most;
+}
+
+void scaleIntensities(ImportedData& source, double factor) {
+    if (source.frames) {
+        auto& m = *source.frames;
+        for (std::size_t c = 0; c < m.columns.size(); ++c)
+            if (actionUnitIntensity(m.columns[c]))
+                for (auto& row : m.rows) row[c] *= factor;
+    } else {
+        for (auto& ch : source.animation.channels)
+            if (actionUnitIntensity(ch.parameter))
+                for (auto& k : ch.knots) k.value *= factor;
+    }
+}
+
+} // namespace
+
+ImportedData applyMap(const MapFile& map, const ImportedData& given, const Profile& profile, const Animation* handMade,
+                      Diagnostics* warnings, double sourceAuScale) {
+    // Some pipelines write OpenFace's intensities already scaled to 0–1: a map written for
+    // 0–5 would then drive a fifth of the motion, with no sign of it.
+    const auto most = largestIntensity(given);
+    double factor = 1;
+    const double expected = map.auScale > 0 ? map.auScale : 5;
+    if (most && sourceAuScale > 0) {
+        factor = expected / sourceAuScale;
+    } else if (most && map.auScale > 0 && map.auScale < 5 && *most > map.auScale * 1.0001 && *most <= 5) {
+        // A map for 0–1 given OpenFace's own 0–5.
+        factor = map.auScale / 5;
+        if (warnings)
+            warnings->warn(Error("the source's action-unit intensities (AUnn_r) reach " + formatNumber(*most) + ", beyond the 0 to " + formatNumber(map.auScale) +
+                                     " the map expects (au-scale): taken for OpenFace's 0 to 5 and multiplied by " + formatNumber(factor) +
+                                     " (--au-scale says which the take is)",
+                                 map.file));
+    } else if (most && *most > 0 && *most <= 1 && expected > 1) {
+        const std::string said = "the source's action-unit intensities (AUnn_r) never exceed 1, where OpenFace's run 0 to 5: they look scaled to 0–1";
+        if (map.auScale > 0) {
+            factor = expected;
+            if (warnings)
+                warnings->warn(Error(said + "; the map expects 0 to " + formatNumber(expected) + " (au-scale), so they are multiplied by " + formatNumber(expected) +
+                                         " (--au-scale 1 or 5 says which the take is)",
+                                     map.file));
+        } else if (warnings) {
+            warnings->warn(Error(said + ", and the map does not say which it expects (au-scale=\"5\" on its root): read as they are, they drive a fifth of "
+                                        "the motion (--au-scale 1 says the take is 0–1)",
+                                 map.file));
+        }
+    }
+    if (factor == 1) return given.frames ? mapFrames(map, given, profile, handMade, warnings) : mapKnots(map, given, profile, handMade, warnings);
+    ImportedData source = given;
+    scaleIntensities(source, factor);
     return source.frames ? mapFrames(map, source, profile, handMade, warnings) : mapKnots(map, source, profile, handMade, warnings);
 }
 

@@ -156,6 +156,10 @@ MapFile readMap(const XmlDocument& doc, Diagnostics* warnings) {
     m.face = r.string(root, "face");
     if (root.has("rest")) m.rest = readRest(r, root);
     if (root.has("combine")) m.combine = readCombine(r, root);
+    if (root.has("au-scale")) {
+        m.auScale = finiteNumber(r, root, "au-scale", 0);
+        if (!(m.auScale > 0)) r.fail(root, "au-scale is the largest action-unit intensity the map expects (5 for OpenFace's 0–5, 1 for 0–1), not " + formatNumber(m.auScale));
+    }
 
     Diagnostics problems;
     std::set<std::string> defined, mapped; // names seen: a map of thousands of entries stays linear
@@ -209,6 +213,7 @@ XmlElement mapToXml(const MapFile& m) {
     if (!m.face.empty()) root.set("face", m.face);
     if (!(m.rest == Rest{})) root.set("rest", formatRest(m.rest));
     if (m.combine != Combine::Replace) root.set("combine", combineName(m.combine));
+    if (m.auScale > 0) root.set("au-scale", m.auScale);
     for (const auto& d : m.defines) root.addChild("define").set("name", d.name).set("expr", d.expression);
     for (const auto& e : m.entries) {
         XmlElement& x = root.addChild("parameter");

@@ -125,6 +125,7 @@ Scene sceneFor(const PlayRequest& r, const Registry& registry, Diagnostics* warn
 ScenePlayerOptions playerOptionsFor(const PlayRequest& r, const Scene& scene) {
     ScenePlayerOptions o;
     o.hold = r.hold;
+    o.auScale = r.auScale;
     for (const auto& i : r.inputs) {
         const auto eq = i.find('=');
         if (eq == std::string::npos || eq == 0 || eq + 1 == i.size()) throw Error("--input is ID=FILE or ID=udp://HOST:PORT, not '" + i + "'");

@@ -169,7 +169,7 @@ struct ScenePlayer::Impl {
                     continue;
                 }
                 const ImportedData& data = at(in.line, "input '" + in.id + "'", [&]() -> const ImportedData& { return file(in, warnings); });
-                ImportedData mapped = m ? mapping::applyMap(*m, data, profile, nullptr, warnings) : data;
+                ImportedData mapped = m ? mapping::applyMap(*m, data, profile, nullptr, warnings, options.auScale) : data;
                 Clocked c;
                 c.loop = in.loop;
                 for (const auto& ch : mapped.channelNames())

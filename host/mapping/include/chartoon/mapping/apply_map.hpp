@@ -14,7 +14,15 @@ namespace chartoon::mapping {
 // hand-made channel has one, steps kept, so a linear map loses nothing). Only parameters the
 // map or the animation drive get a channel. Label tracks are passed on. Rests are calibrated
 // on the source's first frames. Problems that leave entries out go to `warnings`.
+//
+// Action units: a source's AUnn_r channels are brought to the scale the map expects
+// (`au-scale`, OpenFace's 5 when it does not say). `sourceAuScale` is the source's own (the
+// command line's --au-scale); 0 tells it from the take: one whose intensities never exceed 1
+// is taken for 0–1, and that is said.
 ImportedData applyMap(const MapFile& map, const ImportedData& source, const Profile& profile,
-                      const Animation* handMade = nullptr, Diagnostics* warnings = nullptr);
+                      const Animation* handMade = nullptr, Diagnostics* warnings = nullptr, double sourceAuScale = 0);
+
+// Whether a channel is an action unit's intensity, as OpenFace names them (AU12_r).
+bool actionUnitIntensity(const std::string& channel);
 
 } // namespace chartoon::mapping

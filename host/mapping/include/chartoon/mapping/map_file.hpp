@@ -65,6 +65,9 @@ struct MapFile {
     std::string face;  // the face it was made for, relative to the map's folder ("" when none)
     Rest rest;         // for entries that do not say
     Combine combine = Combine::Replace;
+    // The largest action-unit intensity (a channel AUnn_r) its entries expect: 5 for
+    // OpenFace's own 0–5, 1 for a pipeline that scales them to 0–1; 0 when the map does not say.
+    double auScale = 0;
     std::vector<Define> defines; // in file order
     std::vector<Entry> entries;  // in file order, one per parameter
     std::string file;            // where it was read from, for messages

@@ -35,6 +35,11 @@ inline void addPlayOptions(CLI::App& cmd, PlayRequest& r) {
                    "With --serve-ws: let pages of this origin read the stream, besides this machine's (e.g. https://studio.example:8443; "
                    "null for pages opened from files; * for any site) (repeatable)")
         ->type_name("ORIGIN");
+    cmd.add_option("--au-scale", r.auScale,
+                   "The files' largest action-unit intensity (AUnn_r): 5 for OpenFace's own, 1 for 0–1; brought to each map's "
+                   "(its au-scale, else 5). Default: told from each take")
+        ->check(CLI::PositiveNumber)
+        ->type_name("MAX");
     cmd.add_option("--hold", r.hold, "Seconds a silent live source holds its values before fading them to neutral (default: the scene's, 1; -1: never)");
 }
 

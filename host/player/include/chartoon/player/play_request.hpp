@@ -18,6 +18,7 @@ struct PlayRequest {
     std::vector<std::string> with;   // hand-made animations over a face's sources
     std::vector<std::string> inputs; // a scene's inputs replaced: ID=FILE or ID=udp://…
     double fps = 0, hold = -2;
+    double auScale = 0; // --au-scale: the files' largest action-unit intensity (0: told from each take)
     bool loop = false;
     bool overlay = false, fullScreen = false; // the window's, at its start
 };

@@ -34,6 +34,8 @@ struct ScenePlayerOptions {
     LiveInputOptions live;
     // Overrides every live input's silence hold (seconds) when ≥ 0.
     double hold = -2;
+    // The files' largest action-unit intensity, for their maps (0: told from each take).
+    double auScale = 0;
 };
 
 // One live input as the player shows it.
