@@ -16,8 +16,16 @@
 namespace chartoon::cli {
 namespace {
 
+// What a file's importer read, its warnings said as every command says them.
+ImportedData importWarning(const std::string& file) {
+    Diagnostics warnings;
+    ImportedData d = registry().importFile(file, &warnings);
+    for (const auto& w : warnings.warnings()) std::cerr << "chartoon: warning: " << w.what() << "\n";
+    return d;
+}
+
 // An animation from any file an importer reads: knots as they are, frames one knot each.
-Animation readAnimationOrMovie(const std::string& file) { return registry().importFile(file).toAnimation(); }
+Animation readAnimationOrMovie(const std::string& file) { return importWarning(file).toAnimation(); }
 
 std::vector<std::string> splitList(const std::string& s) {
     std::vector<std::string> out;
@@ -104,7 +112,7 @@ Action addOpCommand(CLI::App& app) {
         AnimationFile content;
         if (std::filesystem::path(a->anim).extension() == ".ctanim") content = loadAnimationFile(a->anim);
         else {
-            ImportedData imported = registry().importFile(a->anim);
+            ImportedData imported = importWarning(a->anim);
             content.animation = imported.toAnimation();
             content.labels = std::move(imported.labels);
         }

@@ -85,7 +85,7 @@ fs::path inside(const fs::path& root, const fs::path& relative) {
         if (!fs::is_symlink(st)) continue;
         const fs::path target = fs::read_symlink(at, ec);
         if (i + 1 < parts.size())
-            throw UserError(at.string() + " is a link (to " + target.string() + "): export-web writes only inside its folder; remove the link");
+            throw Error("is a link (to " + target.string() + "): export-web writes only inside its folder; remove the link", at.string());
         fs::remove(at, ec);
         if (ec) throw UserError("cannot replace the link " + at.string() + ": " + ec.message());
         std::cerr << "chartoon: warning: " << at.string() << " was a link (to " << target.string()
@@ -298,11 +298,11 @@ Action addExportWebCommand(CLI::App& app) {
         // Folders the export fills that are links are refused before anything is written.
         for (const char* folder : {"face", "face/images"}) {
             const fs::path at = out / folder;
+            // What the folder holds is no mistake of the command line's: exit 1, not 2.
             if (fs::is_symlink(fs::symlink_status(at, ec)))
-                throw UserError(at.string() + " is a link (to " + fs::read_symlink(at, ec).string() +
-                                "): export-web writes only inside its folder; remove the link");
+                throw Error("is a link (to " + fs::read_symlink(at, ec).string() + "): export-web writes only inside its folder; remove the link", at.string());
             if (fs::exists(fs::symlink_status(at, ec)) && !fs::is_directory(fs::symlink_status(at, ec)))
-                throw UserError(at.string() + " is a file where export-web puts a folder; move it away");
+                throw Error("is a file where export-web puts a folder; move it away", at.string());
         }
         fs::create_directories(out, ec);
         if (ec) throw UserError("cannot make the folder " + out.string() + ": " + ec.message());
@@ -338,7 +338,7 @@ Action addExportWebCommand(CLI::App& app) {
         std::cout << "wrote " << out.string() << "/: index.html, the web player, face/" << name << ".ctface";
         if (!copied.empty()) std::cout << " with " << copied.size() << (copied.size() == 1 ? " picture" : " pictures");
         if (motion) std::cout << ", " << motionFile;
-        if (!sound.empty()) std::cout << " with its sound, " << soundFile;
+        if (!sound.empty()) std::cout << (a->audio.empty() ? " with its sound, " : " with the sound ") << soundFile;
         std::cout << "\n";
         // Where each file that did not come from the web build or the face itself came from.
         for (const auto& p : provenance) std::cout << "  " << p << "\n";

@@ -167,7 +167,7 @@ ImporterType openFaceCsvImporter() {
                 for (const auto& row : m.rows) most = std::max(most, row[c]);
         if (most > 0 && most <= 1 && warnings)
             warnings->warn(Error("its action-unit intensities (AUnn_r) never exceed 1, where OpenFace's run 0 to 5: they look scaled to 0–1 "
-                                 "(a map that says its au-scale brings them to it; --au-scale 1 says so for one that does not)",
+                                 "(a map that says its au-scale brings them to it: docs/mapping.md, \"Action-unit scale\")",
                                  name));
         ImportedData d;
         d.frames = std::move(m);

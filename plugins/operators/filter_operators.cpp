@@ -16,7 +16,8 @@ OperatorType smoothOperator() {
     OperatorType op;
     op.id = "smooth";
     op.displayName = "Smooth";
-    op.description = "Averages each knot with its neighbours: takes the jitter out of captured data.";
+    op.description = "Averages each knot with its neighbours: takes the jitter out of captured data. Steps (two knots at one time) are kept, and "
+                     "no average reaches across one.";
     op.arguments = {
         {"radius", "Radius (knots)", K::Integer, "2", false, {}, "neighbours on each side", 1, 1000},
         {"passes", "Passes", K::Integer, "1", false, {}, "times to repeat", 1, 100},
@@ -26,14 +27,24 @@ OperatorType smoothOperator() {
         if (r < 1 || passes < 1) throw Error("radius and passes must be at least 1");
         const double t0 = call.t0, t1 = sliceEnd(a, call);
         forSelected(a, call, [&](Channel& c) {
+            // A step — two knots at one time, as lip-sync shapes and sampled switches have — is a
+            // jump meant as such: its knots keep their values, and the knots between two steps
+            // are averaged among themselves only (averaging by position across a jump mixed
+            // the shapes before and after it).
+            const auto& k = c.knots;
+            const int n = static_cast<int>(k.size());
+            auto atStep = [&](int i) {
+                const auto t = k[static_cast<std::size_t>(i)].time;
+                return (i > 0 && k[static_cast<std::size_t>(i - 1)].time == t) || (i + 1 < n && k[static_cast<std::size_t>(i + 1)].time == t);
+            };
             for (int pass = 0; pass < passes; ++pass) {
                 const std::vector<Knot> before = c.knots;
-                const int n = static_cast<int>(before.size());
                 for (int i = 0; i < n; ++i) {
-                    if (!inSlice(before[static_cast<std::size_t>(i)], t0, t1)) continue;
+                    if (!inSlice(before[static_cast<std::size_t>(i)], t0, t1) || atStep(i)) continue;
                     double sum = 0;
                     int count = 0;
-                    for (int j = std::max(0, i - r); j <= std::min(n - 1, i + r); ++j, ++count) sum += before[static_cast<std::size_t>(j)].value;
+                    for (int j = i; j >= std::max(0, i - r) && !atStep(j); --j, ++count) sum += before[static_cast<std::size_t>(j)].value;
+                    for (int j = i + 1; j <= std::min(n - 1, i + r) && !atStep(j); ++j, ++count) sum += before[static_cast<std::size_t>(j)].value;
                     c.knots[static_cast<std::size_t>(i)].value = sum / count;
                 }
             }

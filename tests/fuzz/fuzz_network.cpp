@@ -63,6 +63,14 @@ sockaddr_in loopback(int port) {
     return a;
 }
 
+// Closed with a reset, as a client that vanishes would: no TIME_WAIT is left on this side, so
+// a long run does not use up loopback's ports (and then blame the server).
+void abandon(int fd) {
+    linger l{1, 0};
+    ::setsockopt(fd, SOL_SOCKET, SO_LINGER, &l, sizeof l);
+    ::close(fd);
+}
+
 int connectTo(int type, int port) {
     const int fd = ::socket(AF_INET, type | SOCK_CLOEXEC, 0);
     if (fd < 0) return -1;
@@ -309,13 +317,13 @@ int fuzzTcp(const Options& o) {
         // Some leave mid-line, some stay quiet.
         if (!open.empty() && attack.pick(4) == 0) {
             const std::size_t k = attack.pick(open.size());
-            ::close(open[k]);
+            abandon(open[k]);
             open.erase(open.begin() + static_cast<long>(k));
         }
         peak = std::max(peak, residentBytes());
     }
     performer.stop();
-    for (int fd : open) ::close(fd);
+    for (int fd : open) abandon(fd);
     std::this_thread::sleep_for(200ms);
     const long performed = static_cast<long>(mixer.version() - pushedBefore);
     std::this_thread::sleep_for(2100ms);
@@ -432,16 +440,19 @@ int fuzzWebSocket(const Options& o) {
         open.push_back(fd);
         if (open.size() > 100 || attack.pick(3) == 0) {
             const std::size_t k = attack.pick(open.size());
-            ::close(open[k]);
+            abandon(open[k]);
             open.erase(open.begin() + static_cast<long>(k));
         }
         peak = std::max(peak, residentBytes());
     }
-    for (int fd : open) ::close(fd);
+    for (int fd : open) abandon(fd);
     std::this_thread::sleep_for(300ms);
     // After it, a viewer is served and gets frames.
     bool served = false;
-    if (const int fd = connectTo(SOCK_STREAM, port); fd >= 0) {
+    int fd = -1;
+    for (int i = 0; i < 100 && fd < 0; ++i)
+        if ((fd = connectTo(SOCK_STREAM, port)) < 0) std::this_thread::sleep_for(50ms);
+    if (fd >= 0) {
         const std::string h = handshake("dGhlIHNhbXBsZSBub25jZQ==", "Origin: http://127.0.0.1:8000\r\n");
         ::send(fd, h.data(), h.size(), MSG_NOSIGNAL);
         const std::string got = receive(fd, 1000ms, 4096);

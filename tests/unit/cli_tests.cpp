@@ -775,8 +775,8 @@ TEST_CASE("export-web copies into a site only what it should: a sound that decod
     fs::create_symlink(dir / "elsewhere", site / "face");
     fs::create_symlink(dir / "victim.txt", site / "index.html");
     const auto linked = test::runChartoon("export-web " + q(dir / "faces/default.ctface") + " " + q(spoken) + " -o " + q(site));
-    CHECK(linked.status == 2);
-    CHECK_THAT(linked.err, Catch::Contains((site / "face").string() + " is a link (to " + (dir / "elsewhere").string() +
+    CHECK(linked.status == 1);
+    CHECK_THAT(linked.err, Catch::Contains((site / "face").string() + ": is a link (to " + (dir / "elsewhere").string() +
                                            "): export-web writes only inside its folder; remove the link"));
     CHECK(fs::is_empty(dir / "elsewhere"));
     fs::remove(site / "face");
@@ -808,7 +808,7 @@ TEST_CASE("export-web copies into a site only what it should: a sound that decod
     // A linked face/ is refused before anything is written.
     fs::create_directories(dir / "site-c");
     fs::create_symlink(dir / "elsewhere", dir / "site-c/face");
-    CHECK(test::runChartoon("export-web " + q(face) + " -o " + q(dir / "site-c")).status == 2);
+    CHECK(test::runChartoon("export-web " + q(face) + " -o " + q(dir / "site-c")).status == 1);
     CHECK_FALSE(fs::exists(dir / "site-c/chartoon-player.js"));
 }
 

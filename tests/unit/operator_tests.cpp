@@ -182,6 +182,13 @@ TEST_CASE("smooth averages neighbours, sharpen makes steps, simplify drops what 
     jerky.channels.push_back({"a", {{0, 0}, {1, 3}, {2, 0}, {3, 3}, {4, 0}}});
     Animation s = run("smooth", jerky, 0, 10, {{"radius", "1"}});
     CHECK(knots(s, "a") == Knots{{0, 1.5}, {1, 1}, {2, 2}, {3, 1}, {4, 1.5}});
+    // Steps (two knots at one time, as a lip-sync shape's) are kept, and no average reaches
+    // across one: a viseme that switches on at 1 s and off at 3 s stays a clean pulse, and the
+    // jittery run between the steps is averaged among itself: (1 + 0.5) / 2, (1 + 0.5 + 1) / 3, …
+    Animation shape;
+    shape.channels.push_back({"v", {{0, 0}, {1, 0}, {1, 1}, {1.5, 0.5}, {2, 1}, {2.5, 0.5}, {3, 1}, {3, 0}, {4, 0}}});
+    Animation ss = run("smooth", shape, 0, 10, {{"radius", "1"}});
+    CHECK(knots(ss, "v") == Knots{{0, 0}, {1, 0}, {1, 1}, {1.5, 0.75}, {2, 2.0 / 3}, {2.5, 0.75}, {3, 1}, {3, 0}, {4, 0}});
     Animation sh = run("sharpen", two(), 0, 1, {});
     CHECK(knots(sh, "a") == Knots{{0, 0}, {0.5, 0}, {0.5, 1}, {1, 1}, {2, 0}, {3, 1}});
     Animation dense;

@@ -183,6 +183,24 @@ TEST_CASE("speech: on speech synthesised by espeak-ng the recognised mouth shape
     CHECK(b > 0.6);
 }
 
+TEST_CASE("speech: a transcript with punctuation and a one-letter word is aligned, not given up on") {
+    // espeak-ng's "Hello, I am a cartoon face": alignment gave up on it and fell back to free
+    // recognition.
+    const std::string text = "Hello, I am a cartoon face";
+    const fs::path wav = test::outputDir() / "speech-cartoon-face.wav";
+    const Synthesised said = speak(text, wav);
+    RecogniserOptions withText;
+    withText.transcript = text;
+    Diagnostics w;
+    const SoundLipsync aligned = lipsyncFromSound(wav, withText, &w);
+    for (const auto& x : w.warnings()) INFO(x.what());
+    CHECK(w.warnings().empty());
+    const SoundLipsync free = lipsyncFromSound(wav, {});
+    const double a = core::shapeAgreement(free.mouth.labels, said.shapes, said.duration), b = core::shapeAgreement(aligned.mouth.labels, said.shapes, said.duration);
+    std::cout << "speech agreement, \"" << text << "\": recognised " << a << ", aligned to the text " << b << "\n";
+    CHECK(b > 0.5);
+}
+
 TEST_CASE("speech: on the Papagayo example the recognised mouth shapes agree with its hand-made labels") {
     const fs::path dir = fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo";
     INFO("the real data must be there (CI has ../shared/realdata): " << dir);

@@ -137,6 +137,14 @@ TEST_CASE("WebSocket handshakes: keys, paths and origins as the server judges th
     CHECK(trustedOrigin("https://studio.example:8443", o, "127.0.0.1"));
     CHECK(trustedOrigin("null", o, "127.0.0.1"));
     CHECK_FALSE(trustedOrigin("https://studio.example", o, "127.0.0.1"));
+    // Ports as numbers, a scheme's own port the same as none, case aside.
+    o.origins = {"https://b.example:443", "https://c.example:08443", "HTTP://D.EXAMPLE"};
+    CHECK(trustedOrigin("https://b.example", o, "127.0.0.1"));
+    CHECK(trustedOrigin("https://c.example:8443", o, "127.0.0.1"));
+    CHECK(trustedOrigin("http://d.example:80", o, "127.0.0.1"));
+    CHECK_FALSE(trustedOrigin("http://b.example", o, "127.0.0.1"));
+    CHECK(canonicalOrigin("https://b.example") == "https://b.example:443");
+    CHECK_FALSE(canonicalOrigin("https://b.example/"));
     o.origins = {"*"};
     CHECK(trustedOrigin("https://anything.example", o, "127.0.0.1"));
 

@@ -54,31 +54,52 @@ bool wellFormedKey(std::string_view key) {
     return alphabet.find(key[21]) % 16 == 0;
 }
 
-bool trustedOrigin(std::string_view origin, const BroadcastOptions& options, std::string_view listenHost) {
+std::optional<std::string> canonicalOrigin(std::string_view origin) {
     const std::string o = lower(origin);
-    for (const auto& allowed : options.origins)
-        if (allowed == "*" || lower(allowed) == o) return true;
-    // scheme://host[:port], nothing after: what browsers send.
     std::string_view rest = o;
-    if (rest.starts_with("http://")) rest.remove_prefix(7);
-    else if (rest.starts_with("https://")) rest.remove_prefix(8);
-    else return false;
-    std::string_view host = rest;
-    if (host.starts_with("[")) {
-        const auto close = host.find(']');
-        if (close == std::string_view::npos) return false;
-        rest = host.substr(close + 1);
-        host = host.substr(0, close + 1);
+    std::string scheme;
+    if (rest.starts_with("http://")) scheme = "http", rest.remove_prefix(7);
+    else if (rest.starts_with("https://")) scheme = "https", rest.remove_prefix(8);
+    else return std::nullopt;
+    std::string_view host;
+    if (rest.starts_with("[")) {
+        const auto close = rest.find(']');
+        if (close == std::string_view::npos) return std::nullopt;
+        host = rest.substr(0, close + 1);
+        rest.remove_prefix(close + 1);
     } else {
-        const auto colon = host.find(':');
-        rest = colon == std::string_view::npos ? std::string_view{} : host.substr(colon);
-        host = host.substr(0, colon);
+        host = rest.substr(0, rest.find(':'));
+        rest.remove_prefix(host.size());
     }
+    if (host.empty()) return std::nullopt;
+    for (char c : host)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '[' && c != ']' && c != ':') return std::nullopt;
+    // The port as a number: ":08443" is 8443, and a scheme's own (80, 443) is the same origin
+    // as none, as browsers leave it out.
+    long port = scheme == "https" ? 443 : 80;
     if (!rest.empty()) {
-        if (rest.front() != ':' || rest.size() == 1) return false;
-        for (char c : rest.substr(1))
-            if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+        if (rest.front() != ':' || rest.size() == 1 || rest.size() > 6) return std::nullopt;
+        port = 0;
+        for (char c : rest.substr(1)) {
+            if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+            port = port * 10 + (c - '0');
+        }
+        if (port < 1 || port > 65535) return std::nullopt;
     }
+    return scheme + "://" + std::string(host) + ":" + std::to_string(port);
+}
+
+bool trustedOrigin(std::string_view origin, const BroadcastOptions& options, std::string_view listenHost) {
+    const auto canonical = canonicalOrigin(origin);
+    for (const auto& allowed : options.origins) {
+        if (allowed == "*") return true;
+        if (allowed == "null" && origin == "null") return true;
+        if (const auto a = canonicalOrigin(allowed); a && canonical && *a == *canonical) return true;
+    }
+    if (!canonical) return false;
+    // scheme://host:port: the host between the scheme and the last ':'.
+    const auto from = canonical->find("://") + 3;
+    const std::string host = canonical->substr(from, canonical->rfind(':') - from);
     if (loopbackHost(host)) return true;
     // A page served from the address the server listens on (not "any address": that would
     // trust every site).

@@ -26,6 +26,9 @@ std::optional<Refusal> checkHandshake(const HandshakeRequest& request, const Bro
 
 // Whether `key` is what RFC 6455 asks for: 16 bytes in base64 (24 characters, "==" at the end).
 bool wellFormedKey(std::string_view key);
+// An origin as one string to compare ("https://studio.example:443", the port always given, as a
+// number), or none when it is no http(s) origin.
+std::optional<std::string> canonicalOrigin(std::string_view origin);
 // Whether a page of `origin` may read the stream.
 bool trustedOrigin(std::string_view origin, const BroadcastOptions& options, std::string_view listenHost);
 
