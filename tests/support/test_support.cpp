@@ -7,7 +7,13 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
 
 namespace chartoon::test {
 
@@ -94,6 +100,43 @@ CommandResult runChartoon(const std::string& args) {
     r.err = readFile(errFile);
     std::filesystem::remove(errFile);
     return r;
+}
+
+bool eventually(const std::function<bool()>& condition) {
+    for (int i = 0; i < 500; ++i) {
+        if (condition()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return condition();
+}
+
+std::size_t residentBytes() {
+    std::ifstream in("/proc/self/statm");
+    std::size_t pages = 0, resident = 0;
+    in >> pages >> resident;
+    return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+double cpuSecondsWithoutDescriptors(const std::function<void()>& then) {
+    rlimit saved{};
+    if (::getrlimit(RLIMIT_NOFILE, &saved) != 0) throw std::runtime_error("getrlimit failed");
+    const int lowestFree = ::dup(0);
+    if (lowestFree < 0) throw std::runtime_error("no descriptor to begin with");
+    ::close(lowestFree);
+    rlimit none = saved;
+    none.rlim_cur = static_cast<rlim_t>(lowestFree); // no descriptor can be made
+    if (::setrlimit(RLIMIT_NOFILE, &none) != 0) throw std::runtime_error("setrlimit failed");
+    auto cpu = [] {
+        rusage u{};
+        ::getrusage(RUSAGE_SELF, &u);
+        return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    };
+    then();
+    const double before = cpu();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    const double spent = cpu() - before;
+    ::setrlimit(RLIMIT_NOFILE, &saved);
+    return spent;
 }
 
 ImageDifference compareImages(const RasterCanvas& a, const RasterCanvas& b, int tolerance,

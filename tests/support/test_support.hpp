@@ -7,6 +7,7 @@
 #include <chartoon/registry.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,17 @@ struct ImageDifference {
     int largest = 0;     // the largest per-channel difference
     bool sizeMismatch = false;
 };
+// Waits (up to 5 s) for a condition another thread makes true; its last answer.
+bool eventually(const std::function<bool()>& condition);
+
+// The process's resident memory, from /proc/self/statm.
+std::size_t residentBytes();
+
+// With no file descriptor to be had (RLIMIT_NOFILE at the lowest free one), runs `then`
+// (which may use descriptors made before) and waits a second: the CPU seconds the process
+// spent in that second. The limit is put back before it returns.
+double cpuSecondsWithoutDescriptors(const std::function<void()>& then);
+
 ImageDifference compareImages(const RasterCanvas& a, const RasterCanvas& b, int tolerance,
                               const std::filesystem::path& diffOut);
 

@@ -50,15 +50,7 @@ LiveTarget target(LiveMixer& mixer, std::optional<mapping::MapFile> map = std::n
     return t;
 }
 
-// Waits (up to 5 s) for a condition the input thread makes true.
-template <class F>
-bool eventually(F f) {
-    for (int i = 0; i < 500; ++i) {
-        if (f()) return true;
-        std::this_thread::sleep_for(10ms);
-    }
-    return f();
-}
+using test::eventually;
 
 class Sender {
 public:
@@ -216,14 +208,6 @@ TEST_CASE("100,000 malformed packets are counted exactly and change nothing") {
     CHECK(latest[0].second == "malformed packet dropped: channel 'a' is named twice in the header");
 }
 
-// The process's resident memory, from /proc/self/statm.
-std::size_t residentBytes() {
-    std::ifstream in("/proc/self/statm");
-    std::size_t pages = 0, resident = 0;
-    in >> pages >> resident;
-    return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-}
-
 TEST_CASE("a sender of endless new channel names leaves the player's memory flat") {
     // Headers of 20 new random names each, with a row, as a hostile sender without a map sends
     // them: every name noted as not the face's would be kept for ever (600 MB in 30 s).
@@ -245,9 +229,9 @@ TEST_CASE("a sender of endless new channel names leaves the player's memory flat
         }
     };
     flood(5000); // past every table's bound
-    const std::size_t before = residentBytes();
+    const std::size_t before = test::residentBytes();
     flood(40000); // 800,000 names more: about 80 MB if they were kept
-    const std::size_t after = residentBytes();
+    const std::size_t after = test::residentBytes();
     CHECK(in.stats().frames == 45000);
     CHECK(in.stats().malformed == 0);
     INFO("resident memory before " << before / 1024 << " KiB, after " << after / 1024 << " KiB");
@@ -449,6 +433,8 @@ TEST_CASE("UDP: another socket joining the input's port gets none of the senders
 TEST_CASE("UDP: a sender of large valid datagrams does not starve a performer") {
     // The attacker's datagrams are valid: a header of 3000 channels and a row, 22 KB each, sent
     // as fast as one core can for the 2 s the performer sends a frame every 1/50 s.
+    // (A performer whose first datagrams wait in the shared queue behind such a flood may lose
+    // them, before its own socket is made: docs/player.md.)
     LiveMixer mixer(face().profile);
     LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0));
     in.addTarget(target(mixer));
@@ -459,6 +445,11 @@ TEST_CASE("UDP: a sender of large valid datagrams does not starve a performer") 
         row += c ? " 1" : "1";
     }
     const std::string attack = header + "\n" + row + "\n";
+    // The performer at work first, as when an attack begins during a performance: its header
+    // and a first row heard.
+    Sender performer(in.bound());
+    performer.send("mouth.open\n0.5\n");
+    REQUIRE(eventually([&] { return mixer.version() > 0; }));
     std::atomic<bool> done{false};
     std::atomic<long> attacks{0};
     std::thread attacker([&] {
@@ -469,13 +460,9 @@ TEST_CASE("UDP: a sender of large valid datagrams does not starve a performer") 
         }
     });
     const auto pushedBefore = mixer.version();
-    {
-        Sender performer(in.bound());
-        performer.send("mouth.open\n");
-        for (int i = 0; i < 100; ++i) {
-            performer.send(std::to_string(0.25 + 0.5 * (i % 2)) + "\n");
-            std::this_thread::sleep_for(20ms);
-        }
+    for (int i = 0; i < 100; ++i) {
+        performer.send(std::to_string(0.25 + 0.5 * (i % 2)) + "\n");
+        std::this_thread::sleep_for(20ms);
     }
     done = true;
     attacker.join();
@@ -505,24 +492,9 @@ TEST_CASE("TCP: out of file descriptors the input waits instead of spinning, and
     address.sin_family = AF_INET;
     address.sin_port = htons(static_cast<std::uint16_t>(in.bound().port));
     ::inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
-    rlimit saved{};
-    REQUIRE(::getrlimit(RLIMIT_NOFILE, &saved) == 0);
-    const int lowestFree = ::dup(0);
-    REQUIRE(lowestFree >= 0);
-    ::close(lowestFree);
-    rlimit none = saved;
-    none.rlim_cur = static_cast<rlim_t>(lowestFree); // no descriptor can be made
-    REQUIRE(::setrlimit(RLIMIT_NOFILE, &none) == 0);
-    for (int c : clients) CHECK(::connect(c, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
-    auto cpu = [] {
-        rusage u{};
-        ::getrusage(RUSAGE_SELF, &u);
-        return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-    };
-    const double before = cpu();
-    std::this_thread::sleep_for(1s);
-    const double spent = cpu() - before;
-    REQUIRE(::setrlimit(RLIMIT_NOFILE, &saved) == 0);
+    const double spent = test::cpuSecondsWithoutDescriptors([&] {
+        for (int c : clients) CHECK(::connect(c, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+    });
     INFO("CPU time over 1 s without descriptors: " << spent << " s");
     CHECK(spent < 0.2); // it spun a whole core before
     // Descriptors back, the waiting connections are taken and heard.

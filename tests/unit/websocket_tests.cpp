@@ -28,14 +28,7 @@ namespace {
 
 constexpr const char* goodKey = "dGhlIHNhbXBsZSBub25jZQ==";
 
-template <class F>
-bool eventually(F f) {
-    for (int i = 0; i < 500; ++i) {
-        if (f()) return true;
-        std::this_thread::sleep_for(10ms);
-    }
-    return f();
-}
+using test::eventually;
 
 // A client speaking raw bytes, so that it can say what no well-behaved client says.
 class Client {
@@ -103,13 +96,6 @@ std::string maskedFrame(const std::string& payload, std::uint64_t claimedLength 
     f.append(mask, 4);
     for (std::size_t i = 0; i < payload.size(); ++i) f += static_cast<char>(payload[i] ^ mask[i % 4]);
     return f;
-}
-
-std::size_t residentBytes() {
-    std::ifstream in("/proc/self/statm");
-    std::size_t pages = 0, resident = 0;
-    in >> pages >> resident;
-    return resident * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
 } // namespace
@@ -215,7 +201,7 @@ TEST_CASE("a WebSocket client that sends data, or one message too large, is clos
     }
     // 40 clients each announcing a 16 MiB message and sending the first MiB of it: the server
     // reads no more than the header before closing each (it held 16 MiB a client before).
-    const std::size_t before = residentBytes();
+    const std::size_t before = test::residentBytes();
     std::vector<std::unique_ptr<Client>> clients;
     const std::string mib(1 << 20, 'x');
     for (int i = 0; i < 40; ++i) {
@@ -229,7 +215,7 @@ TEST_CASE("a WebSocket client that sends data, or one message too large, is clos
         CHECK((got.size() >= 4 && static_cast<unsigned char>(got[0]) == 0x88 &&
                ((static_cast<unsigned char>(got[2]) << 8) | static_cast<unsigned char>(got[3])) == 1009));
     }
-    const std::size_t after = residentBytes();
+    const std::size_t after = test::residentBytes();
     INFO("resident memory before " << before / 1024 << " KiB, after " << after / 1024 << " KiB");
     CHECK(after < before + (32u << 20));
     CHECK(eventually([&] { return b.stats().clients == 0; }));
@@ -265,23 +251,9 @@ TEST_CASE("out of file descriptors, the WebSocket server waits and then accepts 
     a.sin_family = AF_INET;
     a.sin_port = htons(b.port());
     ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
-    rlimit saved{};
-    REQUIRE(::getrlimit(RLIMIT_NOFILE, &saved) == 0);
-    const int lowestFree = ::dup(0);
-    ::close(lowestFree);
-    rlimit none = saved;
-    none.rlim_cur = static_cast<rlim_t>(lowestFree);
-    REQUIRE(::setrlimit(RLIMIT_NOFILE, &none) == 0);
-    for (int c : waiting) CHECK(::connect(c, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
-    auto cpu = [] {
-        rusage u{};
-        ::getrusage(RUSAGE_SELF, &u);
-        return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-    };
-    const double before = cpu();
-    std::this_thread::sleep_for(1s);
-    const double spent = cpu() - before;
-    REQUIRE(::setrlimit(RLIMIT_NOFILE, &saved) == 0);
+    const double spent = test::cpuSecondsWithoutDescriptors([&] {
+        for (int c : waiting) CHECK(::connect(c, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0);
+    });
     INFO("CPU time over 1 s without descriptors: " << spent << " s");
     CHECK(spent < 0.2);
     for (int c : waiting) ::close(c);

@@ -209,6 +209,14 @@ struct LiveInput::Impl final : LiveFrameSink {
                  " made room for " + (peer.empty() ? senderName(key) : peer) + " (an input takes " + std::to_string(options.maxSenders) + ")");
             if (victim->second.fd >= 0) {
                 countKernelDrops(true); // its socket's drops, before it closes
+                // UDP: what waits in its own socket arrived, and is counted, as turned away.
+                if (endpoint.transport == "udp") {
+                    char byte;
+                    while (::recv(victim->second.fd, &byte, 1, MSG_DONTWAIT | MSG_TRUNC) >= 0) {
+                        ++packets;
+                        ++flooded;
+                    }
+                }
                 ::close(victim->second.fd);
             }
             if (evicted.size() >= 256) evicted.clear();
@@ -421,6 +429,18 @@ struct LiveInput::Impl final : LiveFrameSink {
         return true;
     }
 
+    // What the thread waits on: the listening socket first (-1: not now), then each sender's own
+    // (a UDP sender's socket, a TCP connection), with the senders' keys beside them.
+    void pollSet(int listening, std::vector<pollfd>& fds, std::vector<std::uint64_t>& keys) const {
+        fds.assign(1, pollfd{listening, POLLIN, 0});
+        keys.assign(1, 0);
+        for (const auto& [k, s] : senders)
+            if (s.fd >= 0) {
+                fds.push_back(pollfd{s.fd, POLLIN, 0});
+                keys.push_back(k);
+            }
+    }
+
     // Every socket is drained in turn, a few batches each, until none has datagrams waiting:
     // one sender's flood cannot hold the thread from the others' sockets.
     void runUdp() {
@@ -429,13 +449,7 @@ struct LiveInput::Impl final : LiveFrameSink {
         std::vector<std::uint64_t> keys;
         while (!stopping) {
             countKernelDrops();
-            fds.assign(1, pollfd{listenFd, POLLIN, 0});
-            keys.assign(1, 0);
-            for (auto& [k, s] : senders)
-                if (s.fd >= 0) {
-                    fds.push_back(pollfd{s.fd, POLLIN, 0});
-                    keys.push_back(k);
-                }
+            pollSet(listenFd, fds, keys);
             if (::poll(fds.data(), fds.size(), pollMilliseconds) <= 0) continue;
             for (bool more = true; more && !stopping;) {
                 more = false;
@@ -485,13 +499,7 @@ struct LiveInput::Impl final : LiveFrameSink {
             // Out of descriptors, the listening socket stays readable and accept() fails at
             // once: it is left out of the poll for a while instead of spinning.
             const bool resting = LiveClock::now() < acceptRestUntil;
-            fds.assign(1, pollfd{resting ? -1 : listenFd, POLLIN, 0});
-            keys.assign(1, 0);
-            for (auto& [k, s] : senders)
-                if (s.fd >= 0) {
-                    fds.push_back(pollfd{s.fd, POLLIN, 0});
-                    keys.push_back(k);
-                }
+            pollSet(resting ? -1 : listenFd, fds, keys);
             if (::poll(fds.data(), fds.size(), pollMilliseconds) <= 0) continue;
             if (fds[0].revents & POLLIN) {
                 sockaddr_in from{};
