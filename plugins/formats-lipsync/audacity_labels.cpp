@@ -119,7 +119,8 @@ ImporterType audacityLabelsImporter() {
             if (l.end < l.start) throw Error("the label ends (" + formatNumber(l.end) + " s) before it starts (" + formatNumber(l.start) + " s)", name, lineNo);
             labels.push_back({std::move(l), lineNo});
         }
-        if (labels.empty()) throw Error("there are no labels", name);
+        // Said where the file ends, where labels were looked for.
+        if (labels.empty()) throw Error("there are no labels", name, std::max(1, lineNo));
         if (extraCount && warnings) {
             std::string named;
             for (std::size_t i = 3; i < header.size(); ++i) named += (i > 3 ? ", '" : " ('") + std::string(header[i]) + "'" + (i + 1 == header.size() ? ")" : "");

@@ -181,7 +181,7 @@ private:
     }
 
     json parse() {
-        if (text_.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("the file is empty", name_);
+        if (text_.find_first_not_of(" \t\r\n") == std::string::npos) throw Error("the file is empty", name_, 1);
         // A motion nests 4 deep (the motion, Curves, a curve, its Segments).
         if (const auto deep = nestedDeeperThan(text_, maxNesting); deep != std::string::npos)
             throw Error("lists and objects are nested more than " + std::to_string(maxNesting) + " deep; a motion nests 4 deep", name_, lineAt(text_, deep));
@@ -199,7 +199,7 @@ private:
             const auto at = overflowingNumber(text_);
             throw Error("a number is too large: numbers must be finite (no larger than about 1.8e308)", name_, lineAt(text_, at));
         } catch (const json::exception&) {
-            throw Error("not well-formed JSON", name_);
+            throw Error("not well-formed JSON", name_, 1);
         }
     }
 

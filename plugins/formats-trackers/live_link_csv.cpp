@@ -87,7 +87,7 @@ ImporterType liveLinkCsvImporter() {
             }
             break;
         }
-        if (columns.empty()) throw Error("the file is empty", name);
+        if (columns.empty()) throw Error("the file is empty", name, std::max(1, lineNo));
         std::vector<Row> rows;
         double largestFrame = 0;
         bool crossedASecond = false;

@@ -75,7 +75,7 @@ ImporterType openFaceCsvImporter() {
             if (columns.empty()) throw Error("no action unit, gaze or head pose column in the header", name, lineNo);
             break;
         }
-        if (frameCol < 0) throw Error("the file is empty", name);
+        if (frameCol < 0) throw Error("the file is empty", name, std::max(1, lineNo));
         std::vector<Sample> samples;
         std::set<long> faces;
         long face = -1; // the one read: the first in the file
@@ -108,7 +108,7 @@ ImporterType openFaceCsvImporter() {
                 throw Error("frames " + std::to_string(samples.back().frame + 1) + " to " + std::to_string(s.frame - 1) + " are missing", name, lineNo);
             samples.push_back(std::move(s));
         }
-        if (samples.empty()) throw Error("the file has no frames", name);
+        if (samples.empty()) throw Error("the file has no frames", name, std::max(1, lineNo));
         if (faces.size() > 1 && warnings)
             warnings->warn(Error("the file tracks " + std::to_string(faces.size()) + " faces; face " + std::to_string(face) + " (the first) is read", name));
         // The rate: frames over the whole span of their timestamps, so that timestamps
@@ -139,7 +139,7 @@ ImporterType openFaceCsvImporter() {
         std::vector<const Sample*> good;
         for (const auto& s : samples)
             if (s.ok) good.push_back(&s);
-        if (good.empty()) throw Error("OpenFace tracked no face in any frame (success is 0 throughout)", name);
+        if (good.empty()) throw Error("OpenFace tracked no face in any frame (success is 0 throughout)", name, samples.front().line);
         MovieScript m;
         m.fps = fps;
         m.columns = columns;

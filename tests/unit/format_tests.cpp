@@ -188,7 +188,7 @@ TEST_CASE("OpenFace: failed frames are gaps filled from their neighbours, one fa
     refused("of-frame.csv", header + "1.5, 0, 1, 1, 0.5\n", "2: frame '1.5' is not a frame number (a whole number up to 1000000)");
     const fs::path failed = dir / "of-failed.csv";
     test::writeFile(failed, header + "1, 0, 0.1, 0, 0.5\n");
-    CHECK_THROWS_WITH(test::plugins().importFile(failed), failed.string() + ": OpenFace tracked no face in any frame (success is 0 throughout)");
+    CHECK_THROWS_WITH(test::plugins().importFile(failed), failed.string() + ":2: OpenFace tracked no face in any frame (success is 0 throughout)");
 }
 
 TEST_CASE("OpenFace: the rate comes from the whole span of the timestamps, snapped to a camera's rate") {

@@ -175,7 +175,7 @@ TEST_CASE("broken Audacity labels are refused at their line, and other text is n
     CHECK_THAT(test::importError(test::writeFormatFile("backwards.txt", "1\t2\tone\n3\t2.5\ttwo\n")), Contains("backwards.txt:2: the label ends (2.5 s) before it starts (3 s)"));
     CHECK_THAT(test::importError(test::writeFormatFile("freq.txt", "\\\t100\t200\n1\t2\tone\n")), Contains("freq.txt:1:"));
     CHECK_THAT(test::importError(test::writeFormatFile("negative.txt", "-1\t2\tone\n")), Contains("negative.txt:1: a label's times must be from 0"));
-    CHECK_THAT(test::importError(test::writeFormatFile("empty.txt", "\n\n")), Contains("empty.txt: there are no labels"));
+    CHECK_THAT(test::importError(test::writeFormatFile("empty.txt", "\n\n")), Contains("empty.txt:2: there are no labels"));
     // A text file that is not a label track is not read as one.
     const std::string prose = test::importError(test::writeFormatFile("notes.txt", "Remember to buy milk.\n"));
     CHECK_THAT(prose, Contains("notes.txt:1: expected a label: a start time, a tab, an end time"));

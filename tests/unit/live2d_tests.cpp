@@ -268,7 +268,7 @@ TEST_CASE("broken Live2D motions are refused with their line") {
     const auto one = [](const std::string& segments) { return motion({curve("ParamA", segments)}); };
 
     // The file as a whole.
-    refused("live2d-empty.motion3.json", "\n", " the file is empty");
+    refused("live2d-empty.motion3.json", "\n", "1: the file is empty");
     {
         const fs::path f = test::writeFormatFile("live2d-syntax.motion3.json", "{\n\"Version\": 3,\n\"Meta\": {},,\n\"Curves\": []\n}\n");
         CHECK_THROWS_WITH(r.importFile(f), Catch::StartsWith(f.string() + ":3: not well-formed JSON: syntax error"));
