@@ -109,12 +109,22 @@ Action addLipsyncCommand(CLI::App& app) {
         if (from <= to) out.animation = core::mergeChannels(out.animation, motion, from, to);
         if (!a->name.empty()) out.animation.name = a->name;
         else if (out.animation.name.empty()) out.animation.name = fs::path(a->labels).stem().string();
-        // The lip-sync file's tracks (mouth, words, phrases…) beside the animation's own; one
-        // of the same name is replaced.
+        // The lip-sync file's tracks (mouth, words, phrases…) beside the animation's own. A
+        // track of the animation's of the same name is the user's work: the same labels are kept
+        // once; other labels are kept under a name of their own ("words (before)"), said.
         for (const auto& t : in.labels) {
             auto same = std::find_if(out.labels.begin(), out.labels.end(), [&](const LabelTrack& x) { return x.name == t.name; });
-            if (same != out.labels.end()) *same = t;
-            else out.labels.push_back(t);
+            if (same == out.labels.end()) {
+                out.labels.push_back(t);
+                continue;
+            }
+            if (same->labels == t.labels) continue;
+            std::string kept = t.name + " (before)";
+            for (int n = 2; std::any_of(out.labels.begin(), out.labels.end(), [&](const LabelTrack& x) { return x.name == kept; }); ++n)
+                kept = t.name + " (before " + std::to_string(n) + ")";
+            warnings.warn(Error("its label track '" + t.name + "' is kept as '" + kept + "': the lip-sync's own '" + t.name + "' takes its name", a->merge));
+            same->name = kept;
+            out.labels.push_back(t);
         }
         if (!a->audio.empty()) out.audio = fs::absolute(a->audio);
         for (const auto& w : warnings.warnings()) std::cerr << "chartoon: warning: " << w.what() << "\n";

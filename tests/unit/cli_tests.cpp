@@ -615,10 +615,31 @@ TEST_CASE("lipsync: the Papagayo example's mouth shapes become a mouth's motion,
     base.channel("mouth.open").knots = {{0, 1}};
     base.channel("mouth.smile").knots = {{0, 0}, {2, 0.6}};
     const fs::path basePath = test::outputDir() / "lipsync-base.ctanim";
-    saveAnimation(base, basePath);
+    // The user's own label tracks: notes of their own, and a "mouth" track of their own making.
+    AnimationFile baseFile;
+    baseFile.animation = base;
+    baseFile.labels = {{"notes", {{0.5, 1, "smile here"}}}, {"mouth", {{0, 0.2, "X"}}}};
+    saveAnimationFile(baseFile, basePath);
     const fs::path merged = test::outputDir() / "lipsync-merged.ctanim";
-    REQUIRE(test::runChartoon("lipsync " + card + " " + q(pgo) + " --merge " + q(basePath) + " -o " + q(merged)).status == 0);
+    const auto mergedRun = test::runChartoon("lipsync " + card + " " + q(pgo) + " --merge " + q(basePath) + " -o " + q(merged));
+    REQUIRE(mergedRun.status == 0);
+    CHECK_THAT(mergedRun.err, Catch::Contains("lipsync-base.ctanim: its label track 'mouth' is kept as 'mouth (before)'"));
     const AnimationFile m = loadAnimationFile(merged);
+    auto trackOf = [&](const AnimationFile& a, const std::string& name) -> const LabelTrack* {
+        for (const auto& t : a.labels)
+            if (t.name == name) return &t;
+        return nullptr;
+    };
+    REQUIRE(trackOf(m, "notes"));
+    CHECK(trackOf(m, "notes")->labels == baseFile.labels[0].labels);
+    REQUIRE(trackOf(m, "mouth (before)"));
+    CHECK(trackOf(m, "mouth (before)")->labels == baseFile.labels[1].labels);
+    REQUIRE(trackOf(m, "mouth"));
+    CHECK(trackOf(m, "mouth")->labels == track("mouth")->labels);
+    // Merged again into its own output, nothing is doubled: the same tracks are kept once.
+    const fs::path again = test::outputDir() / "lipsync-merged-again.ctanim";
+    REQUIRE(test::runChartoon("lipsync " + card + " " + q(pgo) + " --merge " + q(merged) + " -o " + q(again)).status == 0);
+    CHECK(loadAnimationFile(again).labels.size() == m.labels.size());
     CHECK(m.animation.name == "base");
     CHECK(m.animation.find("mouth.smile")->knots == base.find("mouth.smile")->knots);
     // While the speech lasts, the speech's mouth; after it, the animation's own again.
