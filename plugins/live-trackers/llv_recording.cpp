@@ -3,6 +3,7 @@
 
 #include <chartoon/error.hpp>
 #include <chartoon/input_file.hpp>
+#include <chartoon/xml.hpp>
 
 #include <zlib.h>
 
@@ -28,6 +29,11 @@ public:
     explicit GzipStream(const std::filesystem::path& file) : file_(file), in_(gzopen(file.c_str(), "rb"), gzclose) {
         if (!in_) throw Error("cannot open the recording", file.string());
         gzbuffer(in_.get(), 1 << 16);
+        // zlib reads a file that is not gzip as it is: an LLV recording always is gzip.
+        unsigned char first = 0;
+        const int n = gzread(in_.get(), &first, 1);
+        if (n == 1 && gzdirect(in_.get())) throw Error("not an LLV recording: it is not a gzip file", file.string());
+        if (n == 1 && gzungetc(first, in_.get()) < 0) throw Error("the recording is not a readable gzip file", file.string());
     }
     // Reads n bytes; false when the stream ends first (`got` says how many came).
     bool read(unsigned char* into, std::size_t n, std::size_t& got) {
@@ -156,7 +162,7 @@ ImporterType llvRecordingImporter() {
                 // A frame time far ahead (a clock jump, or a hostile file) would fill a gap of
                 // millions of rows: a movie longer than any movie script is refused.
                 if (k >= static_cast<double>(maxRows))
-                    throw Error("frame " + std::to_string(i + 1) + " of the recording comes " + std::to_string(static_cast<long long>(k)) +
+                    throw Error("frame " + std::to_string(i + 1) + " of the recording comes " + formatNumber(k) +
                                     " frames after the first, more than a movie holds (" + std::to_string(maxRows) + ")",
                                 file.string());
                 if (k >= 0) index = static_cast<std::size_t>(k);

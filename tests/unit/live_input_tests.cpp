@@ -631,9 +631,29 @@ TEST_CASE("a UDP sender beyond the limit is turned away; the senders already hea
     for (const auto& m : in.messages())
         said = said || (m.rfind("the sender 127.0.0.1:", 0) == 0 && m.find(", beyond the 16 this input takes, was turned away") != std::string::npos);
     CHECK(said);
+    // The overlay's lines: who was turned away, and who made room (quiet for over 2 s).
     const auto latest = in.latestProblems();
-    REQUIRE(latest.size() == 1);
+    REQUIRE(latest.size() == 2);
     CHECK(latest[0].first == "senders");
+    CHECK(latest[1].first == "made room");
+    CHECK_THAT(latest[1].second, Catch::Contains(", quiet for over 2 s, made room for 127.0.0.1:"));
+}
+
+TEST_CASE("a sender that takes an evicted one's place is bound anew, whatever its decoder's layout says") {
+    // One place; A is heard, falls quiet, and B takes its place with the same channels in
+    // another order. B's decoder counts its layouts from 1 as A's did (and may sit where A's
+    // was): the face must still bind B's header, not route B's values by A's.
+    LiveMixer mixer(face().profile);
+    LiveInputOptions o;
+    o.maxSenders = 1;
+    LiveInput in("ascii", ascii(), parseEndpoint("udp://127.0.0.1:0", 0), o);
+    in.addTarget(target(mixer));
+    const auto t0 = LiveClock::now();
+    in.receive(bytes("mouth.open gaze.x\n0.25 -0.5\n"), t0, 1);
+    CHECK(mixer.snapshot().get("mouth.open") == 0.25);
+    in.receive(bytes("gaze.x mouth.open\n0.125 0.75\n"), t0 + 3s, 2);
+    CHECK(mixer.snapshot().get("mouth.open") == 0.75);
+    CHECK(mixer.snapshot().get("gaze.x") == 0.125);
 }
 
 TEST_CASE("a port already taken is refused with the endpoint named") {

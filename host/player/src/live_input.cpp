@@ -45,6 +45,7 @@ struct Sender {
     std::string floodReason; // made once, told when a flood starts (not for each packet of it)
     bool flooding = false;   // its last packet was over the limit
     std::string peer;        // TCP: the connection's address and port
+    std::uint64_t serial = 0; // which sender of the input's this is, in order of arrival
     // UDP: `fd` is the sender's own socket, once tried; the kernel's drops on it seen so far.
     bool ownTried = false;
     std::uint32_t dropsSeen = 0;
@@ -93,6 +94,7 @@ struct LiveInput::Impl final : LiveFrameSink {
     std::vector<std::string> subjects; // the performers faces are bound to by name
     std::atomic<LiveClock::rep> lastPacket{0};
     std::uint32_t listenDropsSeen = 0;
+    std::uint64_t serials = 0;
     LiveClock::time_point dropsCounted{};
     mutable std::mutex messagesMutex;
     std::vector<std::string> messages;
@@ -121,8 +123,12 @@ struct LiveInput::Impl final : LiveFrameSink {
     }
     std::size_t notes = 0;
 
-    void frame(const LiveFrame& f) override {
+    void frame(const LiveFrame& given) override {
         ++frames;
+        // A decoder's layouts count from 1, and a new sender's decoder may sit where an evicted
+        // one's did: the sender's own number is folded in, so that a face binds anew for it.
+        LiveFrame f = given;
+        if (current) f.layout = given.layout + (current->serial << 40);
         if (current) {
             current->activity = frameActivity(*current, arrivalNow) + 1;
             current->activityAt = arrivalNow;
@@ -204,7 +210,9 @@ struct LiveInput::Impl final : LiveFrameSink {
                 return nullptr;
             }
             const bool silent = now - victim->second.lastSeen > std::chrono::seconds(2);
-            note("the sender " + (victim->second.peer.empty() ? senderName(victim->first) : victim->second.peer) +
+            // Told as a kind of its own (three kept, the latest shown): senders cycling their
+            // ports would otherwise use up the notes.
+            explain("made room", "the sender " + (victim->second.peer.empty() ? senderName(victim->first) : victim->second.peer) +
                  (silent ? ", quiet for over 2 s," : ", sending fewer than " + std::to_string(static_cast<int>(minFramesPerSecond)) + " frames a second,") +
                  " made room for " + (peer.empty() ? senderName(key) : peer) + " (an input takes " + std::to_string(options.maxSenders) + ")");
             if (victim->second.fd >= 0) {
@@ -212,7 +220,8 @@ struct LiveInput::Impl final : LiveFrameSink {
                 // UDP: what waits in its own socket arrived, and is counted, as turned away.
                 if (endpoint.transport == "udp") {
                     char byte;
-                    while (::recv(victim->second.fd, &byte, 1, MSG_DONTWAIT | MSG_TRUNC) >= 0) {
+                    // Bounded: a flooder's socket fills as fast as it is read.
+                    for (int n = 0; n < 4096 && ::recv(victim->second.fd, &byte, 1, MSG_DONTWAIT | MSG_TRUNC) >= 0; ++n) {
                         ++packets;
                         ++flooded;
                     }
@@ -228,6 +237,7 @@ struct LiveInput::Impl final : LiveFrameSink {
         s.decoder = type.createDecoder();
         s.lastSeen = now;
         s.firstSeen = now;
+        s.serial = ++serials;
         s.tokens = options.maxPacketsPerSecond;
         s.byteTokens = options.maxBytesPerSecond;
         s.peer = peer;
@@ -451,18 +461,18 @@ struct LiveInput::Impl final : LiveFrameSink {
             countKernelDrops();
             pollSet(listenFd, fds, keys);
             if (::poll(fds.data(), fds.size(), pollMilliseconds) <= 0) continue;
-            for (bool more = true; more && !stopping;) {
-                more = false;
-                for (std::size_t i = 0; i < fds.size(); ++i) {
-                    if (i == 0) {
-                        more = drain(batch, listenFd, 4) || more;
-                        continue;
-                    }
-                    // A sender evicted meanwhile has its socket closed with it.
-                    auto it = senders.find(keys[i]);
-                    if (it == senders.end() || it->second.fd != fds[i].fd) continue;
-                    more = drain(batch, it->second.fd, 4) || more;
+            // One round over the sockets, a few batches each, then back to poll: a sender's
+            // socket made during the round joins the next, and drops are counted between.
+            for (std::size_t i = 0; i < fds.size() && !stopping; ++i) {
+                if (!(fds[i].revents & (POLLIN | POLLERR))) continue;
+                if (i == 0) {
+                    drain(batch, listenFd, 4);
+                    continue;
                 }
+                // A sender evicted meanwhile has its socket closed with it.
+                auto it = senders.find(keys[i]);
+                if (it == senders.end() || it->second.fd != fds[i].fd) continue;
+                drain(batch, it->second.fd, 4);
             }
         }
     }
@@ -521,9 +531,9 @@ struct LiveInput::Impl final : LiveFrameSink {
                         // performer, gives way to a new one.
                         if (auto idle = giveWay(now); idle != senders.end()) {
                             const bool silent = now - idle->second.lastSeen > std::chrono::seconds(2);
-                            note("the connection from " + idle->second.peer +
-                                 (silent ? ", quiet for over 2 s," : ", sending fewer than " + std::to_string(static_cast<int>(minFramesPerSecond)) + " frames a second,") +
-                                 " was closed to make room for one from " + peer + " (an input takes " + std::to_string(options.maxSenders) + ")");
+                            explain("made room", "the connection from " + idle->second.peer +
+                                                     (silent ? ", quiet for over 2 s," : ", sending fewer than " + std::to_string(static_cast<int>(minFramesPerSecond)) + " frames a second,") +
+                                                     " was closed to make room for one from " + peer + " (an input takes " + std::to_string(options.maxSenders) + ")");
                             ::close(idle->second.fd);
                             senders.erase(idle);
                             full = false;
@@ -536,7 +546,8 @@ struct LiveInput::Impl final : LiveFrameSink {
                         lastPacket = now.time_since_epoch().count();
                         ++flooded;
                         explain("connections", "the connection from " + peer + ", beyond the " + std::to_string(options.maxSenders) +
-                                                   " this input takes, was closed (counted as flooding) until one is quiet for 2 s");
+                                                   " this input takes, was closed (counted as flooding) until one is quiet for 2 s or sends fewer than " +
+                                                   std::to_string(static_cast<int>(minFramesPerSecond)) + " frames a second");
                     } else {
                         // Room was made above: a connection always gets its decoder.
                         if (Sender* s = senderFor(nextKey++, now, peer)) s->fd = c;
@@ -617,6 +628,7 @@ void LiveInput::addTarget(LiveTarget target) {
 
 void LiveInput::start() {
     if (impl_->thread.joinable()) return;
+    impl_->listenDropsSeen = 0; // a new socket's count starts again
     impl_->openSocket();
     impl_->stopping = false;
     const bool tcp = impl_->endpoint.transport == "tcp";

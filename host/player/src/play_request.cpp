@@ -52,8 +52,10 @@ static std::string originProblem(const std::string& origin) {
     if (rest.starts_with(":")) {
         port = rest.substr(1, rest.find_first_of("/?#") == std::string_view::npos ? std::string_view::npos : rest.find_first_of("/?#") - 1);
         rest.remove_prefix(1 + port.size());
-        const auto n = parseNumber(port);
-        if (port.empty() || !n || *n != std::floor(*n) || *n < 1 || *n > 65535) return "its port is not a number from 1 to 65535";
+        long n = 0;
+        bool digits = !port.empty() && port.size() <= 5;
+        for (char c : port) digits = digits && std::isdigit(static_cast<unsigned char>(c)), n = n * 10 + (c - '0');
+        if (!digits || n < 1 || n > 65535) return "its port is not a number from 1 to 65535 (at most 5 digits)";
     }
     if (!rest.empty()) return "an origin has no path, query or '/' at its end ('" + std::string(rest) + "')";
     return {};

@@ -83,7 +83,9 @@ SoundCheck checkSound(const std::filesystem::path& file) {
     AVDictionary* options = nullptr;
     av_dict_set(&options, "format_whitelist", "wav,ogg,mp3,flac,aac,mov,mp4,m4a,matroska,webm", 0);
     av_dict_set(&options, "protocol_whitelist", "file", 0);
-    const int opened = avformat_open_input(&raw, file.c_str(), nullptr, &options);
+    // "file:" and the whole path: a relative name with a colon (01:23.wav) is no protocol.
+    const std::string url = "file:" + std::filesystem::absolute(file).string();
+    const int opened = avformat_open_input(&raw, url.c_str(), nullptr, &options);
     av_dict_free(&options);
     if (opened < 0) {
         const std::string is = whatItIs(file);

@@ -48,7 +48,8 @@ public:
     // Declared before the io_context: sessions leave this set as the context destroys them.
     std::set<Session*> sessions;
     std::atomic<std::size_t> accepted{0}, sent{0}, dropped{0}, connected{0}, refused{0}, closedForSending{0};
-    std::size_t alive = 0; // sessions in existence (shaking hands or joined), on the io thread
+    std::size_t alive = 0;   // sessions in existence (shaking hands or joined), on the io thread
+    std::size_t joining = 0; // judged and let in, their WebSocket not yet accepted
     BroadcastOptions options;
     std::string listenHost;
     mutable std::mutex refusalsMutex;
@@ -140,13 +141,17 @@ private:
         r.version = field(http::field::sec_websocket_version).value_or("");
         r.origin = field(http::field::origin);
         auto refusal = checkHandshake(r, hub_.options, hub_.listenHost);
-        if (!refusal && hub_.connected >= hub_.options.maxClients)
+        if (!refusal && hub_.connected + hub_.joining >= hub_.options.maxClients)
             refusal = Refusal{503, "the player serves " + std::to_string(hub_.options.maxClients) + " pages at once; try again when one leaves"};
         if (refusal) return answer(*refusal);
         ws_.next_layer().expires_never();
         ws_.set_option(ws::stream_base::timeout::suggested(beast::role_type::server));
         ws_.read_message_max(hub_.options.maxMessage);
+        // Counted toward the cap from here: a burst judged before any accept completes
+        // would all pass otherwise.
+        ++hub_.joining;
         ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
+            --self->hub_.joining;
             if (ec) return self->hub_.refuse("the handshake with " + self->peer_ + " failed: " + ec.message());
             self->ws_.text(true);
             self->hub_.sessions.insert(self.get());

@@ -23,7 +23,7 @@ namespace chartoon::player {
 
 struct LiveInputOptions {
     std::size_t maxPacket = 65507;     // bytes (a UDP datagram's most); longer ones are oversized
-    double maxPacketsPerSecond = 4000; // beyond this (a second's burst) packets are flooding
+    double maxPacketsPerSecond = 4000; // beyond this (a second's burst) packets are flooding (0: no limit at all, on bytes either)
     double maxBytesPerSecond = 8 << 20; // and beyond this many bytes a second (0: no limit on bytes)
     int receiveBuffer = 8 << 20;       // UDP: the socket's receive buffer asked of the kernel (bytes)
     std::size_t maxSenders = 16;       // UDP senders or TCP connections, each with its own decoder

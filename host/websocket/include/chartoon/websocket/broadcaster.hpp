@@ -16,7 +16,10 @@ struct BroadcastStats {
     std::size_t accepted = 0;  // ever
     std::size_t sent = 0;      // messages written, all clients together
     std::size_t dropped = 0;   // messages a slow client never got
-    std::size_t refused = 0;   // handshakes refused: another origin or path, malformed, too many clients
+    // Refused or closed: handshakes refused (another origin or path, malformed, too many
+    // clients), connections that could not be accepted or were closed unanswered, and clients
+    // closed for sending data (also counted in `closed`).
+    std::size_t refused = 0;
     std::size_t closed = 0;    // clients closed for sending data (a viewer sends none)
 };
 
