@@ -411,8 +411,8 @@ struct LiveInput::Impl final : LiveFrameSink {
         explicit Batch(std::size_t maxPacket) : slot(maxPacket + 1), buffer(size * slot) {}
     };
 
-    // Reads up to `rounds` batches of 32 datagrams from one socket; false when it has no more.
-    bool drain(Batch& b, int fd, int rounds) {
+    // Reads up to `rounds` batches of 32 datagrams from one socket, fewer when it runs dry.
+    void drain(Batch& b, int fd, int rounds) {
         for (int round = 0; round < rounds && !stopping; ++round) {
             for (unsigned i = 0; i < Batch::size; ++i) {
                 b.vectors[i] = iovec{b.buffer.data() + i * b.slot, b.slot};
@@ -424,7 +424,7 @@ struct LiveInput::Impl final : LiveFrameSink {
             }
             // MSG_TRUNC: each datagram's real size, so an oversized one is known as such.
             const int n = ::recvmmsg(fd, b.headers.data(), Batch::size, MSG_TRUNC | MSG_DONTWAIT, nullptr);
-            if (n <= 0) return false;
+            if (n <= 0) return;
             const auto now = LiveClock::now();
             for (int i = 0; i < n; ++i) {
                 const auto k = static_cast<std::size_t>(i);
@@ -434,9 +434,8 @@ struct LiveInput::Impl final : LiveFrameSink {
                 if (fd == listenFd)
                     if (auto it = senders.find(key); it != senders.end() && it->second.fd < 0 && !it->second.ownTried) openOwnSocket(it->second, b.from[k]);
             }
-            if (static_cast<unsigned>(n) < Batch::size) return false;
+            if (static_cast<unsigned>(n) < Batch::size) return;
         }
-        return true;
     }
 
     // What the thread waits on: the listening socket first (-1: not now), then each sender's own
