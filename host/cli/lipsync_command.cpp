@@ -6,8 +6,10 @@
 #include <chartoon/animation_file.hpp>
 #include <chartoon/core/lipsync.hpp>
 #include <chartoon/core/part_library.hpp>
+#include <chartoon/core/viseme_map.hpp>
 #include <chartoon/error.hpp>
 #include <chartoon/input_file.hpp>
+#include <chartoon/mapping/map_file.hpp>
 #include <chartoon/speech/sound_lipsync.hpp>
 #include <chartoon/xml.hpp>
 
@@ -34,7 +36,7 @@ const LabelTrack* mouthTrack(const std::vector<LabelTrack>& tracks) {
 
 Action addLipsyncCommand(CLI::App& app) {
     struct Args {
-        std::string face, labels, output, audio, merge, visemes, prefix, name, transcript, transcriptFile, compare;
+        std::string face, labels, output, audio, merge, visemes, map, prefix, name, transcript, transcriptFile, compare;
         double blend = 0.1, intensity = 1;
         bool transcriptGiven = false;
     };
@@ -46,6 +48,7 @@ Action addLipsyncCommand(CLI::App& app) {
     cmd->add_option("--audio", a->audio, "The sound the labels are of, kept in the animation for playing and exporting")->check(CLI::ExistingFile);
     cmd->add_option("--merge", a->merge, "An animation (.ctanim) to speak in: its mouth channels follow the speech while it lasts, the rest of it kept")->check(CLI::ExistingFile);
     cmd->add_option("--visemes", a->visemes, "The folder of the nine mouth shapes, A.ctexpr … H.ctexpr and X.ctexpr (default: the repertoire's)");
+    cmd->add_option("--map", a->map, "A .ctmap of the shapes' channels (viseme.A … viseme.X) onto the face's own parameters, for a mouth not built like the repertoire's: each shape's pose is the map's value while its channel is 1")->check(CLI::ExistingFile);
     cmd->add_option("--prefix", a->prefix, "Only the mouth under this prefix (default: every mouth the shapes fit)");
     cmd->add_option("--blend", a->blend, "Seconds a shape takes to become the next, 0 to 1 (default 0.1)");
     cmd->add_option("--intensity", a->intensity, "0 to 1 (default 1)");
@@ -69,11 +72,19 @@ Action addLipsyncCommand(CLI::App& app) {
             theirs = mouthTrack(known.labels);
             if (!theirs) throw Error("no mouth shapes in it to compare with", a->compare);
         }
+        if (!a->map.empty() && !a->visemes.empty()) throw UserError("--map and --visemes are two ways to give the mouth shapes: give one");
+        if (!a->map.empty() && !a->prefix.empty())
+            throw UserError("--prefix is for the repertoire's shapes, which fit a mouth under a prefix; a map names the face's parameters itself");
         const Profile profile = loadProfileOf(a->face);
-        const fs::path visemes = a->visemes.empty() ? core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes" : fs::path(a->visemes);
-        const core::VisemeSet shapes = core::loadVisemes(visemes);
-
         Diagnostics warnings;
+        core::VisemeSet shapes;
+        if (!a->map.empty()) {
+            shapes = core::visemesFromMap(mapping::loadMap(a->map, &warnings), profile, &warnings);
+        } else {
+            const fs::path visemes = a->visemes.empty() ? core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes" : fs::path(a->visemes);
+            shapes = core::loadVisemes(visemes);
+        }
+
         std::string ext = fs::path(a->labels).extension().string();
         for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         const bool sound = ext == ".wav" || ext == ".ogg" || ext == ".oga" || ext == ".flac" || ext == ".aiff" || ext == ".aif";

@@ -17,7 +17,8 @@ add_library(chartoon-core STATIC
   src/slice_commands.cpp
   src/label_commands.cpp
   src/express.cpp
-  src/lipsync.cpp)
+  src/lipsync.cpp
+  src/viseme_map.cpp)
 target_include_directories(chartoon-core PUBLIC include)
-target_link_libraries(chartoon-core PUBLIC chartoon-sdk PRIVATE chartoon_warnings)
+target_link_libraries(chartoon-core PUBLIC chartoon-sdk chartoon-mapping PRIVATE chartoon_warnings)
 target_compile_definitions(chartoon-core PRIVATE CHARTOON_SOURCE_REPERTOIRE="${PROJECT_SOURCE_DIR}/repertoire")

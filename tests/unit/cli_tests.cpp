@@ -271,7 +271,7 @@ TEST_CASE("cli: sample, op and ops") {
     auto r = test::runChartoon("sample " + q(anim) + " --fps 10 --face " + q(face) + " -o " + q(movie));
     INFO(r.err);
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.out, Catch::Contains("61 frames at 10 fps, 11 columns"));
+    CHECK_THAT(r.out, Catch::Contains("61 frames at 10 fps, 13 columns"));
     CHECK_THAT(test::readFile(movie), Catch::StartsWith("# CharToon movie script\n# fps 10\nframe\ttime\teye.left.open"));
     auto out = test::outputDir() / "cli-op.ctanim";
     auto clip = test::outputDir() / "cli-clip.ctanim";
@@ -467,7 +467,7 @@ TEST_CASE("cli: map turns a tracker's take into a face's animation, and render p
     // A map that fits neither the source nor the face is a problem with the file (exit 1).
     auto misfit = test::runChartoon("map " + q(take) + " --map " + q(maps / "visemes-default.ctmap") + " -o " + q(dir / "z.ctanim"));
     CHECK(misfit.status == 1);
-    CHECK_THAT(misfit.err, Catch::Contains("none of the map's 2 entries fits this source and face"));
+    CHECK_THAT(misfit.err, Catch::Contains("none of the map's 3 entries fits this source and face"));
     CHECK_FALSE(fs::exists(dir / "z.ctanim"));
     // validate reads maps and checks the parameters they name against their face.
     test::writeFile(dir / "typo.ctmap", "<chartoon-map format=\"1\" face=\"" + face.string() +

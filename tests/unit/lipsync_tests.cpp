@@ -3,6 +3,9 @@
 #include "test_support.hpp"
 
 #include <chartoon/core/lipsync.hpp>
+#include <chartoon/core/viseme_map.hpp>
+#include <chartoon/face_io.hpp>
+#include <chartoon/mapping/map_file.hpp>
 #include <chartoon/error.hpp>
 
 #include <catch2/catch.hpp>
@@ -145,4 +148,61 @@ TEST_CASE("lipsync: the Animation Editor's lip-sync from a label track is one un
     CHECK_FALSE(doc.animation().find("mouth.open"));
     CHECK_THROWS_WITH(lipsyncTrack(doc, mouth(), loadVisemes(visemeDir), 1), Catch::Contains("names no mouth shape or phoneme"));
     CHECK_THROWS_WITH(lipsyncTrack(doc, mouth(), loadVisemes(visemeDir), 5), Catch::Contains("no label track"));
+}
+
+TEST_CASE("lipsync: a map says how the nine shapes drive a mouth of its own, a jaw and a smile") {
+    Profile jawed;
+    jawed.add({"jaw", "", "", 0, 0, 1, 0});
+    jawed.add({"smile", "", "", -1, 0, 1, 0});
+    Diagnostics w;
+    const mapping::MapFile map = mapping::readMapText(R"(<?xml version="1.0"?>
+<chartoon-map format="1" name="Jaw mouth">
+  <parameter id="jaw" expr="0.2 * viseme.B + 0.4 * viseme.C + 0.9 * viseme.D"/>
+  <parameter id="smile" expr="0.3 * viseme.B - 0.6 * viseme.F"/>
+  <parameter id="tongue" expr="viseme.H"/>
+  <parameter id="smile.left" expr="AU12_r"/>
+</chartoon-map>
+)", "jaw.ctmap");
+    const VisemeSet v = visemesFromMap(map, jawed, &w);
+    // The parameter the face lacks, and the entry reading no shape, are left out and said.
+    REQUIRE(w.warnings().size() == 2);
+    // Each shape's pose is the map with its channel at 1: F's smile −0.6, D's jaw 0.9, X nothing.
+    CHECK(v.shapes.at("F").targets == std::vector<ExpressionTarget>{{"jaw", 0}, {"smile", -0.6}});
+    CHECK(v.shapes.at("D").targets == std::vector<ExpressionTarget>{{"jaw", 0.9}, {"smile", 0}});
+    CHECK(v.shapes.at("X").targets == std::vector<ExpressionTarget>{{"jaw", 0}, {"smile", 0}});
+
+    // D from 0.2 to 0.5 s, F to 1 s: blends of 0.1 s, at most a quarter of the shapes beside
+    // them (0.05 either side of 0.2 and 0.5; F lasts 0.5, the rest after it 0.1: 25 ms either
+    // side of 1 s). The jaw drops for D and closes for F; the smile pulls in for F.
+    const Animation a = lipsync({{0.2, 0.5, "D"}, {0.5, 1.0, "F"}}, v, jawed, {});
+    CHECK(knots(a, "jaw") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.9}, {0.45, 0.9}, {0.55, 0}, {1.1, 0}});
+    CHECK(knots(a, "smile") == Knots{{0, 0}, {0.45, 0}, {0.55, -0.6}, {0.975, -0.6}, {1.025, 0}, {1.1, 0}});
+
+    // A map that drives none of the face's parameters from the shapes is refused, named.
+    Profile other;
+    other.add({"brow", "", "", -1, 0, 1, 0});
+    try {
+        visemesFromMap(map, other);
+        FAIL("a map driving nothing was accepted");
+    } catch (const Error& e) {
+        CHECK_THAT(e.what(), Catch::Contains("jaw.ctmap") && Catch::Contains("none of the map's 4 entries fits") && Catch::Contains("viseme.A … viseme.X"));
+    }
+}
+
+TEST_CASE("lipsync: the shipped visemes maps are the repertoire's shapes, so a map and a lip-sync show the same mouth") {
+    const VisemeSet shapes = loadVisemes(visemeDir);
+    for (const char* face : {"default", "round"}) {
+        INFO(face);
+        const fs::path faceFile = fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces" / (std::string(face) + ".ctface");
+        const Profile profile = loadFace(faceFile, test::plugins()).profile;
+        const VisemeSet mapped = visemesFromMap(mapping::loadMap(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/maps" / ("visemes-" + std::string(face) + ".ctmap")), profile);
+        for (const auto& n : visemeNames()) {
+            INFO(n);
+            std::map<std::string, double> expected, got;
+            for (const auto& t : shapes.shapes.at(n).targets) expected[t.parameter] = t.value;
+            for (const auto& t : mapped.shapes.at(n).targets) got[t.parameter] = t.value;
+            REQUIRE(got.size() == expected.size());
+            for (const auto& [p, x] : expected) CHECK(got[p] == Approx(x).margin(1e-12));
+        }
+    }
 }

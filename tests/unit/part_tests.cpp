@@ -95,7 +95,8 @@ TEST_CASE("a shared parameter must match, a taken id is refused, nothing changes
     core::InsertOptions o;
     core::insertPart(doc, mouth, o, test::plugins());
     core::insertPart(doc, lip, o, test::plugins()); // shares mouth.smile: same range
-    CHECK(doc.face().profile.size() == 3);
+    // The mouth's smile, opening, width and upper lip, and the edge lip's own lip.upper.up.
+    CHECK(doc.face().profile.size() == 5);
     const std::string before = writeXmlText(faceToXml(doc.face(), "."));
     CHECK_THROWS_WITH(core::insertPart(doc, mouth, o, test::plugins()), Catch::Contains("already has a component 'lips'"));
     Part changed = mouth;

@@ -198,3 +198,62 @@ TEST_CASE("repertoire: the basic expressions on one variant of each feature look
         CHECK(d.differing <= 20);
     }
 }
+
+namespace {
+
+// The lips: the components seen at rest that the mouth's opening, width or upper lip move.
+// Their bounds say how wide and how open the mouth is, whatever the face calls its parts.
+Bounds lipsOf(const Face& face, const std::string& prefix, const ParameterValues& v) {
+    const Pose rest = pose(face, ParameterValues(face.profile)), now = pose(face, v);
+    std::vector<Pose> moved;
+    for (const char* p : {"mouth.open", "mouth.wide", "mouth.upper"}) {
+        ParameterValues m(face.profile);
+        m.set(prefix + p, 1);
+        moved.push_back(pose(face, m));
+    }
+    Bounds b;
+    for (std::size_t i = 0; i < rest.components.size(); ++i)
+        if (rest.components[i].visible &&
+            std::any_of(moved.begin(), moved.end(), [&](const Pose& m) { return m.components[i].points != rest.components[i].points; }))
+            b.include(now.components[i].bounds());
+    return b;
+}
+
+} // namespace
+
+TEST_CASE("repertoire: every bundled face and production speaks the nine shapes: A pressed, E and F rounded, D wide open, G's upper lip up") {
+    std::vector<fs::path> faces = filesIn(repertoire / "faces", ".ctface");
+    // Bare heads (bases/) are what features are inserted into: they have no mouth.
+    for (const auto& f : filesIn(repertoire / "productions", ".ctface", true))
+        if (f.parent_path().filename() != "bases") faces.push_back(f);
+    REQUIRE(faces.size() >= 15);
+    std::map<std::string, Expression> shape;
+    for (const char* v : {"A", "C", "D", "E", "F", "G", "X"}) shape[v] = loadExpression(repertoire / "expressions/mouths/visemes" / (std::string(v) + ".ctexpr"));
+    for (const auto& file : faces) {
+        INFO(file);
+        const Face face = loadFace(file, test::plugins());
+        const auto prefixes = core::fittingPrefixes(shape["A"], face.profile);
+        REQUIRE(prefixes.size() == 1);
+        // open, wide (rounded below 0) and the upper lip: what the shapes need, none missing.
+        CHECK(core::missingTargets(shape["A"], face.profile, prefixes[0]).empty());
+        std::map<std::string, Bounds> lips;
+        for (const auto& [name, x] : shape) {
+            ParameterValues v(face.profile);
+            for (const auto& t : x.targets) v.set(prefixes[0] + t.parameter, t.value);
+            lips[name] = lipsOf(face, prefixes[0], v);
+        }
+        const double w = lips["X"].width(), h = lips["X"].height();
+        REQUIRE(w > 0);
+        // A presses the lips: narrower than at rest, not the rest again.
+        CHECK(lips["A"].width() < w * 0.99);
+        // E and F round the lips: narrower than at rest, F the more; E opens, F hardly.
+        CHECK(lips["E"].width() < w * 0.95);
+        CHECK(lips["F"].width() < lips["E"].width() * 0.95);
+        CHECK(lips["E"].height() > h * 1.1);
+        // D is wide open, more than C; C more than rest.
+        CHECK(lips["C"].height() > h * 1.1);
+        CHECK(lips["D"].height() > lips["C"].height() * 1.1);
+        // G lifts the upper lip off the teeth: the lips' top is higher than at rest.
+        CHECK(lips["G"].minY < lips["X"].minY - 0.01 * w);
+    }
+}
