@@ -7,6 +7,7 @@
 #include "studio_gui_support.hpp"
 
 #include <chartoon/animation_file.hpp>
+#include <chartoon/core/commands.hpp>
 #include <chartoon/movie_script.hpp>
 
 #include <catch2/catch.hpp>
@@ -309,6 +310,116 @@ TEST_CASE("score: a lip-sync file's mouth track makes the face's mouth speak, in
     REQUIRE(words != tracks.end());
     CHECK_FALSE(panel->lipsync(static_cast<std::size_t>(words - tracks.begin())));
     CHECK_THAT(c->lastError, Catch::Contains("names no mouth shape or phoneme"));
+}
+
+TEST_CASE("score: a face whose mouth the shapes do not fit is offered their parameters, or a map of its own; cancelling changes nothing") {
+    const fs::path realdata = CHARTOON_REALDATA_DIR;
+    REQUIRE(fs::exists(realdata)); // CI always has ../shared
+    const fs::path pgo = realdata / "papagayo-pgo/example1.pgo";
+    // Where the file says C for a tenth of a second or more, the middle of it.
+    auto middlesOf = [](ScoreCanvas* c, const std::string& shape) {
+        std::vector<double> out;
+        for (const auto& t : c->document().labels())
+            if (t.name == "mouth")
+                for (const Label& l : t.labels)
+                    if (l.text == shape && l.end - l.start >= 0.1) out.push_back((l.start + l.end) / 2);
+        return out;
+    };
+    {
+        Studio s(repertoire / "faces/bases/round-head.ctface"); // a bare head: no mouth at all
+        ScorePanel* panel = s.frame->score();
+        ScoreCanvas* c = showScore(s, panel->newAnimation());
+        REQUIRE(panel->importLabels(pgo));
+        std::vector<std::string> asked;
+        panel->askMouth = [&](const std::string& why) {
+            asked.push_back(why);
+            return std::pair{ScorePanel::MouthChoice::Cancel, fs::path()};
+        };
+        const auto before = s.state.document().face().profile.size();
+        CHECK_FALSE(panel->lipsync());
+        REQUIRE(asked.size() == 1);
+        CHECK_THAT(asked[0], Catch::Contains("none of the parameters the mouth shapes drive") && Catch::Contains("mouth.open"));
+        CHECK(s.state.document().face().profile.size() == before);
+        CHECK_FALSE(c->document().animation().find("mouth.open"));
+
+        panel->askMouth = [](const std::string&) { return std::pair{ScorePanel::MouthChoice::AddParameters, fs::path()}; };
+        REQUIRE(panel->lipsync());
+        const Profile& p = s.state.document().face().profile;
+        REQUIRE(p.find("mouth.open"));
+        REQUIRE(p.find("mouth.wide"));
+        REQUIRE(p.find("mouth.upper"));
+        // The ranges the repertoire's mouths give them: the width rounds below 0.
+        CHECK(p.find("mouth.wide")->min == -1);
+        CHECK(p.find("mouth.open")->min == 0);
+        CHECK(p.find("mouth.open")->group == "mouth");
+        CHECK(s.state.document().history().undoDescription() == "Add the mouth's parameters");
+        const auto cs = middlesOf(c, "C");
+        REQUIRE_FALSE(cs.empty());
+        for (double t : cs) CHECK(c->document().animation().find("mouth.open")->valueAt(t, 0) == Approx(0.42));
+    }
+    {
+        Studio s(repertoire / "faces/bases/round-head.ctface");
+        ScorePanel* panel = s.frame->score();
+        ScoreCanvas* c = showScore(s, panel->newAnimation());
+        REQUIRE(panel->importLabels(pgo));
+        REQUIRE(s.state.run([&] { core::addParameter(s.state.document(), Parameter{"jaw", "Jaw", "mouth", 0, 0, 1}); }));
+        const fs::path map = test::outputDir() / "jaw-visemes.ctmap";
+        test::writeFile(map, R"(<?xml version="1.0"?>
+<chartoon-map format="1" name="Visemes → jaw">
+  <parameter id="jaw" expr="0.2 * viseme.B + 0.4 * viseme.C + 0.9 * viseme.D"/>
+</chartoon-map>
+)");
+        int asked = 0;
+        panel->askMouth = [&](const std::string&) {
+            ++asked;
+            return std::pair{ScorePanel::MouthChoice::UseMap, map};
+        };
+        REQUIRE(panel->lipsync());
+        CHECK(c->lastError.empty());
+        const auto cs = middlesOf(c, "C");
+        REQUIRE_FALSE(cs.empty());
+        for (double t : cs) CHECK(c->document().animation().find("jaw")->valueAt(t, 0) == Approx(0.4));
+        CHECK_FALSE(c->document().animation().find("mouth.open"));
+        // The map chosen is kept for the face: a second lip-sync does not ask again.
+        c->document().undo();
+        REQUIRE(panel->lipsync());
+        CHECK(asked == 1);
+    }
+}
+
+TEST_CASE("score: Labels, From the sound lip-syncs the animation's speech, aligned to its words, in one undoable step") {
+    const fs::path realdata = CHARTOON_REALDATA_DIR;
+    REQUIRE(fs::exists(realdata)); // CI always has ../shared
+    Studio s(repertoire / "faces/default.ctface");
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = showScore(s, panel->newAnimation());
+    std::string status;
+    panel->onStatus = [&](const std::string& m) { status = m; };
+    // No sound yet: said, nothing changed.
+    CHECK_FALSE(panel->lipsyncFromSound("", true));
+    CHECK_THAT(panel->lastError, Catch::Contains("no sound to lip-sync"));
+    REQUIRE(panel->setSound(realdata / "papagayo-pgo/example1.wav"));
+    REQUIRE(panel->lipsyncFromSound("Short term treasury bills fell slightly.", true));
+    CHECK_THAT(status, Catch::Contains("the mouth speaks example1.wav on 3 channels") && Catch::Contains("aligned to the words"));
+    const auto& tracks = c->document().labels();
+    REQUIRE(tracks.size() == 2);
+    CHECK(tracks[0].name == "phonemes");
+    CHECK(tracks[1].name == "mouth");
+    // The words' phonemes as the dictionary says them: "short" begins SH AO R T.
+    REQUIRE(tracks[0].labels.size() >= 4);
+    CHECK(tracks[0].labels[0].text == "SH");
+    // The speech is 3 s long; the mouth moves within it and rests after it.
+    const Channel* open = c->document().animation().find("mouth.open");
+    REQUIRE(open);
+    double most = 0;
+    for (const Knot& k : open->knots) most = std::max(most, k.value);
+    CHECK(most >= 0.35);
+    CHECK(open->knots.back().time <= 3.2);
+    // One step: undone, the tracks go with the motion.
+    CHECK(c->document().undoDescription() == "Lip-sync from 'mouth'");
+    REQUIRE(c->document().undo());
+    CHECK(c->document().labels().empty());
+    CHECK_FALSE(c->document().animation().find("mouth.open"));
 }
 
 TEST_CASE("score: a Rhubarb file becomes a label track, a label is dragged and renamed, the sound's outline drawn") {

@@ -201,7 +201,7 @@ std::pair<double, double> speechSpan(const std::vector<Label>& mouth, double ble
 }
 
 std::vector<std::string> lipsyncTrack(AnimationDocument& doc, const Profile& profile, const VisemeSet& visemes, std::size_t track,
-                                      const LipsyncOptions& options, Diagnostics* warnings) {
+                                      const LipsyncOptions& options, Diagnostics* warnings, const std::string& mergeKey) {
     if (track >= doc.labels().size()) throw Error("there is no label track to lip-sync from");
     const LabelTrack& t = doc.labels()[track];
     if (t.labels.empty()) throw Error("the label track '" + t.name + "' is empty");
@@ -223,9 +223,36 @@ std::vector<std::string> lipsyncTrack(AnimationDocument& doc, const Profile& pro
     if (motion.channels.empty() || from > to) throw Error("the label track '" + t.name + "' is all rest: nothing to say");
     std::vector<std::string> changed;
     for (const auto& c : motion.channels) changed.push_back(c.parameter);
-    doc.breakMerge();
-    doc.replace(mergeChannels(doc.animation(), motion, from, to), "Lip-sync from '" + t.name + "'");
+    if (mergeKey.empty()) doc.breakMerge();
+    doc.replace(mergeChannels(doc.animation(), motion, from, to), "Lip-sync from '" + t.name + "'", mergeKey);
     return changed;
+}
+
+std::vector<Parameter> mouthParameters(const VisemeSet& visemes, const std::string& prefix) {
+    // The shapes' targets, in the order the shapes first name them; a parameter some shape
+    // sets below 0 goes from −1 (mouth.wide: rounded), one never below 0 from 0 (open, upper).
+    std::vector<Parameter> out;
+    for (const auto& n : visemeNames())
+        for (const auto& t : visemes.shapes.at(n).targets) {
+            auto same = std::find_if(out.begin(), out.end(), [&](const Parameter& p) { return p.id == prefix + t.parameter; });
+            if (same == out.end()) {
+                Parameter p;
+                p.id = prefix + t.parameter;
+                p.group = "mouth";
+                p.min = 0;
+                p.neutral = 0;
+                p.max = 1;
+                out.push_back(p);
+                same = out.end() - 1;
+            }
+            if (t.value < 0) same->min = -1;
+        }
+    static const std::map<std::string, std::string> labels{{"mouth.open", "Mouth open"}, {"mouth.wide", "Mouth wide (rounded below 0)"}, {"mouth.upper", "Upper lip up"}};
+    for (auto& p : out) {
+        auto l = labels.find(p.id.substr(prefix.size()));
+        p.label = l != labels.end() ? l->second : p.id;
+    }
+    return out;
 }
 
 } // namespace chartoon::core

@@ -32,6 +32,12 @@ void addParameter(Document& doc, const Parameter& p) {
     commit.push("Add parameter " + p.id);
 }
 
+void addParameters(Document& doc, const std::vector<Parameter>& ps, const std::string& description) {
+    Commit commit(doc);
+    for (const auto& p : ps) commit.face().profile.add(p);
+    commit.push(description);
+}
+
 void removeParameter(Document& doc, const std::string& id) {
     Commit commit(doc);
     indexOrThrow(commit.face(), id);

@@ -2,13 +2,18 @@
 
 #include "autosave_path.hpp"
 
+#include <chartoon/core/commands.hpp>
+#include <chartoon/core/express.hpp>
 #include <chartoon/core/lipsync.hpp>
 #include <chartoon/core/part_library.hpp>
+#include <chartoon/core/viseme_map.hpp>
 #include <chartoon/error.hpp>
+#include <chartoon/mapping/map_file.hpp>
 #include <chartoon/movie_script.hpp>
 #include <chartoon/player/frame_export.hpp>
 #include <chartoon/player/sound_peaks.hpp>
 #include <chartoon/player/value_source.hpp>
+#include <chartoon/speech/sound_lipsync.hpp>
 
 #include <wx/button.h>
 #include <wx/checkbox.h>
@@ -20,6 +25,9 @@
 #include <wx/sizer.h>
 #include <wx/stattext.h>
 #include <wx/textdlg.h>
+
+#include <chrono>
+#include <future>
 
 namespace chartoon::studio {
 
@@ -299,6 +307,7 @@ void ScorePanel::buildControls() {
         m.Append(5, "Remove a track")->Enable(any);
         m.AppendSeparator();
         m.Append(6, wxString::FromUTF8("Lip-sync the mouth from a track"))->Enable(any);
+        m.Append(7, wxString::FromUTF8("From the sound\u2026 (lip-sync the speech)"));
         const int chosen = GetPopupMenuSelectionFromUser(m);
         // The track meant: the selected label's, else the first.
         const std::size_t track = c->selectedLabels().empty() ? 0 : c->selectedLabels().front().track;
@@ -318,6 +327,17 @@ void ScorePanel::buildControls() {
             c->run([&] { core::removeLabelTrack(c->document(), track); });
         } else if (chosen == 6) {
             lipsync(c->selectedLabels().empty() ? std::nullopt : std::optional<std::size_t>(track));
+        } else if (chosen == 7) {
+            if (c->document().audio().empty()) {
+                wxFileDialog d(this, "The speech to lip-sync", "", "", "Sounds (*.wav;*.ogg;*.flac;*.aiff)|*.wav;*.ogg;*.flac;*.aiff|Any file|*",
+                               wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+                if (d.ShowModal() != wxID_OK || !setSound(d.GetPath().utf8_string())) return;
+            }
+            wxTextEntryDialog d(this,
+                                wxString::FromUTF8("The words spoken, if you know them (English): the phonemes are then aligned to them.\n"
+                                                   "Leave it empty to recognise them freely (about three times as long as the speech)."),
+                                "Lip-sync from the sound");
+            if (d.ShowModal() == wxID_OK) lipsyncFromSound(d.GetValue().utf8_string());
         }
     });
     button("export", wxString::FromUTF8("Export \u25BE"), [this] {
@@ -498,6 +518,119 @@ bool ScorePanel::importLabels(const std::filesystem::path& file) {
     return true;
 }
 
+std::pair<ScorePanel::MouthChoice, std::filesystem::path> ScorePanel::askMouthByDialog(const std::string& why) {
+    wxMessageDialog d(this,
+                      wxString::FromUTF8(why + "\n\nAdd the parameters the mouth shapes drive (mouth.open, mouth.wide, mouth.upper) to the face, "
+                                               "then attach the mouth's points to them in the Face Editor (Make master); or choose a map (.ctmap) "
+                                               "that says how the shapes drive this face's own parameters."),
+                      "The mouth shapes do not fit this face", wxYES_NO | wxCANCEL | wxICON_QUESTION);
+    d.SetYesNoCancelLabels("Add the parameters", wxString::FromUTF8("Choose a map\u2026"), "Cancel");
+    const int a = d.ShowModal();
+    if (a == wxID_YES) return {MouthChoice::AddParameters, {}};
+    if (a == wxID_NO) {
+        wxFileDialog f(this, "A map of the mouth shapes onto this face", "", "", "Maps (*.ctmap)|*.ctmap", wxFD_OPEN | wxFD_FILE_MUST_EXIST);
+        if (f.ShowModal() == wxID_OK) return {MouthChoice::UseMap, f.GetPath().utf8_string()};
+    }
+    return {MouthChoice::Cancel, {}};
+}
+
+std::optional<core::VisemeSet> ScorePanel::mouthShapes(Diagnostics& warnings) {
+    if (!state_.hasDocument()) throw Error("lip-sync moves a face's mouth: open the face in the Face Editor first");
+    const Profile& profile = state_.document().face().profile;
+    if (!visemeMap_.empty() && visemeMapFace_ == state_.document().file()) return core::visemesFromMap(mapping::loadMap(visemeMap_, &warnings), profile, &warnings);
+    core::VisemeSet visemes = core::loadVisemes(core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes");
+    if (!core::fittingPrefixes(visemes.shapes.at("A"), profile).empty()) return visemes;
+    const std::string why = "The face has none of the parameters the mouth shapes drive (" + core::whyNoFit(visemes.shapes.at("A")) + ").";
+    const auto [choice, map] = askMouth ? askMouth(why) : askMouthByDialog(why);
+    if (choice == MouthChoice::AddParameters) {
+        if (!state_.run([&] { core::addParameters(state_.document(), core::mouthParameters(visemes), "Add the mouth's parameters"); })) return std::nullopt;
+        if (onStatus) onStatus("added mouth.open, mouth.wide and mouth.upper: attach the mouth's points to them (Make master) to see it speak");
+        return visemes;
+    }
+    if (choice == MouthChoice::UseMap) {
+        core::VisemeSet mapped = core::visemesFromMap(mapping::loadMap(map, &warnings), state_.document().face().profile, &warnings);
+        visemeMap_ = map;
+        visemeMapFace_ = state_.document().file();
+        return mapped;
+    }
+    return std::nullopt;
+}
+
+bool ScorePanel::lipsyncFromSound(const std::string& transcript, bool quiet) {
+    ScoreCanvas* c = current();
+    if (!c) return false;
+    const std::filesystem::path sound = c->document().audio();
+    if (sound.empty()) {
+        showError("the animation has no sound to lip-sync: choose it with Sound… first");
+        return false;
+    }
+    Diagnostics warnings;
+    std::optional<core::VisemeSet> shapes;
+    try {
+        shapes = mouthShapes(warnings);
+    } catch (const Error& e) {
+        showError(e.what());
+        return false;
+    }
+    if (!shapes) return false;
+    // Recognition takes seconds (about three times the speech's length without a transcript):
+    // it runs beside the window, which keeps drawing, with a progress bar that pulses.
+    speech::RecogniserOptions ro;
+    ro.transcript = transcript;
+    Diagnostics heardWarnings;
+    auto job = std::async(std::launch::async, [sound, ro, &heardWarnings] { return speech::lipsyncFromSound(sound, ro, &heardWarnings); });
+    {
+        std::unique_ptr<wxProgressDialog> progress;
+        if (!quiet)
+            progress = std::make_unique<wxProgressDialog>("Lip-sync from the sound", wxString::FromUTF8("Listening to " + sound.filename().string() + "\u2026"), 100,
+                                                          this, wxPD_APP_MODAL | wxPD_AUTO_HIDE | wxPD_ELAPSED_TIME);
+        while (job.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready)
+            if (progress) progress->Pulse();
+    }
+    speech::SoundLipsync heard;
+    try {
+        heard = job.get();
+    } catch (const Error& e) {
+        showError(e.what());
+        return false;
+    }
+    for (const auto& w : heardWarnings.warnings()) warnings.warn(w);
+    if (heard.mouth.labels.empty()) {
+        showError(sound.filename().string() + ": no speech heard in it");
+        return false;
+    }
+    std::vector<std::string> changed;
+    std::size_t mouthTrack = 0;
+    const std::string key = "lip-sync from the sound";
+    if (!c->run([&] {
+            // The recognised tracks beside the user's own, under names of their own if taken.
+            auto tracks = c->document().labels();
+            for (LabelTrack* t : {&heard.phonemes, &heard.mouth}) {
+                const std::string base = t->name;
+                for (int n = 2; std::any_of(tracks.begin(), tracks.end(), [&](const LabelTrack& x) { return x.name == t->name; }); ++n)
+                    t->name = base + " " + std::to_string(n);
+                tracks.push_back(*t);
+            }
+            mouthTrack = tracks.size() - 1;
+            c->document().breakMerge();
+            c->document().replaceLabels(std::move(tracks), "Lip-sync from the sound", key);
+            try {
+                changed = core::lipsyncTrack(c->document(), state_.document().face().profile, *shapes, mouthTrack, {}, &warnings, key);
+            } catch (...) {
+                c->document().undo(); // the tracks go with the motion that failed
+                throw;
+            }
+        }))
+        return false;
+    c->view().scrollY = 0;
+    c->Refresh();
+    if (onStatus)
+        onStatus("the mouth speaks " + sound.filename().string() + " on " + std::to_string(changed.size()) + " channels (" +
+                 std::to_string(heard.mouth.labels.size()) + " mouth shapes" + (transcript.empty() ? ", recognised freely" : ", aligned to the words") + ")" +
+                 (warnings.warnings().empty() ? std::string() : ": " + std::string(warnings.warnings().front().what())));
+    return true;
+}
+
 bool ScorePanel::lipsync(std::optional<std::size_t> track) {
     ScoreCanvas* c = current();
     if (!c) return false;
@@ -511,13 +644,15 @@ bool ScorePanel::lipsync(std::optional<std::size_t> track) {
             if (tracks[i].name == "mouth") t = i;
     std::vector<std::string> changed;
     Diagnostics warnings;
-    if (!c->run([&] {
-            if (!state_.hasDocument()) throw Error("lip-sync moves a face's mouth: open the face in the Face Editor first");
-            const Profile* profile = &state_.document().face().profile;
-            const core::VisemeSet visemes = core::loadVisemes(core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes");
-            changed = core::lipsyncTrack(c->document(), *profile, visemes, t, {}, &warnings);
-        }))
+    std::optional<core::VisemeSet> visemes;
+    try {
+        visemes = mouthShapes(warnings);
+    } catch (const Error& e) {
+        showError(e.what());
         return false;
+    }
+    if (!visemes) return false;
+    if (!c->run([&] { changed = core::lipsyncTrack(c->document(), state_.document().face().profile, *visemes, t, {}, &warnings); })) return false;
     c->Refresh();
     if (onStatus)
         onStatus("the mouth speaks the track '" + tracks[t].name + "' on " + std::to_string(changed.size()) + " channels" +

@@ -6,6 +6,7 @@
 #include "score_canvas.hpp"
 #include "studio_state.hpp"
 
+#include <chartoon/core/lipsync.hpp>
 #include <chartoon/player/playback_clock.hpp>
 
 #include <wx/aui/auibook.h>
@@ -62,6 +63,16 @@ public:
     // The mouth's motion from a label track of shapes or phonemes (the "mouth" track of a
     // lip-sync file by default), one undoable step; false (and said) when it cannot.
     bool lipsync(std::optional<std::size_t> track = std::nullopt);
+    // The mouth's motion from the animation's sound: its phonemes recognised (aligned to the
+    // transcript when one is given), kept as the tracks "phonemes" and "mouth", and spoken —
+    // one undoable step. A progress dialog while it listens, unless quiet.
+    bool lipsyncFromSound(const std::string& transcript = {}, bool quiet = false);
+
+    // What to do when the repertoire's mouth shapes fit no part of the face: add their
+    // parameters to the face (the user then attaches the mouth's points to them), or take a
+    // map of the shapes onto the face's own parameters (docs/lipsync.md). Replaceable for tests.
+    enum class MouthChoice { AddParameters, UseMap, Cancel };
+    std::function<std::pair<MouthChoice, std::filesystem::path>(const std::string& why)> askMouth;
     bool exportLabels(std::size_t track, const std::filesystem::path& file);
     bool exportMovieScript(const std::filesystem::path& file, double fps);
     // Through the exporters `chartoon render` uses, with the sound; a progress dialog unless quiet.
@@ -93,8 +104,14 @@ private:
     void updateTab(ScoreCanvas* c);
     void preview(double t);
     void showError(const std::string& m);
+    // The shapes to speak with on the open face: the repertoire's, or a map's; asks (askMouth)
+    // when the repertoire's fit nothing. Empty when the user cancels; throws Error.
+    std::optional<core::VisemeSet> mouthShapes(Diagnostics& warnings);
+    std::pair<MouthChoice, std::filesystem::path> askMouthByDialog(const std::string& why);
 
     StudioState& state_;
+    // The map chosen for a face's mouth, once asked, and the face it was chosen for.
+    std::filesystem::path visemeMap_, visemeMapFace_;
     wxAuiNotebook* tabs_;
     wxButton* playButton_ = nullptr;
     wxCheckBox* loopBox_ = nullptr;

@@ -86,6 +86,8 @@ void setFaceInfo(Document& doc, const std::string& name, double width, double he
 
 // Parameters
 void addParameter(Document& doc, const Parameter& p);
+// Several at once, one undoable step (the lip-sync's mouth parameters for a face with none).
+void addParameters(Document& doc, const std::vector<Parameter>& ps, const std::string& description);
 // Refused while anything still uses it.
 void removeParameter(Document& doc, const std::string& id);
 // Renames it and every reference to it.

@@ -60,8 +60,14 @@ Animation mergeChannels(const Animation& base, const Animation& over, double fro
 // track's labels — mouth shapes, or phonemes of Preston Blair's or CMU's set, read as shapes —
 // become the mouth's motion while they speak, merged into the animation. Returns the channels
 // it changed; warnings (a face lacking some of the mouth's parameters) go to `warnings`.
+// With a merge key, the step joins the step just before it of the same key (the studio's
+// lip-sync from the sound: its new label tracks and the motion, undone as one).
 std::vector<std::string> lipsyncTrack(AnimationDocument& doc, const Profile& profile, const VisemeSet& visemes, std::size_t track,
-                                      const LipsyncOptions& options = {}, Diagnostics* warnings = nullptr);
+                                      const LipsyncOptions& options = {}, Diagnostics* warnings = nullptr, const std::string& mergeKey = {});
+
+// The parameters the repertoire's shapes drive, with the ranges its mouths give them: what the
+// studio offers to add to a face that has no mouth the shapes fit.
+std::vector<Parameter> mouthParameters(const VisemeSet& visemes, const std::string& prefix = "");
 
 // Where the mouth shapes speak: from the blend before the first shape that is not rest to the
 // blend after the last one. Empty (from > to) when all of it is rest.
