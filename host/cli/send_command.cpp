@@ -127,6 +127,10 @@ Action addSendCommand(CLI::App& app) {
         const ImportedData data = registry().importFile(o->file, &warnings);
         const MovieScript frames = framesOf(data, o->rate);
         if (frames.rows.empty()) throw UserError(o->file + " has no frames to send");
+        // Frames the importer made up where the tracker sent none are not sent either: a
+        // player then sees what the tracker's own stream would have shown it.
+        const std::vector<bool> made = filledFrames(data.labels, frames.frames(), frames.fps);
+        std::size_t skipped = 0;
         auto encoder = type->createEncoder(frames.columns, &warnings);
         for (const auto& w : warnings.warnings()) std::cerr << "chartoon: warning: " << w.what() << "\n";
         Connection connection(to);
@@ -143,6 +147,10 @@ Action addSendCommand(CLI::App& app) {
             if (i >= frames.frames() || stopSending) break;
             const double elapsed = static_cast<double>(k) / frames.fps;
             if (o->duration >= 0 && elapsed > o->duration) break;
+            if (made[i]) {
+                ++skipped;
+                continue;
+            }
             std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period * static_cast<double>(k)));
             encoder->encode(static_cast<double>(i) / frames.fps, frames.rows[i], packets);
             for (const auto& p : packets) {
@@ -167,6 +175,7 @@ Action addSendCommand(CLI::App& app) {
             std::cerr << "sent " << sent << (sent == 1 ? " frame (" : " frames (") << packetCount << (packetCount == 1 ? " packet, " : " packets, ") << bytes << " bytes) of " << o->file << " as "
                       << type->protocol << " to " << to.text() << " in " << formatNumber(std::round(seconds * 100) / 100) << " s at "
                       << formatNumber(frames.fps) << " fps"
+                      << (skipped ? "; " + std::to_string(skipped) + " frames the importer filled in were not sent, as the tracker sent none there" : "")
                       // The system tells of a datagram nobody took only on a later send, so the
                       // count is of refusals seen, not of packets lost.
                       << (refused ? "; nothing was listening there for some or all of the time (" + std::to_string(refused) + " sends refused)" : "")

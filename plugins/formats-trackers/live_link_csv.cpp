@@ -125,6 +125,7 @@ ImporterType liveLinkCsvImporter() {
         const double t0 = rows.front().seconds + rows.front().frames / fps;
         long previous = -1;
         std::size_t filled = 0;
+        std::vector<bool> made; // per frame: filled here, not sent by the app
         for (auto& r : rows) {
             const double at = (r.seconds + r.frames / fps - t0) * fps;
             if (!(at < static_cast<double>(limits::frameCount)))
@@ -144,15 +145,18 @@ ImporterType liveLinkCsvImporter() {
                     std::vector<double> mid(columns.size());
                     for (std::size_t c = 0; c < columns.size(); ++c) mid[c] = before[c] + f * (r.values[c] - before[c]);
                     m.rows.push_back(std::move(mid));
+                    made.push_back(true);
                     ++filled;
                 }
             }
             m.rows.push_back(std::move(r.values));
+            made.push_back(false);
             previous = index;
         }
         if (filled && warnings)
             warnings->warn(Error(std::to_string(filled) + (filled == 1 ? " frame" : " frames") + " missing from the take filled in between its neighbours", name));
         ImportedData d;
+        if (filled) d.labels.push_back(gapsTrack(made, fps, "filled: dropped by the app"));
         d.frames = std::move(m);
         return d;
     };

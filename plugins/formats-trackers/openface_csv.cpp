@@ -145,6 +145,7 @@ ImporterType openFaceCsvImporter() {
         m.columns = columns;
         const long first = samples.front().frame, last = samples.back().frame;
         std::size_t gaps = 0, g = 0;
+        std::vector<bool> made; // per frame: filled here, no face tracked
         for (long fr = first; fr <= last; ++fr) {
             while (g + 1 < good.size() && good[g + 1]->frame <= fr) ++g;
             const Sample* a = good[g];
@@ -157,6 +158,7 @@ ImporterType openFaceCsvImporter() {
                 for (std::size_t c = 0; c < row.size(); ++c) row[c] = a->values[c] + k * (b->values[c] - a->values[c]);
             }
             m.rows.push_back(std::move(row));
+            made.push_back(a->frame != fr);
         }
         if (gaps && warnings)
             warnings->warn(Error(std::to_string(gaps) + " frames without a tracked face were filled between the frames around them", name));
@@ -170,6 +172,7 @@ ImporterType openFaceCsvImporter() {
                                  "(a map that says its au-scale brings them to it: docs/mapping.md, \"Action-unit scale\")",
                                  name));
         ImportedData d;
+        if (gaps) d.labels.push_back(gapsTrack(made, fps, "filled: no face tracked"));
         d.frames = std::move(m);
         return d;
     };

@@ -106,6 +106,15 @@ TEST_CASE("broken Live Link Face takes are refused with their line, a skipped fr
     // Frame 3 (the dropped row) lies halfway between frames 2 and 4.
     const auto& rows = d.frames->rows;
     CHECK(rows[3][0] == Approx((rows[2][0] + rows[4][0]) / 2));
+    // …and is marked made up, so calibration passes it by: 3/60 s to 4/60 s.
+    REQUIRE(d.labels.size() == 1);
+    CHECK(d.labels[0].name == "gaps");
+    REQUIRE(d.labels[0].labels.size() == 1);
+    CHECK(d.labels[0].labels[0].start == Approx(3.0 / 60));
+    CHECK(d.labels[0].labels[0].end == Approx(4.0 / 60));
+    CHECK(d.labels[0].labels[0].text == "filled: dropped by the app");
+    // The whole take as it came, nothing made up: no gaps track.
+    CHECK(r.importFile(test::writeFormatLines("whole.csv", lines)).labels.empty());
 }
 
 TEST_CASE("a Live Link Face take that jumps more than a second is refused, not filled") {
@@ -175,6 +184,9 @@ TEST_CASE("OpenFace: failed frames are gaps filled from their neighbours, one fa
     REQUIRE(warnings.warnings().size() == 2);
     CHECK_THAT(warnings.warnings()[0].message(), Catch::Contains("the file tracks 2 faces; face 0 (the first) is read"));
     CHECK_THAT(warnings.warnings()[1].message(), Catch::Contains("1 frames without a tracked face were filled"));
+    // Frame 2 (the second, 40 ms to 80 ms) is marked made up.
+    REQUIRE(d.labels.size() == 1);
+    CHECK(d.labels[0].labels == std::vector<Label>{{0.04, 0.08, "filled: no face tracked"}});
     auto refused = [&](const std::string& name, const std::string& text, const std::string& message) {
         const fs::path f = dir / name;
         test::writeFile(f, text);

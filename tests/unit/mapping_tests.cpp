@@ -253,6 +253,35 @@ TEST_CASE("mapping: rests are calibrated on the first frames, or on a chosen one
     CHECK(live.rests()[1] == Approx(0.4));
 }
 
+TEST_CASE("mapping: a mean rest is of the frames the source sent, not of those an importer filled in, as live") {
+    const Profile profile = testProfile();
+    const MapFile m = mapOf("  <parameter id=\"p\" expr=\"a\" rest=\"mean:3\"/>\n");
+    // At 10 fps: frame 0 sent (0.1), frames 1 and 2 filled (0.5 each, where the tracker lost the
+    // face), frames 3 and 4 sent (0.3, 0.5), frame 5 sent (0.8).
+    ImportedData take;
+    MovieScript frames;
+    frames.fps = 10;
+    frames.columns = {"a"};
+    for (double v : {0.1, 0.5, 0.5, 0.3, 0.5, 0.8}) frames.rows.push_back({v});
+    take.frames = std::move(frames);
+    take.labels.push_back(gapsTrack({false, true, true, false, false, false}, 10, "filled: no face tracked"));
+    REQUIRE(take.labels[0].labels == std::vector<Label>{{0.1, 0.3, "filled: no face tracked"}});
+    // The rest is the mean of 0.1, 0.3 and 0.5 (0.3), not of 0.1, 0.5 and 0.5: p at frame 5 is
+    // 0.8 − 0.3.
+    const ImportedData mapped = applyMap(m, take, profile);
+    CHECK(mapped.frames->rows.at(5).at(0) == Approx(0.5));
+    // Live, the filled frames never arrive: the same rest.
+    Mapper live(m, {"a"}, profile);
+    for (double a : {0.1, 0.3, 0.5}) {
+        live.inputs()[0] = a;
+        live.observe();
+    }
+    CHECK(live.rests()[0] == Approx(0.3));
+    // The gaps track is passed on, so a score shows where the frames were made up.
+    REQUIRE(mapped.labels.size() == 1);
+    CHECK(mapped.labels[0].name == "gaps");
+}
+
 TEST_CASE("mapping: what a source or face lacks is left out with a warning, and a gap rests the parameter") {
     const Profile profile = testProfile();
     MapFile m = mapOf("  <define name=\"s\" expr=\"a + missing\"/>\n"

@@ -95,11 +95,17 @@ ImportedData mapFrames(const MapFile& map, const ImportedData& source, const Pro
         if (warnings)
             warnings->warn(Error("one frame (a still) cannot calibrate the map's rests: they are 0, the source's own zero", map.file));
     }
+    // Only the frames the source really sent calibrate, as live, where a filled frame never
+    // arrives: an importer marks those it filled in its gaps track.
+    const std::vector<bool> made = filledFrames(source.labels, in.frames(), in.fps);
+    std::size_t sent = 0;
     for (std::size_t f = 0; f < in.frames() && !mapper.calibrated(); ++f) {
+        if (made[f]) continue;
         load(f);
         mapper.observe();
+        ++sent;
     }
-    warnUncalibrated(mapper, map, in.frames(), warnings);
+    warnUncalibrated(mapper, map, sent, warnings);
 
     Combiner combiner(mapper, profile, handMade, warnings, map.file);
     MovieScript out;

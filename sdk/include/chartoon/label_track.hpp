@@ -22,4 +22,37 @@ struct CHARTOON_API LabelTrack {
     friend bool operator==(const LabelTrack&, const LabelTrack&) = default;
 };
 
+// The track in which an importer of frames marks the frames it made up (filled between the
+// tracked ones: the tracker lost the face, the app dropped frames): each run of them a label,
+// from its first frame's time to the end of its last. Calibration looks only at the frames
+// the source really sent (docs/mapping.md, "Rests"), and the score shows where they are.
+inline constexpr const char* gapsTrackName = "gaps";
+
+// The gaps track of `filled` (one flag per frame at `fps`), each run labelled `why`; a track
+// with no labels when nothing was filled. Inline: a plugin calls it without a new host symbol.
+inline LabelTrack gapsTrack(const std::vector<bool>& filled, double fps, const std::string& why) {
+    LabelTrack t{gapsTrackName, {}};
+    for (std::size_t f = 0; f < filled.size(); ++f) {
+        if (!filled[f]) continue;
+        std::size_t end = f;
+        while (end < filled.size() && filled[end]) ++end;
+        t.labels.push_back({static_cast<double>(f) / fps, static_cast<double>(end) / fps, why});
+        f = end;
+    }
+    return t;
+}
+
+// Per frame of `frames` at `fps`, whether a gaps track among `tracks` marks it made up.
+inline std::vector<bool> filledFrames(const std::vector<LabelTrack>& tracks, std::size_t frames, double fps) {
+    std::vector<bool> out(frames, false);
+    for (const auto& t : tracks)
+        if (t.name == gapsTrackName)
+            for (const auto& l : t.labels)
+                for (std::size_t f = 0; f < frames; ++f) {
+                    const double at = static_cast<double>(f) / fps;
+                    if (at >= l.start - 1e-9 && at < l.end - 1e-9) out[f] = true;
+                }
+    return out;
+}
+
 } // namespace chartoon
