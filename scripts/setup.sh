@@ -18,6 +18,8 @@ packages=(
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libsamplerate0-dev
   # the web player: WebAssembly from the same C++ (emscripten), and the browser its tests drive
   emscripten nodejs chromium
+  # the web player's TypeScript declarations, compiled by its tests
+  node-typescript
   # the studio
   libwxgtk3.2-dev
   # the score's text, the same glyphs on every machine (its golden picture depends on them)

@@ -312,6 +312,21 @@ TEST_CASE("score: a lip-sync file's mouth track makes the face's mouth speak, in
     CHECK_THAT(c->lastError, Catch::Contains("names no mouth shape or phoneme"));
 }
 
+TEST_CASE("score: a new face is white as the canvas shows it, and a new animation opens showing its first 5 s") {
+    Studio s(fs::path{}); // File ▸ New
+    // Exported, a face with no background is drawn over black in a video: new faces have one.
+    REQUIRE(s.state.document().face().background);
+    CHECK(*s.state.document().face().background == (Colour{255, 255, 255, 255}));
+    ScorePanel* panel = s.frame->score();
+    ScoreCanvas* c = panel->newAnimation();
+    REQUIRE(c);
+    s.frame->showScore();
+    settle(300);
+    const score::ScoreLayout L = c->layout();
+    CHECK(c->view().timeStart == 0);
+    CHECK(L.timeAt(L.staves().x + L.staves().width - 20) == Approx(5).margin(0.05));
+}
+
 TEST_CASE("score: a face whose mouth the shapes do not fit is offered their parameters, or a map of its own; cancelling changes nothing") {
     const fs::path realdata = CHARTOON_REALDATA_DIR;
     REQUIRE(fs::exists(realdata)); // CI always has ../shared
@@ -454,13 +469,30 @@ TEST_CASE("score: a Rhubarb file becomes a label track, a label is dragged and r
     const int rowY = L.labelRows()[0].area.y + L.labelRows()[0].area.height / 2;
     const auto x = [&](double t) { return static_cast<int>(std::lround(c->layout().xAt(t))); };
     wxUIActionSimulator sim;
+    // D (0.05–0.27) dragged by its middle 0.2 s later: C (0.27–0.31) is in its way, and labels
+    // of one track never overlap, so it stays, and nothing is recorded.
     dragTo(sim, c->ClientToScreen(wxPoint(x(0.16), rowY)), c->ClientToScreen(wxPoint(x(0.36), rowY)));
-    // D (0.05–0.27) moved as a whole: 0.24–0.48 is where 0.2 s later snaps (25 fps).
-    const auto& after = c->document().labels()[0].labels;
-    const auto d = std::find_if(after.begin(), after.end(), [](const Label& l) { return l.text == "D"; });
-    REQUIRE(d != after.end());
-    CHECK(d->start == Approx(0.24).margin(1e-9));
-    CHECK(d->end - d->start == Approx(0.22).margin(1e-9));
+    // The track as it is now: every edit replaces the labels.
+    auto labelD = [&]() -> const Label* {
+        for (const Label& l : c->document().labels()[0].labels)
+            if (l.text == "D") return &l;
+        return nullptr;
+    };
+    REQUIRE(labelD());
+    CHECK(labelD()->start == Approx(0.05).margin(1e-9));
+    CHECK(c->document().undoDescription() == "Sound example1.wav");
+    // With C gone, the same drag moves D as a whole until B (0.31 s) stops it: 0.09–0.31.
+    const auto& track0 = c->document().labels()[0].labels;
+    const auto labelC = std::find_if(track0.begin(), track0.end(), [](const Label& l) { return l.text == "C"; });
+    REQUIRE(labelC != track0.end());
+    core::deleteLabels(c->document(), {{0, static_cast<std::size_t>(labelC - track0.begin())}});
+    c->Refresh();
+    settle(100);
+    dragTo(sim, c->ClientToScreen(wxPoint(x(0.16), rowY)), c->ClientToScreen(wxPoint(x(0.36), rowY)));
+    const Label* d = labelD();
+    REQUIRE(d);
+    CHECK(d->start == Approx(0.09).margin(1e-9));
+    CHECK(d->end == Approx(0.31).margin(1e-9));
     CHECK(c->document().undoDescription() == "Move label 'D'");
     // Double-click renames it (the question answered here).
     c->askText = [](const std::string&, const std::string& initial) -> std::optional<std::string> { return initial + "!"; };

@@ -178,6 +178,21 @@ TEST_CASE("lipsync: a map says how the nine shapes drive a mouth of its own, a j
     CHECK(knots(a, "jaw") == Knots{{0, 0}, {0.15, 0}, {0.25, 0.9}, {0.45, 0.9}, {0.55, 0}, {1.1, 0}});
     CHECK(knots(a, "smile") == Knots{{0, 0}, {0.45, 0}, {0.55, -0.6}, {0.975, -0.6}, {1.025, 0}, {1.1, 0}});
 
+    // A constant entry moves nothing: said; a map of nothing but constants is refused.
+    const mapping::MapFile constant = mapping::readMapText(R"(<?xml version="1.0"?>
+<chartoon-map format="1" name="Still">
+  <parameter id="jaw" expr="0.5"/>
+  <parameter id="smile" expr="0.3 * viseme.B"/>
+</chartoon-map>
+)", "still.ctmap");
+    Diagnostics said;
+    visemesFromMap(constant, jawed, &said);
+    REQUIRE(said.warnings().size() == 1);
+    CHECK_THAT(said.warnings()[0].what(), Catch::Contains("still.ctmap") && Catch::Contains("the same in every mouth shape") && Catch::Contains("jaw"));
+    mapping::MapFile onlyConstant = constant;
+    onlyConstant.entries.pop_back();
+    CHECK_THROWS_WITH(visemesFromMap(onlyConstant, jawed), Catch::Contains("every mouth shape gives the face the same pose (jaw)"));
+
     // A map that drives none of the face's parameters from the shapes is refused, named.
     Profile other;
     other.add({"brow", "", "", -1, 0, 1, 0});

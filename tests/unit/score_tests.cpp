@@ -254,20 +254,18 @@ TEST_CASE("score: label tracks are added, retimed, renamed and deleted, one undo
     undoable(d, [&] { r = addLabel(d, t, {0.2, 0.9, "hello"}); });
     CHECK(r == LabelRef{0, 0});
     // A drag of a label is one step, and it keeps the track in time order.
-    r = setLabel(d, r, {1.2, 1.9, "hello"}, "drag label");
-    r = setLabel(d, r, {1.4, 2.1, "hello"}, "drag label");
+    r = setLabel(d, r, {1.5, 2.2, "hello"}, "drag label");
+    r = setLabel(d, r, {1.6, 2.3, "hello"}, "drag label");
     CHECK(r == LabelRef{0, 1});
-    CHECK(d.labels()[0].labels == std::vector<Label>{{1, 1.5, "world"}, {1.4, 2.1, "hello"}});
-    CHECK(d.undoDescription() == "Retime label 'hello'"); // 2.1 − 1.4 is not exactly 0.9 − 0.2
-    setLabel(d, r, {1.5, 2.1, "hello"}, "drag label");
+    CHECK(d.labels()[0].labels == std::vector<Label>{{1, 1.5, "world"}, {1.6, 2.3, "hello"}});
+    setLabel(d, r, {1.7, 2.3, "hello"}, "drag label");
     CHECK(d.undoDescription() == "Retime label 'hello'");
     setLabel(d, r, {1.6, 2.2, "hello"}, "drag label");
-    setLabel(d, r, {1.4, 2.1, "hello"}, "drag label");
     d.breakMerge();
     d.undo();
     CHECK(d.labels()[0].labels == std::vector<Label>{{0.2, 0.9, "hello"}, {1, 1.5, "world"}});
     d.redo();
-    undoable(d, [&] { setLabel(d, {0, 0}, {1, 1.75, "World"}, ""); });
+    undoable(d, [&] { setLabel(d, {0, 0}, {1, 1.55, "World"}, ""); });
     CHECK(d.undoDescription() == "Rename label 'world' to 'World'");
     const std::string before = saved(d);
     CHECK_THROWS_WITH(setLabel(d, {0, 0}, {1, 0.5, "x"}, ""), Catch::Contains("would end before it starts"));
@@ -279,6 +277,41 @@ TEST_CASE("score: label tracks are added, retimed, renamed and deleted, one undo
     CHECK(d.labels().size() == 1);
     undoable(d, [&] { d.setAudio("/tmp/speech.wav"); });
     CHECK(d.audio() == "/tmp/speech.wav");
+}
+
+TEST_CASE("score: labels of one track never overlap: refused when edited, split into tracks when imported") {
+    AnimationDocument d(sample());
+    const std::size_t t = addLabelTrack(d, "words");
+    addLabel(d, t, {1, 1.5, "world"});
+    addLabel(d, t, {0.2, 0.9, "hello"});
+    const std::string before = saved(d);
+    CHECK_THROWS_WITH(addLabel(d, t, {1.2, 1.3, "x"}), Catch::Contains("label 'x' would overlap 'world' (1–1.5 s)"));
+    CHECK_THROWS_WITH(addLabel(d, t, {0.5, 1.2, "x"}), Catch::Contains("would overlap 'hello'"));
+    CHECK_THROWS_WITH(addLabel(d, t, {1.2, 1.2, "x"}), Catch::Contains("would overlap 'world'")); // a point inside a span
+    CHECK_THROWS_WITH(setLabel(d, {t, 0}, {0.5, 1.1, "hello"}), Catch::Contains("label 'hello' would overlap 'world'"));
+    CHECK(saved(d) == before);
+    // Touching is following: 0.9 to 1 fits between them, and a point label at an end.
+    addLabel(d, t, {0.9, 1, "big"});
+    addLabel(d, t, {1.5, 1.5, "!"});
+    CHECK(d.labels()[t].labels.size() == 4);
+    // The room a label has is from the end of the one before to the start of the one after.
+    const LabelTrack& track = d.labels()[t];
+    CHECK(labelRoom(track, 0.95, 1) == std::pair{0.9, 1.0}); // "big" is label 1
+    CHECK(labelRoom(track, 3) == std::pair{1.5, 1e300});
+    CHECK(labelRoom(track, 0.1) == std::pair{0.0, 0.2});
+
+    // Audacity allows overlapping labels: the ones that overlap go to a track of their own.
+    const fs::path f = test::outputDir() / "overlapping.txt";
+    test::writeFile(f, "0\t1\tone\n0.5\t1.5\ttwo\n1\t2\tthree\n1.2\t1.4\tfour\n");
+    AnimationDocument e(AnimationFile{});
+    // "one" and "three" follow one another; "two" overlaps both; "four" (1.2–1.4) overlaps
+    // "three" and "two": three tracks.
+    CHECK(importLabels(e, test::plugins(), f) == 3);
+    REQUIRE(e.labels().size() == 3);
+    CHECK(e.labels()[0].labels == std::vector<Label>{{0, 1, "one"}, {1, 2, "three"}});
+    CHECK(e.labels()[1].labels == std::vector<Label>{{0.5, 1.5, "two"}});
+    CHECK(e.labels()[2].labels == std::vector<Label>{{1.2, 1.4, "four"}});
+    CHECK(e.labels()[1].name == e.labels()[0].name + " 2");
 }
 
 TEST_CASE("score: label tracks are imported from Rhubarb and Papagayo files and go out as Audacity labels") {

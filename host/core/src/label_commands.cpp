@@ -44,7 +44,27 @@ void checkLabel(const Label& l) {
 
 std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
 
+bool overlap(const Label& a, const Label& b) { return a.start < b.end && b.start < a.end; }
+
+void checkNoOverlap(const LabelTrack& t, const Label& l, std::size_t except) {
+    for (std::size_t i = 0; i < t.labels.size(); ++i)
+        if (i != except && overlap(t.labels[i], l))
+            throw Error("label " + inQuotes(l.text) + " would overlap " + inQuotes(t.labels[i].text) + " (" + formatNumber(t.labels[i].start) + "–" +
+                        formatNumber(t.labels[i].end) + " s): labels of one track follow one another; put it in another track");
+}
+
 } // namespace
+
+std::pair<double, double> labelRoom(const LabelTrack& track, double around, std::size_t except) {
+    double lo = 0, hi = 1e300;
+    for (std::size_t i = 0; i < track.labels.size(); ++i) {
+        if (i == except) continue;
+        const Label& o = track.labels[i];
+        if (o.end <= around) lo = std::max(lo, o.end);
+        else if (o.start >= around) hi = std::min(hi, o.start);
+    }
+    return {lo, hi};
+}
 
 std::size_t addLabelTrack(AnimationDocument& doc, const std::string& name) {
     auto tracks = doc.labels();
@@ -81,6 +101,7 @@ LabelRef addLabel(AnimationDocument& doc, std::size_t track, Label label) {
     auto tracks = doc.labels();
     checkTrack(tracks, track);
     auto& t = tracks[track];
+    checkNoOverlap(t, label, SIZE_MAX);
     const std::size_t at = placeOf(t, label);
     t.labels.insert(t.labels.begin() + static_cast<std::ptrdiff_t>(at), label);
     doc.breakMerge();
@@ -95,6 +116,7 @@ LabelRef setLabel(AnimationDocument& doc, LabelRef ref, Label label, const std::
     auto& t = tracks[ref.track];
     if (ref.index >= t.labels.size()) throw Error("label track " + inQuotes(t.name) + " has no label " + std::to_string(ref.index + 1));
     const Label old = t.labels[ref.index];
+    checkNoOverlap(t, label, ref.index);
     t.labels.erase(t.labels.begin() + static_cast<std::ptrdiff_t>(ref.index));
     const std::size_t at = placeOf(t, label);
     t.labels.insert(t.labels.begin() + static_cast<std::ptrdiff_t>(at), label);
@@ -125,19 +147,34 @@ std::size_t importLabels(AnimationDocument& doc, const Registry& registry, const
     ImportedData d = registry.importFile(file, &warnings);
     if (d.labels.empty()) throw Error("it has no labels (" + std::string(d.frames ? "frames" : "knots") + " only)", file.string());
     auto tracks = doc.labels();
+    std::size_t added = 0;
     for (auto& t : d.labels) {
         std::stable_sort(t.labels.begin(), t.labels.end(), [](const Label& x, const Label& y) {
             return x.start < y.start || (x.start == y.start && x.end < y.end);
         });
-        t.name = uniqueTrackName(tracks, t.name);
-        tracks.push_back(std::move(t));
+        // Each label into the first of the file's tracks of this name where it overlaps none.
+        std::vector<LabelTrack> split;
+        for (auto& l : t.labels) {
+            auto fits = std::find_if(split.begin(), split.end(), [&](const LabelTrack& s) { return s.labels.empty() || s.labels.back().end <= l.start; });
+            if (fits == split.end()) {
+                split.push_back({t.name, {}});
+                fits = split.end() - 1;
+            }
+            fits->labels.push_back(std::move(l));
+        }
+        if (split.empty()) split.push_back({t.name, {}});
+        for (auto& s : split) {
+            s.name = uniqueTrackName(tracks, s.name);
+            tracks.push_back(std::move(s));
+            ++added;
+        }
     }
     try {
         checkLabelTracks(tracks);
     } catch (const Error& e) {
         throw Error(e.message(), file.string());
     }
-    const std::size_t n = d.labels.size();
+    const std::size_t n = added;
     doc.breakMerge();
     doc.replaceLabels(std::move(tracks), "Import labels from " + file.filename().string());
     return n;

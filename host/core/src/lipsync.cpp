@@ -89,7 +89,9 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
         }
         prefixes = {o.prefix};
     }
-    if (prefixes.empty()) throw Error("the mouth shapes fit no part of the face (" + whyNoFit(visemes.shapes.at("A")) + ")");
+    if (prefixes.empty())
+        throw Error("the mouth shapes fit no part of the face (" + whyNoFit(visemes.shapes.at("A")) +
+                    "): give its mouth those parameters, or say how the shapes drive its own with a map of viseme.A … viseme.X (chartoon lipsync --map, docs/lipsync.md)");
 
     // Every parameter any shape drives.
     std::vector<std::string> params;

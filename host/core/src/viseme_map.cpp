@@ -3,6 +3,7 @@
 #include <chartoon/error.hpp>
 #include <chartoon/mapping/mapper.hpp>
 
+#include <algorithm>
 #include <optional>
 
 namespace chartoon::core {
@@ -33,6 +34,21 @@ VisemeSet visemesFromMap(const mapping::MapFile& map, const Profile& profile, Di
             pose.targets.push_back({profile.parameters()[p].id, profile.parameters()[p].clamp(values.at(p))});
         out.shapes.emplace(visemeNames()[s], std::move(pose));
     }
+    // An entry that gives every shape the same value (a constant, a typing mistake in a
+    // channel's name) moves nothing as the mouth speaks: said, and refused when none moves.
+    const auto& first = out.shapes.at(visemeNames().front()).targets;
+    std::string still;
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+        const bool same = std::all_of(out.shapes.begin(), out.shapes.end(), [&](const auto& s) { return s.second.targets[i].value == first[i].value; });
+        if (!same) ++moving;
+        else still += (still.empty() ? "" : ", ") + first[i].parameter;
+    }
+    if (moving == 0)
+        throw Error("every mouth shape gives the face the same pose (" + still + "): its expressions do not read the shapes' channels, viseme.A … viseme.X",
+                    map.file.empty() ? map.name : map.file);
+    if (!still.empty() && warnings)
+        warnings->warn(Error("the same in every mouth shape, so they do not move as it speaks: " + still, map.file.empty() ? map.name : map.file));
     return out;
 }
 

@@ -182,14 +182,26 @@ void MainFrame::autosaveNow() {
     }
 }
 
+namespace {
+
+// A new face is white, as the canvas shows it: exported over nothing it would be drawn over
+// black in a video, which has no transparency. A designer who wants none says so (Properties).
+Face newFace() {
+    Face f;
+    f.background = Colour{255, 255, 255, 255};
+    return f;
+}
+
+} // namespace
+
 bool MainFrame::open(const std::filesystem::path& file) {
     Diagnostics warnings;
     try {
-        core::Document doc = file.empty() ? core::Document(Face{}) : core::Document::open(file, state_.registry(), &warnings);
+        core::Document doc = file.empty() ? core::Document(newFace()) : core::Document::open(file, state_.registry(), &warnings);
         state_.setDocument(std::move(doc));
     } catch (const Error& e) {
         showError(e.what());
-        if (!state_.hasDocument()) state_.setDocument(core::Document(Face{}));
+        if (!state_.hasDocument()) state_.setDocument(core::Document(newFace()));
         return false;
     }
     if (!file.empty()) history_.AddFileToHistory(wxString::FromUTF8(std::filesystem::absolute(file).string()));

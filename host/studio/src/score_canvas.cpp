@@ -40,9 +40,27 @@ ScoreCanvas::ScoreCanvas(wxWindow* parent, const Registry& registry, core::Anima
     // Before the menus' accelerators: with the score focused, Ctrl+Z and Delete are the score's.
     Bind(wxEVT_CHAR_HOOK, &ScoreCanvas::key, this);
     Bind(wxEVT_SIZE, [this](wxSizeEvent& e) {
+        // The first real size: the time span asked for (a new animation's first 5 s).
+        if (showSeconds_ > 0 && e.GetSize().x > 200) {
+            const ScoreLayout L = layout();
+            view_.timeStart = 0;
+            view_.pixelsPerSecond = std::max(1.0, (L.staves().width - 20) / showSeconds_);
+            showSeconds_ = 0;
+        }
         Refresh();
         e.Skip();
     });
+}
+
+void ScoreCanvas::showFirstSeconds(double seconds) {
+    showSeconds_ = seconds;
+    if (GetClientSize().x > 200) {
+        const ScoreLayout L = layout();
+        view_.timeStart = 0;
+        view_.pixelsPerSecond = std::max(1.0, (L.staves().width - 20) / seconds);
+        showSeconds_ = 0;
+        Refresh();
+    }
 }
 
 void ScoreCanvas::setProfile(const Profile* profile) {
@@ -460,6 +478,17 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
             if (labelEdge_ <= 0) l.start = std::max(0.0, labelFrom_.start + dt);
             if (labelEdge_ >= 0) l.end = labelEdge_ == 0 ? l.start + (labelFrom_.end - labelFrom_.start) : std::max(l.start, labelFrom_.end + dt);
             if (labelEdge_ < 0) l.start = std::min(l.start, l.end);
+            // Its neighbours stop it: labels of one track never overlap.
+            const auto& track = doc_.labels()[grabbedLabel_.track];
+            const auto [lo, hi] = core::labelRoom(track, (labelFrom_.start + labelFrom_.end) / 2, grabbedLabel_.index);
+            const double length = labelFrom_.end - labelFrom_.start;
+            if (labelEdge_ == 0) {
+                if (l.start < lo) l.start = lo, l.end = lo + length;
+                if (l.end > hi) l.end = hi, l.start = std::max(lo, hi - length);
+            } else {
+                l.start = std::clamp(l.start, lo, std::min(hi, l.end));
+                l.end = std::clamp(l.end, std::max(lo, l.start), hi);
+            }
             run([&] {
                 grabbedLabel_ = core::setLabel(doc_, grabbedLabel_, l, "score-label-" + std::to_string(dragSerial_));
                 labels_ = {grabbedLabel_};

@@ -61,6 +61,9 @@ public:
     void undo();
     void redo();
     void fitAll();
+    // Shows [0, seconds] across the staves, now or, before the score has its size, when it
+    // gets it (a new animation opens showing its first 5 s).
+    void showFirstSeconds(double seconds);
     void fitSlice();
     void zoomTime(double factor, double aroundX);
     // Runs an operator on the slice (or the whole animation) with the given arguments.
@@ -86,6 +89,7 @@ public:
     Animation* clip = nullptr;
 
 private:
+    double showSeconds_ = 0; // > 0: the span to show once the score is sized
     void paint(wxPaintEvent&);
     void render(wxImage& out, int w, int h);
     void mouse(wxMouseEvent& e);

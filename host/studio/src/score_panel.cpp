@@ -131,7 +131,11 @@ void ScorePanel::preview(double t) {
 ScoreCanvas* ScorePanel::newAnimation() {
     AnimationFile f;
     f.animation.name = "animation";
-    return add(core::AnimationDocument(std::move(f)));
+    ScoreCanvas* c = add(core::AnimationDocument(std::move(f)));
+    // Empty, it would show 10 s at the default zoom: the first seconds of a take are where
+    // one starts.
+    if (c) c->showFirstSeconds(5);
+    return c;
 }
 
 ScoreCanvas* ScorePanel::openAnimation(const std::filesystem::path& file) {
@@ -704,10 +708,19 @@ bool ScorePanel::exportVideo(const std::filesystem::path& file, double fps, bool
     try {
         const ExporterType& type = player::chooseExporter(state_.registry(), file, false);
         if (type.takesAudio && !c->document().audio().empty()) o.audio = c->document().audio();
-        player::exportToFile(state_.registry(), face, source, o, file, [&](std::size_t done, std::size_t total) {
-            if (progress && !progress->Update(static_cast<int>(done * 100 / std::max<std::size_t>(1, total)))) throw Error("the export was cancelled");
+        const player::ExportSummary done = player::exportToFile(state_.registry(), face, source, o, file, [&](std::size_t n, std::size_t total) {
+            if (progress && !progress->Update(static_cast<int>(n * 100 / std::max<std::size_t>(1, total)))) throw Error("the export was cancelled");
         }, &type);
-        if (onStatus) onStatus("wrote the video " + file.string() + (o.audio.empty() ? "" : ", with the sound"));
+        // As the command line does: a face without a background in a format without
+        // transparency is drawn over black, and the user should hear it before opening the file.
+        const bool overBlack = done.written.find("drawn over black") != std::string::npos;
+        if (overBlack && !quiet)
+            wxMessageBox(wxString::FromUTF8("The face has no background and " + file.filename().string() +
+                                            " cannot be transparent: it is drawn over black. Give the face a background (Properties, with "
+                                            "nothing selected) or export to a format with transparency (WebM, GIF, PNG frames)."),
+                         "Export", wxOK | wxICON_WARNING, this);
+        if (onStatus)
+            onStatus("wrote the video " + file.string() + (o.audio.empty() ? "" : ", with the sound") + (overBlack ? "; drawn over black: the face has no background" : ""));
         return true;
     } catch (const Error& e) {
         showError(e.what());

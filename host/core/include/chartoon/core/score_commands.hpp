@@ -72,12 +72,20 @@ std::size_t addLabelTrack(AnimationDocument& doc, const std::string& name);
 void renameLabelTrack(AnimationDocument& doc, std::size_t track, const std::string& name);
 void removeLabelTrack(AnimationDocument& doc, std::size_t track);
 // Kept in time order; returns where it went.
+// Labels of one track follow one another: one that would overlap another (they may touch) is
+// refused, naming the other.
 LabelRef addLabel(AnimationDocument& doc, std::size_t track, Label label);
-// Moves, retimes or renames a label (refused when it would start before 0 or end before it starts).
+// Moves, retimes or renames a label (refused when it would start before 0, end before it
+// starts or overlap another of its track).
 LabelRef setLabel(AnimationDocument& doc, LabelRef at, Label label, const std::string& mergeKey = {});
+// The span a label may take without overlapping the others of its track (all but `except`):
+// from the end of the last one before `around` to the start of the first one after it.
+std::pair<double, double> labelRoom(const LabelTrack& track, double around, std::size_t except = SIZE_MAX);
 void deleteLabels(AnimationDocument& doc, const std::vector<LabelRef>& labels);
 // Adds every label track of a file any importer reads (Audacity labels, Rhubarb, Papagayo,
-// …) as one step; returns how many. Refused when the file has no labels.
+// …) as one step; returns how many. Refused when the file has no labels. A file's track whose
+// labels overlap (Audacity allows it) is split: the overlapping ones go to a track of their own
+// ("words 2"), so that no track overlaps.
 std::size_t importLabels(AnimationDocument& doc, const Registry& registry, const std::filesystem::path& file);
 // Audacity's label text: "start<TAB>end<TAB>text" a line, seconds.
 std::string audacityLabelText(const LabelTrack& track);
