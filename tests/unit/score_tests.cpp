@@ -279,6 +279,19 @@ TEST_CASE("score: label tracks are added, retimed, renamed and deleted, one undo
     CHECK(d.audio() == "/tmp/speech.wav");
 }
 
+TEST_CASE("score: a gesture's value is the decimal a pixel tells apart, written as the user meant it") {
+    // A staff of 2 units over 38 pixels: 0.0526 a pixel, so hundredths.
+    CHECK(roundToPixel(1.0899999999999999, 2.0 / 38) == 1.09);
+    CHECK(formatNumber(roundToPixel(1.0899999999999999, 2.0 / 38)) == "1.09");
+    CHECK(formatNumber(roundToPixel(0.68421052631, 2.0 / 38)) == "0.68");
+    // A face at 1.33 screen pixels a unit: whole units; zoomed to 20×, hundredths.
+    CHECK(roundToPixel(200.0375939849623, 1 / 1.33) == 200);
+    CHECK(formatNumber(roundToPixel(200.0375939849623, 1 / 20.0)) == "200.04");
+    // Zoomed far out (12 units a pixel): tens.
+    CHECK(roundToPixel(187.3, 12) == 190);
+    CHECK(roundToPixel(-0.333333, 0.004) == -0.333);
+}
+
 TEST_CASE("score: labels of one track never overlap: refused when edited, split into tracks when imported") {
     AnimationDocument d(sample());
     const std::size_t t = addLabelTrack(d, "words");

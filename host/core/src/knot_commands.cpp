@@ -67,6 +67,19 @@ double snapTime(double t, double fps) {
 
 double snapValue(const Parameter* p, double v) { return p ? p->quantize(v) : v; }
 
+double roundToPixel(double v, double perPixel) {
+    if (!(perPixel > 0) || !std::isfinite(v)) return v;
+    const int digits = static_cast<int>(std::floor(std::log10(perPixel)));
+    // Dividing by a whole power of ten gives the double nearest the decimal; multiplying by a
+    // fraction (0.01) would not.
+    if (digits < 0) {
+        const double scale = std::pow(10.0, -std::max(digits, -12));
+        return std::round(v * scale) / scale;
+    }
+    const double unit = std::pow(10.0, digits);
+    return std::round(v / unit) * unit;
+}
+
 KnotRef addKnot(AnimationDocument& doc, const Profile* profile, const std::string& parameter, Knot k, const std::string& mergeKey) {
     if (parameter.empty()) throw Error("a knot needs a channel");
     checkFinite(k);

@@ -2,6 +2,7 @@
 #include "master_dialog.hpp"
 
 #include <chartoon/cairo_renderer.hpp>
+#include <chartoon/core/score_commands.hpp>
 #include <chartoon/wx/raster_to_wx.hpp>
 #include <chartoon/plugin_call.hpp>
 #include <chartoon/xml.hpp>
@@ -72,8 +73,14 @@ void FaceCanvas::fit() {
 }
 
 Point FaceCanvas::snapped(Point p) const {
-    if (!snap || overlay_.gridStep <= 0) return p;
-    return {std::round(p.x / overlay_.gridStep) * overlay_.gridStep, std::round(p.y / overlay_.gridStep) * overlay_.gridStep};
+    if (snap && overlay_.gridStep > 0)
+        return {std::round(p.x / overlay_.gridStep) * overlay_.gridStep, std::round(p.y / overlay_.gridStep) * overlay_.gridStep};
+    // No more digits than a pixel tells apart: whole units at 1:1, tenths zoomed in beyond 10×,
+    // so a dragged point is saved as 200, not 200.0375939849623.
+    const Affine v = view();
+    const double scale = std::sqrt(std::abs(v.a * v.d - v.b * v.c));
+    if (!(scale > 0)) return p;
+    return {core::roundToPixel(p.x, 1 / scale), core::roundToPixel(p.y, 1 / scale)};
 }
 
 void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {

@@ -85,8 +85,7 @@ double ScoreCanvas::valueUnder(const ScoreLayout& L, const score::Staff& s, doub
     if (p && p->step > 0) return core::snapValue(p, v);
     // No more digits than a pixel tells apart: 2 units over 38 pixels is 0.01s, not 0.6842105….
     const double perPixel = (s.max - s.min) / std::max(1, s.area.height - 14);
-    const double unit = std::pow(10.0, std::floor(std::log10(std::max(perPixel, 1e-12))));
-    return std::clamp(std::round(v / unit) * unit, s.min, s.max);
+    return std::clamp(core::roundToPixel(v, perPixel), s.min, s.max);
 }
 
 void ScoreCanvas::tellPointer(const ScoreLayout& L, wxPoint p) {

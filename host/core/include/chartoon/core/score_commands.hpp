@@ -30,6 +30,9 @@ struct KnotRef {
 double snapTime(double t, double fps);
 // Clamped to the parameter's range and snapped to its granularity; unchanged without one.
 double snapValue(const Parameter* p, double v);
+// What a gesture meant: v to the power of ten at or below `perPixel` (what one pixel tells
+// apart), as the nearest double to that decimal, so files read 1.09, not 1.0900000000000001.
+double roundToPixel(double v, double perPixel);
 
 // Adds a knot (value clamped to the range), after any already at its time: a second knot at
 // one time makes a jump. Returns where it went.
