@@ -10,6 +10,7 @@
 #include "palette_panel.hpp"
 #include "parameters_panel.hpp"
 #include "properties_panel.hpp"
+#include "score_panel.hpp"
 #include "studio_gui_support.hpp"
 #include "test_support.hpp"
 
@@ -20,6 +21,8 @@
 #include <chartoon/xml.hpp>
 
 #include <wx/app.h>
+#include <wx/config.h>
+#include <wx/infobar.h>
 #include <wx/image.h>
 #include <wx/propgrid/propgrid.h>
 #include <wx/slider.h>
@@ -571,6 +574,77 @@ TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, n
         CHECK(std::abs(g[c] - (n[c] + (a[c] - n[c]) / 4.0)) <= 3);
     }
     CHECK(a != n); // the picture differs from what is behind it there
+}
+
+TEST_CASE("studio: a closed panel comes back from View, Panels; Reset layout; an info bar lies over the canvas, whole") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    wxMenuBar* bar = s.frame->GetMenuBar();
+    // The menu's entry, as a person finds it: View ▸ Panels ▸ Layers.
+    const int layersItem = bar->FindMenuItem("View", "Layers");
+    REQUIRE(layersItem != wxNOT_FOUND);
+    auto choose = [&](int id) {
+        wxCommandEvent e(wxEVT_MENU, id);
+        s.frame->GetEventHandler()->ProcessEvent(e);
+        settle(150);
+    };
+    // Closed by its close button (the pane hides), then brought back from the menu.
+    s.frame->showPane("layers", false);
+    settle(100);
+    REQUIRE_FALSE(s.frame->paneShown("layers"));
+    choose(layersItem);
+    CHECK(s.frame->paneShown("layers"));
+    CHECK(s.frame->layers()->IsShownOnScreen());
+    // Reset layout: every pane where it was at first (the score hidden until it is wanted).
+    s.frame->showPane("palette", false);
+    s.frame->showPane("properties", false);
+    s.frame->showScore();
+    settle(100);
+    const int resetItem = bar->FindMenuItem("View", "Reset layout");
+    REQUIRE(resetItem != wxNOT_FOUND);
+    choose(resetItem);
+    for (const char* p : {"palette", "layers", "parameters", "properties"}) {
+        INFO(p);
+        CHECK(s.frame->paneShown(p));
+    }
+    CHECK_FALSE(s.frame->paneShown("score"));
+
+    // A problem's info bar does not push the drawing down under the pointer, and a long one
+    // is shown whole.
+    const wxPoint before = s.frame->canvas()->GetScreenPosition();
+    std::string longMessage = "/a/long/path/to/a/map/that/does/not/fit.ctmap: none of the map's 3 entries fits this source and face";
+    for (int i = 0; i < 4; ++i) longMessage += " (mouth.open: not a parameter of the face; mouth.wide: not a parameter of the face)";
+    s.frame->showError(longMessage);
+    settle(300);
+    CHECK(s.frame->canvas()->GetScreenPosition() == before);
+    wxInfoBar* info = s.frame->infoBar();
+    REQUIRE(info->IsShown());
+    CHECK(info->GetScreenPosition().y <= before.y + 1); // over the canvas's top
+    CHECK(info->GetSize().y >= info->GetBestHeight(info->GetSize().x));
+    CHECK(info->GetSize().x >= s.frame->canvas()->GetSize().x - 1);
+}
+
+TEST_CASE("studio: a layout saved on a bigger screen is made to fit this one") {
+    // Left by a session on a 4K screen: the score 1600 pixels tall, the right panels 1200 wide.
+    wxConfig::Get()->Write("/layout/perspective", "layout2|name=canvas;caption=;state=768;dir=5;layer=0;row=0;pos=0;prop=100000;bestw=-1;besth=-1;minw=-1;minh=-1;maxw=-1;maxh=-1;floatx=-1;floaty=-1;floatw=-1;floath=-1|"
+        "name=score;caption=Animation Editor: the score;state=2044;dir=3;layer=0;row=0;pos=0;prop=100000;bestw=900;besth=320;minw=300;minh=220;maxw=-1;maxh=-1;floatx=-1;floaty=-1;floatw=-1;floath=-1|"
+        "name=parameters;caption=Parameters;state=2044;dir=2;layer=0;row=0;pos=0;prop=100000;bestw=340;besth=400;minw=-1;minh=-1;maxw=-1;maxh=-1;floatx=-1;floaty=-1;floatw=-1;floath=-1|"
+        "name=properties;caption=Properties;state=2044;dir=2;layer=0;row=0;pos=1;prop=100000;bestw=340;besth=300;minw=-1;minh=-1;maxw=-1;maxh=-1;floatx=-1;floaty=-1;floatw=-1;floath=-1|"
+        "name=palette;caption=Components;state=2044;dir=4;layer=0;row=0;pos=0;prop=100000;bestw=300;besth=400;minw=240;minh=200;maxw=-1;maxh=-1;floatx=5000;floaty=3000;floatw=300;floath=400|"
+        "name=layers;caption=Layers;state=2044;dir=4;layer=0;row=0;pos=1;prop=100000;bestw=300;besth=300;minw=-1;minh=-1;maxw=-1;maxh=-1;floatx=-1;floaty=-1;floatw=-1;floath=-1|"
+        "dock_size(5,0,0)=10|dock_size(3,0,0)=1600|dock_size(2,0,0)=1200|dock_size(4,0,0)=302|");
+    wxConfig::Get()->Flush();
+    {
+        Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+        s.frame->showScore();
+        settle(300);
+        // The screen here is 1400×900: the score at most a third of its height, the right
+        // panels a quarter of its width, and the canvas keeps room to draw.
+        CHECK(s.frame->score()->GetSize().y <= 900 / 3 + 40);
+        CHECK(s.frame->parameters()->GetSize().x <= 1400 / 4 + 10);
+        CHECK(s.frame->canvas()->GetSize().x >= 400);
+        CHECK(s.frame->canvas()->GetSize().y >= 200);
+    }
+    wxConfig::Get()->DeleteEntry("/layout/perspective");
 }
 
 TEST_CASE("studio: panels update from what changed: a drag rebuilds none of them") {

@@ -15,6 +15,7 @@
 #include <chartoon/xml.hpp>
 
 #include <wx/config.h>
+#include <wx/display.h>
 #include <wx/dnd.h>
 #include <wx/filedlg.h>
 #include <wx/infobar.h>
@@ -62,8 +63,21 @@ enum Id {
     IdAnimClose,
     IdAnimUndo,
     IdAnimRedo,
+    IdPanePalette, // View ▸ Panels, in panes() order
+    IdPaneLayers,
+    IdPaneParameters,
+    IdPaneProperties,
+    IdPaneScore,
+    IdResetLayout,
     IdAnimRecent, // and the 8 after it
 };
+
+// The panes View ▸ Panels brings back, with their menu entries.
+const std::vector<std::pair<const char*, const char*>>& panes() {
+    static const std::vector<std::pair<const char*, const char*>> p{
+        {"palette", "&Components"}, {"layers", "&Layers"}, {"parameters", "&Parameters"}, {"properties", "P&roperties"}, {"score", "&Animation Editor"}};
+    return p;
+}
 
 // Palette items dropped on the canvas are inserted where they land.
 class CanvasDrop : public wxTextDropTarget {
@@ -87,11 +101,16 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     aui_.SetManagedWindow(this);
     auto* centre = new wxPanel(this);
     auto* sizer = new wxBoxSizer(wxVERTICAL);
-    info_ = new wxInfoBar(centre);
     canvas_ = new FaceCanvas(centre, state_);
-    sizer->Add(info_, 0, wxEXPAND);
+    // The info bar lies over the canvas's top, outside the sizer: shown or dismissed, it does
+    // not move the drawing under the pointer.
+    info_ = new wxInfoBar(centre);
     sizer->Add(canvas_, 1, wxEXPAND);
     centre->SetSizer(sizer);
+    centre->Bind(wxEVT_SIZE, [this](wxSizeEvent& e) {
+        placeInfo();
+        e.Skip();
+    });
     parameters_ = new ParametersPanel(this, state_);
     properties_ = new PropertiesPanel(this, state_);
     layers_ = new LayersPanel(this, state_);
@@ -102,10 +121,13 @@ MainFrame::MainFrame(StudioState& state, const std::filesystem::path& file)
     aui_.AddPane(layers_, wxAuiPaneInfo().Name("layers").Caption("Layers").Left().BestSize(300, 300));
     aui_.AddPane(parameters_, wxAuiPaneInfo().Name("parameters").Caption("Parameters: at neutral (a slider starts Test Mode)").Right().BestSize(340, 400));
     aui_.AddPane(properties_, wxAuiPaneInfo().Name("properties").Caption("Properties").Right().BestSize(340, 300));
-    aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 420).MinSize(300, 260).Hide());
-    // The panes as the user left them last time (the score's height among them).
+    aui_.AddPane(score_, wxAuiPaneInfo().Name("score").Caption("Animation Editor: the score").Bottom().BestSize(900, 320).MinSize(300, 220).Hide());
+    defaultLayout_ = aui_.SavePerspective();
+    // The panes as the user left them last time (the score's height among them), brought onto
+    // this screen if it was left on a bigger one.
     wxString perspective;
     if (wxConfig::Get()->Read("/layout/perspective", &perspective) && !perspective.empty()) aui_.LoadPerspective(perspective, false);
+    fitLayoutToScreen();
     aui_.Update();
     canvas_->SetDropTarget(new CanvasDrop(canvas_, palette_));
 
@@ -168,6 +190,53 @@ MainFrame::~MainFrame() {
 void MainFrame::showError(const std::string& message) {
     lastError_ = message;
     info_->ShowMessage(wxString::FromUTF8(message), wxICON_WARNING);
+    placeInfo();
+}
+
+void MainFrame::placeInfo() {
+    if (!info_ || !info_->IsShown()) return;
+    wxWindow* centre = info_->GetParent();
+    // As tall as its text needs at the canvas's width, so that a long message is not cut.
+    const int width = centre->GetClientSize().x;
+    const int height = std::min(info_->GetBestHeight(width), std::max(40, centre->GetClientSize().y / 2));
+    info_->SetSize(0, 0, width, height);
+    info_->Raise();
+}
+
+void MainFrame::resetLayout() {
+    aui_.LoadPerspective(defaultLayout_, false);
+    aui_.Update();
+}
+
+void MainFrame::fitLayoutToScreen() {
+    const wxRect screen = wxDisplay(static_cast<unsigned>(std::max(0, wxDisplay::GetFromWindow(this)))).GetClientArea();
+    wxAuiPaneInfoArray& all = aui_.GetAllPanes();
+    for (std::size_t i = 0; i < all.GetCount(); ++i) {
+        wxAuiPaneInfo& p = all.Item(i);
+        // A pane left floating beyond this screen's edges comes back to its dock.
+        if (p.IsFloating() && !screen.Contains(wxRect(p.floating_pos, wxSize(std::max(1, std::min(p.floating_size.x, 60)), 20)))) p.Dock();
+    }
+    // Docks no bigger than a share of this screen: a score a third of its height, side panels
+    // a quarter of its width each (they were sized on the screen they were left on).
+    wxString layout = aui_.SavePerspective();
+    bool changed = false;
+    wxString out;
+    for (const wxString& part : wxSplit(layout, '|')) {
+        wxString piece = part;
+        if (part.StartsWith("dock_size(")) {
+            const int close = part.Find(')');
+            long dir = 0, size = 0;
+            part.Mid(10, 1).ToLong(&dir);
+            part.Mid(close + 2).ToLong(&size);
+            const long most = dir == wxAUI_DOCK_BOTTOM || dir == wxAUI_DOCK_TOP ? screen.height / 3 : screen.width / 4;
+            if (size > most) {
+                piece = part.Left(close + 2) + wxString::Format("%ld", most);
+                changed = true;
+            }
+        }
+        out += (out.empty() ? "" : "|") + piece;
+    }
+    if (changed) aui_.LoadPerspective(out, false);
 }
 
 std::filesystem::path MainFrame::autosaveFile() const { return autosavePath(state_.document().file(), ".ctface"); }
@@ -276,13 +345,16 @@ bool MainFrame::confirmDiscard() {
     return true;
 }
 
-void MainFrame::showScore() {
-    wxAuiPaneInfo& pane = aui_.GetPane("score");
-    if (!pane.IsShown()) {
-        pane.Show();
-        aui_.Update();
-    }
+void MainFrame::showScore() { showPane("score", true); }
+
+void MainFrame::showPane(const wxString& name, bool show) {
+    wxAuiPaneInfo& pane = aui_.GetPane(name);
+    if (!pane.IsOk() || pane.IsShown() == show) return;
+    pane.Show(show);
+    aui_.Update();
 }
+
+bool MainFrame::paneShown(const wxString& name) { return aui_.GetPane(name).IsShown(); }
 
 void MainFrame::onClose(wxCloseEvent& e) {
     if (e.CanVeto() && (!confirmDiscard() || !score_->confirmDiscardAll())) {
@@ -357,6 +429,11 @@ void MainFrame::buildMenus() {
     view->AppendCheckItem(IdRanges, "Show &ranges")->Check(true);
     view->AppendCheckItem(IdSkeletons, "Show s&keletons")->Check(true);
     view->AppendCheckItem(IdKinds, "Show &point kinds")->Check(true);
+    view->AppendSeparator();
+    auto* panels = new wxMenu;
+    for (std::size_t i = 0; i < panes().size(); ++i) panels->AppendCheckItem(IdPanePalette + static_cast<int>(i), panes()[i].second);
+    view->AppendSubMenu(panels, "&Panels");
+    view->Append(IdResetLayout, "&Reset layout");
     auto* tools = new wxMenu;
     tools->Append(IdToolSelect, "&Select\tEsc");
     tools->Append(IdToolPolygon, "Draw a &polygon (click points, double-click to end)\tP");
@@ -452,6 +529,15 @@ void MainFrame::buildMenus() {
     on(IdZoomIn, [this] { canvas_->zoomBy(1.25); });
     on(IdZoomOut, [this] { canvas_->zoomBy(0.8); });
     on(IdFit, [this] { canvas_->fit(); });
+    for (std::size_t i = 0; i < panes().size(); ++i)
+        on(IdPanePalette + static_cast<int>(i), [this, i] { showPane(panes()[i].first, !aui_.GetPane(panes()[i].first).IsShown()); });
+    on(IdResetLayout, [this] { resetLayout(); });
+    // The Panels entries are ticked for the panes shown, however they were closed.
+    Bind(wxEVT_MENU_OPEN, [this](wxMenuEvent& e) {
+        if (wxMenuBar* menus = GetMenuBar())
+            for (std::size_t i = 0; i < panes().size(); ++i) menus->Check(IdPanePalette + static_cast<int>(i), aui_.GetPane(panes()[i].first).IsShown());
+        e.Skip();
+    });
     on(IdGrid, [this] { canvas_->overlay().grid = GetMenuBar()->IsChecked(IdGrid); canvas_->Refresh(); });
     on(IdSnap, [this] { canvas_->snap = GetMenuBar()->IsChecked(IdSnap); });
     on(IdRanges, [this] { canvas_->overlay().ranges = GetMenuBar()->IsChecked(IdRanges); canvas_->Refresh(); });

@@ -32,6 +32,12 @@ public:
     LayersPanel* layers() { return layers_; }
     ScorePanel* score() { return score_; }
     void showScore();
+    // View ▸ Panels: a pane by name ("palette", "layers", "parameters", "properties", "score").
+    void showPane(const wxString& name, bool show);
+    bool paneShown(const wxString& name);
+    // View ▸ Reset layout: every pane where it was on the first start.
+    void resetLayout();
+    wxInfoBar* infoBar() { return info_; }
     wxString paneCaption(const wxString& pane) { return aui_.GetPane(pane).caption; }
     // Opens a face; problems are shown, the current document stays as it was.
     bool open(const std::filesystem::path& file);
@@ -51,6 +57,9 @@ private:
     void updateTitle();
     void updateMenus();
     void onClose(wxCloseEvent& e);
+    void placeInfo();
+    // Docks larger than a share of this screen (left so on a bigger one) are made to fit.
+    void fitLayoutToScreen();
 
     StudioState& state_;
     wxAuiManager aui_;
@@ -66,6 +75,7 @@ private:
     wxTimer autosave_;
     std::string clipboard_;
     std::string lastError_;
+    wxString defaultLayout_;
 };
 
 } // namespace chartoon::studio
