@@ -695,6 +695,34 @@ TEST_CASE("score: closing an animation with unsaved changes asks; No throws them
     CHECK(asked.size() == 2);
 }
 
+TEST_CASE("score: closing the last animation returns the face to where the editor had it") {
+    Studio s(repertoire / "faces/default.ctface");
+    ScorePanel* panel = s.frame->score();
+    // At neutral, outside Test Mode: the score's cursor poses the face (the smile at 1 s is 1).
+    ScoreCanvas* c = showScore(s, panel->openAnimation(repertoire / "animations/default.ctanim"));
+    c->setCursor(1.5);
+    settle(100);
+    REQUIRE(s.state.testMode);
+    REQUIRE(s.state.values().get("mouth.smile") > 0.5);
+    REQUIRE(panel->close(c));
+    settle(100);
+    CHECK_FALSE(s.state.testMode);
+    CHECK(s.state.values().get("mouth.smile") == 0);
+    // In Test Mode with a slider moved: back to that.
+    s.state.setTestMode(true);
+    s.state.testValues["brow.left.y"] = 0.5;
+    s.state.changed(Change::Values);
+    c = showScore(s, panel->openAnimation(repertoire / "animations/default.ctanim"));
+    c->setCursor(1.5);
+    settle(100);
+    REQUIRE(s.state.values().get("mouth.smile") > 0.5);
+    REQUIRE(panel->close(c));
+    settle(100);
+    CHECK(s.state.testMode);
+    CHECK(s.state.values().get("brow.left.y") == 0.5);
+    CHECK(s.state.values().get("mouth.smile") == 0);
+}
+
 TEST_CASE("score: an expression inserted at the cursor plays on every part of the face it fits, one undo taking it back") {
     Studio s(repertoire / "faces/round.ctface");
     ScoreCanvas* c = showScore(s, s.frame->score()->newAnimation());

@@ -123,6 +123,8 @@ void ScorePanel::preview(double t) {
     const Profile& profile = state_.document().face().profile;
     ParameterValues v(profile);
     c->document().animation().valuesAt(t, v);
+    // Where the editor had the face before a score posed it, for when the last one closes.
+    if (!faceBefore_) faceBefore_ = FaceBefore{state_.testMode, state_.testValues};
     if (!state_.testMode) state_.setTestMode(true);
     state_.setValues(v);
     state_.changed(Change::Values);
@@ -216,6 +218,14 @@ bool ScorePanel::close(ScoreCanvas* c) {
     std::filesystem::remove(autosaveFile(c), ec); // saved, or thrown away on purpose
     untitled_.erase(c);
     tabs_->DeletePage(static_cast<std::size_t>(tabs_->GetPageIndex(c)));
+    // The last animation closed: the face goes back to where the editor had it (at neutral
+    // outside Test Mode, or the sliders' values), not left in the animation's last pose.
+    if (count() == 0 && faceBefore_) {
+        state_.testValues = faceBefore_->values;
+        state_.setTestMode(faceBefore_->testMode);
+        state_.changed(Change::Values);
+        faceBefore_.reset();
+    }
     updateControls();
     if (onDocumentChange) onDocumentChange();
     return true;

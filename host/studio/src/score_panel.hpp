@@ -110,6 +110,11 @@ private:
     std::pair<MouthChoice, std::filesystem::path> askMouthByDialog(const std::string& why);
 
     StudioState& state_;
+    struct FaceBefore {
+        bool testMode = false;
+        std::map<std::string, double> values;
+    };
+    std::optional<FaceBefore> faceBefore_; // the editor's face before a score posed it
     // The map chosen for a face's mouth, once asked, and the face it was chosen for.
     std::filesystem::path visemeMap_, visemeMapFace_;
     wxAuiNotebook* tabs_;
