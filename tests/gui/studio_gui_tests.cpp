@@ -576,6 +576,50 @@ TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, n
     CHECK(a != n); // the picture differs from what is behind it there
 }
 
+TEST_CASE("studio: Properties show the value kept, and say beside it why one typed was refused") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    PropertiesPanel* panel = s.frame->properties();
+    wxPropertyGrid* grid = panel->grid();
+    auto shown = [&](const char* key) { return grid->GetPropertyByName(key)->GetValue().GetDouble(); };
+    // The face: a canvas 100 wide to the left is refused, the width stays 400 and shows 400.
+    grid->ChangePropertyValue("face.width", -100.0);
+    settle(200);
+    CHECK_THAT(panel->reason(), Catch::Contains("Canvas width") && Catch::Contains("positive width"));
+    CHECK(s.state.document().face().width == 400);
+    CHECK(shown("face.width") == 400);
+    CHECK_FALSE(s.frame->infoBar()->IsShown()); // said beside the field, not over the canvas
+    // A component: opacity 5 and a line width of −5, each with its range.
+    s.state.selection().set({"nose"});
+    s.state.changed(Change::Selection);
+    settle(150);
+    const double width = s.state.document().face().find("nose")->style.strokeWidth;
+    grid->ChangePropertyValue("p.opacity", 5.0);
+    settle(200);
+    CHECK_THAT(panel->reason(), Catch::Contains("Opacity: 5 was not kept: it is from 0 to 1 (it stays 1)"));
+    CHECK(shown("p.opacity") == 1);
+    grid->ChangePropertyValue("p.stroke-width", -5.0);
+    settle(200);
+    CHECK_THAT(panel->reason(), Catch::Contains("Line width: -5 was not kept: it is from 0 to 100"));
+    CHECK(shown("p.stroke-width") == width);
+    CHECK(s.state.document().face().find("nose")->style.strokeWidth == width);
+    // A value that is kept clears the reason.
+    grid->ChangePropertyValue("p.opacity", 0.5);
+    settle(200);
+    CHECK(panel->reason().empty());
+    CHECK(s.state.document().face().find("nose")->style.opacity == 0.5);
+    // A word typed in a number's field: told beside it, no box to click away.
+    grid->SelectProperty("p.opacity", true);
+    settle(100);
+    wxUIActionSimulator sim;
+    sim.Text("abc");
+    sim.Char(WXK_RETURN);
+    settle(300);
+    CHECK_THAT(panel->reason(), Catch::Contains("Opacity"));
+    CHECK(s.state.document().face().find("nose")->style.opacity == 0.5);
+    sim.Char(WXK_ESCAPE);
+    settle(100);
+}
+
 TEST_CASE("studio: a closed panel comes back from View, Panels; Reset layout; an info bar lies over the canvas, whole") {
     Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
     wxMenuBar* bar = s.frame->GetMenuBar();

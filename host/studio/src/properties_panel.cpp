@@ -10,6 +10,7 @@
 #include <wx/propgrid/advprops.h>
 #include <wx/propgrid/propgrid.h>
 #include <wx/sizer.h>
+#include <wx/stattext.h>
 
 #include <algorithm>
 
@@ -18,6 +19,22 @@ namespace chartoon::studio {
 namespace {
 
 wxColour toWx(Colour c) { return wxColour(c.r, c.g, c.b, c.a); }
+
+// A grid that tells why a typed value cannot be read (a word in a number's field) under itself,
+// as every other refusal is told, instead of in a modal box.
+class ReasonGrid : public wxPropertyGrid {
+public:
+    ReasonGrid(wxWindow* parent, std::function<void(const std::string&)> tell)
+        : wxPropertyGrid(parent, wxID_ANY, wxDefaultPosition, wxDefaultSize, wxPG_SPLITTER_AUTO_CENTER | wxPG_DEFAULT_STYLE), tell_(std::move(tell)) {}
+
+protected:
+    void DoShowPropertyError(wxPGProperty* p, const wxString& msg) override {
+        tell_(p->GetLabel().utf8_string() + ": " + (msg.empty() ? std::string("not a value it can take") : msg.utf8_string()));
+    }
+
+private:
+    std::function<void(const std::string&)> tell_;
+};
 
 wxArrayString layerNames() {
     wxArrayString names;
@@ -30,10 +47,18 @@ wxArrayString layerNames() {
 
 PropertiesPanel::PropertiesPanel(wxWindow* parent, StudioState& state) : wxPanel(parent, wxID_ANY), state_(state) {
     SetName("properties");
-    grid_ = new wxPropertyGrid(this, wxID_ANY, wxDefaultPosition, wxDefaultSize, wxPG_SPLITTER_AUTO_CENTER | wxPG_DEFAULT_STYLE);
+    grid_ = new ReasonGrid(this, [this](const std::string& why) { showReason(why); });
+    // A value that cannot be read stays in its field, marked, until it is mended or Esc undoes
+    // it; the reason is shown below (ReasonGrid), not in a box.
+    grid_->SetValidationFailureBehavior(wxPG_VFB_STAY_IN_PROPERTY | wxPG_VFB_MARK_CELL | wxPG_VFB_SHOW_MESSAGE);
+    reasonText_ = new wxStaticText(this, wxID_ANY, "");
+    reasonText_->SetForegroundColour(wxColour(170, 30, 30));
+    reasonText_->SetName("properties-reason");
     auto* sizer = new wxBoxSizer(wxVERTICAL);
     sizer->Add(grid_, 1, wxEXPAND);
+    sizer->Add(reasonText_, 0, wxEXPAND | wxALL, 4);
     SetSizer(sizer);
+    reasonText_->Hide();
     grid_->Bind(wxEVT_PG_CHANGED, &PropertiesPanel::changed, this);
     state_.listen([this](int changes) {
         // Another object to show (every edit signals the selection too: it may prune it), or
@@ -44,6 +69,30 @@ PropertiesPanel::PropertiesPanel(wxWindow* parent, StudioState& state) : wxPanel
         const bool changed = (changes & static_cast<int>(Change::Document)) && (!cs || shows(*cs));
         if (other || changed) rebuild();
     });
+}
+
+void PropertiesPanel::showReason(const std::string& why) {
+    reason_ = why;
+    reasonText_->SetLabel(wxString::FromUTF8(why));
+    reasonText_->Wrap(std::max(120, GetClientSize().x - 8));
+    reasonText_->Show(!why.empty());
+    Layout();
+}
+
+bool PropertiesPanel::attempt(const std::string& label, const std::function<void()>& edit) {
+    std::string why;
+    auto report = state_.onError;
+    state_.onError = [&](const std::string& m) { why = m; };
+    const bool ok = state_.run(edit);
+    state_.onError = report;
+    if (ok) {
+        showReason("");
+        return true;
+    }
+    showReason(label + ": " + why);
+    // The grid still shows what was typed: back to what the face keeps.
+    CallAfter([this] { rebuild(); });
+    return false;
 }
 
 bool PropertiesPanel::shows(const core::ChangeSet& cs) const {
@@ -174,7 +223,7 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
             c << prop->GetValue();
             bg = Colour{c.Red(), c.Green(), c.Blue(), 255};
         }
-        state_.run([&] { core::setFaceInfo(doc, name, w, h, bg); });
+        attempt(prop->GetLabel().utf8_string(), [&] { core::setFaceInfo(doc, name, w, h, bg); });
         return;
     }
     if (key.rfind("pt.", 0) == 0 && state_.selectedPoint()) {
@@ -187,15 +236,15 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
             if (kind == PointKind::Slave)
                 for (const auto& q : face.find(pt.component)->points)
                     if (q.kind == PointKind::Master && !q.id.empty()) master = q.id;
-            state_.run([&] { core::setPointKind(doc, pt.component, pt.index, kind, master); });
+            attempt(prop->GetLabel().utf8_string(), [&] { core::setPointKind(doc, pt.component, pt.index, kind, master); });
         } else if (key == "pt.id") {
-            state_.run([&] { core::setPointId(doc, pt.component, pt.index, prop->GetValueAsString().utf8_string()); });
+            attempt(prop->GetLabel().utf8_string(), [&] { core::setPointId(doc, pt.component, pt.index, prop->GetValueAsString().utf8_string()); });
         } else if (key == "pt.label") {
-            state_.run([&] { core::setPointLabel(doc, pt.component, pt.index, prop->GetValueAsString().utf8_string()); });
+            attempt(prop->GetLabel().utf8_string(), [&] { core::setPointLabel(doc, pt.component, pt.index, prop->GetValueAsString().utf8_string()); });
         } else if (key == "pt.step") {
-            state_.run([&] { core::setPointGranularity(doc, pt.component, pt.index, prop->GetValue().GetDouble()); });
+            attempt(prop->GetLabel().utf8_string(), [&] { core::setPointGranularity(doc, pt.component, pt.index, prop->GetValue().GetDouble()); });
         } else if (key == "pt.master") {
-            state_.run([&] { core::setPointKind(doc, pt.component, pt.index, PointKind::Slave, prop->GetValueAsString().utf8_string()); });
+            attempt(prop->GetLabel().utf8_string(), [&] { core::setPointKind(doc, pt.component, pt.index, PointKind::Slave, prop->GetValueAsString().utf8_string()); });
         } else {
             const char axis = key[3];
             Drive d = axis == 'x' ? p.x : p.y;
@@ -217,7 +266,7 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
                 if (!d.contains(rest)) d.atMin = rest;
             }
             // One edit, one undo step: the point becomes a master and gets its range together.
-            state_.run([&] {
+            attempt(prop->GetLabel().utf8_string(), [&] {
                 core::Commit step(doc);
                 if (d.active() && p.kind != PointKind::Master) core::setPointKind(doc, pt.component, pt.index, PointKind::Master);
                 core::setPointDrive(doc, pt.component, pt.index, axis, d);
@@ -231,18 +280,16 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
     const std::string id = state_.selection().ids().front();
     if (key == "c.id") {
         const std::string to = prop->GetValueAsString().utf8_string();
-        if (state_.run([&] { core::renameComponent(doc, id, to); })) {
+        if (attempt("Id", [&] { core::renameComponent(doc, id, to); })) {
             state_.selection().set({to});
             state_.changed(Change::Selection);
-        } else {
-            CallAfter([this] { rebuild(); }); // back to the id it has
         }
         return;
     }
     if (key == "layer") {
         const int order = static_cast<int>(prop->GetValue().GetLong());
         Layer l{order < 10 ? Layer::Kind::Background : Layer::Kind::Foreground, order % 10};
-        state_.run([&] { core::setLayer(doc, {id}, l); });
+        attempt("Layer", [&] { core::setLayer(doc, {id}, l); });
         return;
     }
     if (key.rfind("p.", 0) != 0) return;
@@ -257,7 +304,20 @@ void PropertiesPanel::changed(wxPropertyGridEvent& e) {
         c << v;
         value = Colour{c.Red(), c.Green(), c.Blue(), c.Alpha()}.toString();
     } else value = prop->GetValueAsString().utf8_string();
-    state_.run([&] { core::setProperty(doc, id, property, value); });
+    const std::string label = prop->GetLabel().utf8_string();
+    attempt(label, [&] {
+        // A number out of its type's range is told with the range (the component only says no).
+        const Component* c = face.find(id);
+        std::vector<PropertySpec> specs = styleProperties();
+        if (c)
+            for (const auto& s : c->type().properties) specs.push_back(s);
+        for (const auto& s : specs)
+            if (s.key == property && (s.kind == PropertySpec::Kind::Number || s.kind == PropertySpec::Kind::Integer) && s.min < s.max && v.GetType() == "double" &&
+                (v.GetDouble() < s.min || v.GetDouble() > s.max))
+                throw Error(formatNumber(v.GetDouble()) + " was not kept: it is from " + formatNumber(s.min) + " to " + formatNumber(s.max) +
+                            (c ? " (it stays " + c->property(property).value_or("") + ")" : std::string()));
+        core::setProperty(doc, id, property, value);
+    });
 }
 
 } // namespace chartoon::studio
