@@ -173,7 +173,9 @@ set(web_face ${PROJECT_SOURCE_DIR}/repertoire/faces/default.ctface)
 set(web_motion ${PROJECT_SOURCE_DIR}/repertoire/animations/default.ctanim)
 add_test(NAME web-engine COMMAND ${NODE} ${web_tests}/engine.mjs --dist ${CHARTOON_WEB_DIST_DIR}
   --chartoon $<TARGET_FILE:chartoon> --repertoire ${PROJECT_SOURCE_DIR}/repertoire)
-foreach(t frames live broken)
+# The element as a web developer meets it (docs/web.md, "The element"): its shadow root and
+# parts, its life cycle, its accessibility, lottie-web's API and the package, still frames.
+foreach(t frames live broken element lifecycle a11y api still)
   add_test(NAME web-${t} COMMAND ${NODE} ${web_tests}/${t}.mjs --chartoon $<TARGET_FILE:chartoon>
     --face ${web_face} --motion ${web_motion} --work ${CMAKE_CURRENT_BINARY_DIR}/output/web-${t})
 endforeach()
@@ -181,7 +183,7 @@ endforeach()
 set(papagayo ${PROJECT_SOURCE_DIR}/../shared/realdata/papagayo-pgo)
 add_test(NAME web-sound COMMAND ${NODE} ${web_tests}/sound.mjs --chartoon $<TARGET_FILE:chartoon> --face ${web_face}
   --labels ${papagayo}/example1.pgo --audio ${papagayo}/example1.wav --work ${CMAKE_CURRENT_BINARY_DIR}/output/web-sound)
-set_tests_properties(web-engine web-frames web-live web-broken web-sound PROPERTIES TIMEOUT 240
+set_tests_properties(web-engine web-frames web-live web-broken web-sound web-element web-lifecycle web-a11y web-api web-still PROPERTIES TIMEOUT 240
   ENVIRONMENT "CHARTOON_WEB_DIR=${CHARTOON_WEB_DIST_DIR};HOME=${CMAKE_CURRENT_BINARY_DIR}/web-home")
 
 # VMC written by another program's OSC encoder (osc-min, from tests/senders' lock file, which

@@ -43,7 +43,7 @@ await main(async () => {
       await tab.goto(`${server.url}/${c.name}/index.html`);
       await tab.waitForFunction(() => ['ready', 'error'].includes(document.querySelector('chartoon-player').dataset.state), { timeout: 20000 });
       const shown = await tab.evaluate(() => {
-        const box = document.querySelector('.chartoon-error');
+        const box = document.querySelector('chartoon-player').shadowRoot.querySelector('[part~="error"]');
         return { state: document.querySelector('chartoon-player').dataset.state, text: box.textContent, visible: box.offsetWidth > 0 && box.offsetHeight > 0 };
       });
       await tab.screenshot({ path: path.join(work, `${c.name}.png`) });
@@ -57,7 +57,7 @@ await main(async () => {
     await tab.evaluate((f) => document.querySelector('chartoon-player').setAttribute('face', `../face/${f}`), faceFile);
     await tab.waitForFunction(() => { const e = document.querySelector('chartoon-player'); return e.dataset.state === 'ready' && e.player.duration > 0; },
                               { timeout: 20000 }).catch(() => {});
-    const after = await tab.evaluate(() => ({ hidden: document.querySelector('.chartoon-error').offsetHeight === 0,
+    const after = await tab.evaluate(() => ({ hidden: document.querySelector('chartoon-player').shadowRoot.querySelector('[part~="error"]').offsetHeight === 0,
                                                duration: document.querySelector('chartoon-player').player.duration }));
     check(after.hidden && after.duration > 0, `a good face set after the broken one is shown, its error gone, with the animation (${after.duration} s)`);
     // What the player API refuses, in words.

@@ -40,7 +40,7 @@ await main(async () => {
     await page.goto(`${server.url}/index.html`);
     await page.waitForFunction(() => ['ready', 'error'].includes(document.querySelector('chartoon-player').dataset.state), { timeout: 30000 });
     const state = await page.evaluate(() => document.querySelector('chartoon-player').dataset.state);
-    const shown = await page.evaluate(() => document.querySelector('.chartoon-error').textContent);
+    const shown = await page.evaluate(() => document.querySelector('chartoon-player').shadowRoot.querySelector('[part~="error"]').textContent);
     check(state === 'ready', `the exported page loads the face and its motion (${state}${shown ? ': ' + shown : ''})`);
     await new Promise((r) => setTimeout(r, 1500));
     const playing = await page.evaluate(() => { const p = document.querySelector('chartoon-player').player; return { t: p.time, fps: p.fps, playing: p.playing, d: p.duration }; });

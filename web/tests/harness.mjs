@@ -3,6 +3,7 @@
 // canvas with a PNG the desktop drew, in the page itself (docs/web.md, "Tests").
 import puppeteer from 'puppeteer-core';
 import { execFileSync, spawn } from 'node:child_process';
+import crypto from 'node:crypto';
 import fs from 'node:fs';
 import http from 'node:http';
 import os from 'node:os';
@@ -32,6 +33,95 @@ export function freshDir(dir) {
 export function chartoon(bin, ...argv) {
   return execFileSync(bin, argv, { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
 }
+
+// `chartoon export-web FACE [MOTION] -o DIR`: the site the element tests open.
+export function exportSite(bin, face, motion, dir) {
+  console.log(chartoon(bin, 'export-web', face, ...(motion ? [motion] : []), '-o', dir).trim());
+  return {
+    faceFile: fs.readdirSync(path.join(dir, 'face')).find((f) => f.endsWith('.ctface')),
+    motionFile: fs.readdirSync(dir).find((f) => f.endsWith('.ctanim') || f.endsWith('.ctmovie')),
+  };
+}
+
+// In every page of `page`, before its scripts: counts of what it draws and asks for. Each
+// frame the player draws is one replay, which starts with setTransform on the canvas's
+// context; window.draws(canvas) is how many there were on that canvas (every canvas without
+// one), window.rafs the requestAnimationFrame calls, window.timers the setTimeout calls.
+export async function countDraws(page) {
+  await page.evaluateOnNewDocument(() => {
+    const byCanvas = new WeakMap();
+    let all = 0;
+    const setTransform = CanvasRenderingContext2D.prototype.setTransform;
+    CanvasRenderingContext2D.prototype.setTransform = function (...a) {
+      if (a.length === 6 && a.join() === '1,0,0,1,0,0') {
+        ++all;
+        byCanvas.set(this.canvas, (byCanvas.get(this.canvas) || 0) + 1);
+      }
+      return setTransform.apply(this, a);
+    };
+    window.draws = (canvas) => (canvas ? byCanvas.get(canvas) || 0 : all);
+    // The canvas of a <chartoon-player>, in its shadow root.
+    window.canvasOf = (el) => el.shadowRoot.querySelector('canvas');
+    window.rafs = 0;
+    const raf = window.requestAnimationFrame;
+    window.requestAnimationFrame = function (cb) { ++window.rafs; return raf.call(window, cb); };
+    window.timers = 0;
+    const timeout = window.setTimeout;
+    window.setTimeout = function (...a) { ++window.timers; return timeout.apply(window, a); };
+  });
+}
+
+// A WebSocket server on loopback, as small as the tests need (RFC 6455: the handshake, text
+// messages out, the close): it counts the pages that connect and leave, and sends them text.
+export async function wsServer() {
+  const sockets = new Set();
+  const stats = { connections: 0, closed: 0 };
+  const server = http.createServer((req, res) => { res.writeHead(426); res.end(); });
+  server.on('upgrade', (req, socket) => {
+    const key = req.headers['sec-websocket-key'];
+    const accept = crypto.createHash('sha1').update(key + '258EAFA5-E914-47DA-95CA-C5AB0DC85B11').digest('base64');
+    socket.write(`HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Accept: ${accept}\r\n\r\n`);
+    sockets.add(socket);
+    ++stats.connections;
+    let gone = false;
+    const leave = () => { if (gone) return; gone = true; sockets.delete(socket); ++stats.closed; };
+    socket.on('data', (d) => {
+      // A close frame from the page (opcode 8): answered, and the connection ends.
+      if ((d[0] & 0x0f) === 8) {
+        socket.end(Buffer.from([0x88, 0]));
+        leave();
+      }
+    });
+    socket.on('close', leave);
+    socket.on('error', leave);
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const frame = (text) => {
+    const payload = Buffer.from(text, 'utf8');
+    const head = payload.length < 126 ? Buffer.from([0x81, payload.length]) : Buffer.from([0x81, 126, payload.length >> 8, payload.length & 255]);
+    return Buffer.concat([head, payload]);
+  };
+  return {
+    url: `ws://127.0.0.1:${server.address().port}/`,
+    stats,
+    open: () => sockets.size,
+    send: (text) => { for (const s of sockets) s.write(frame(text)); },
+    // Ends every connection from this side, as a performer's player does when it stops.
+    drop: () => { for (const s of sockets) s.end(Buffer.from([0x88, 0])); },
+    close: () => { for (const s of sockets) s.destroy(); return new Promise((r) => server.close(r)); },
+  };
+}
+
+// A port nothing listens on (taken from the system, then let go).
+export async function deadPort() {
+  const server = http.createServer();
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const port = server.address().port;
+  await new Promise((r) => server.close(r));
+  return port;
+}
+
+export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // A long-running chartoon (play --serve-ws): resolves once its stderr has said `ready`.
 export function startChartoon(bin, argv, ready) {

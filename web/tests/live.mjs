@@ -69,7 +69,10 @@ await main(async () => {
     const seen = await visitor.evaluate(() => { const p = document.querySelector('chartoon-player').player; return p.live.frames; });
     check(seen > 0, `the page opened with ?live= received ${seen} frames too`);
 
-    // The last frame, as the desktop draws it.
+    // The last frame, as the desktop draws it. The visitor's tab hid this one, and a player in
+    // a hidden tab draws nothing (docs/web.md, "Life cycle"): in front again, it shows the latest.
+    await page.bringToFront();
+    await page.waitForFunction(() => !window.probe.suspended, { timeout: 5000 });
     await page.evaluate(() => window.probe.pause());
     const values = await page.evaluate((ids) => ids.map((id) => window.probe.value(id)), header.slice(2));
     const want = last.slice(2);
@@ -85,8 +88,9 @@ await main(async () => {
     check(code === 0, `chartoon play ended cleanly (${code}): ${player.stderr().trim().split('\n').at(-2)}`);
 
     // The visitor's page waits for the performer to come back, and plays them when they do.
+    await visitor.bringToFront();
     await visitor.waitForFunction(() => document.querySelector('chartoon-player').player.live.waiting, { timeout: 5000 });
-    const waiting = await visitor.evaluate(() => document.querySelector('.chartoon-controls').textContent);
+    const waiting = await visitor.evaluate(() => document.querySelector('chartoon-player').shadowRoot.querySelector('[part~="controls"]').textContent);
     check(/waiting for ws:/.test(waiting), `with the stream over, the page says "${waiting.replace(/\s+/g, ' ').trim()}"`);
     const before = await visitor.evaluate(() => document.querySelector('chartoon-player').player.live.frames);
     player = startChartoon(a.chartoon, ['play', a.face, movie, '--headless', '--serve-ws', `127.0.0.1:${port}`, '--duration', '3'], serving);

@@ -99,11 +99,12 @@ await main(async () => {
     await new Promise((r) => setTimeout(r, 700));
     const silent = await quiet.evaluate(() => {
       const p = document.querySelector('chartoon-player').player;
-      const button = [...document.querySelectorAll('.chartoon-controls button')].find((b) => /sound/i.test(b.textContent));
+      const button = [...document.querySelector('chartoon-player').shadowRoot.querySelectorAll('[part~="controls"] button')].find((b) => /sound/i.test(b.textContent));
       return { t: p.time, offered: !!button && button.offsetWidth > 0 };
     });
     check(silent.t > 0.4 && silent.offered, `without a click it plays silently (${silent.t.toFixed(2)} s) and offers the sound`);
-    await quiet.click('.chartoon-controls button:last-child');
+    // The controls are in the element's shadow root: puppeteer's >>> reaches into it.
+    await quiet.click('chartoon-player >>> [part~="sound-button"]');
     await quiet.waitForFunction(() => { const p = document.querySelector('chartoon-player').player; return !p.audioBlocked && !p.audio.paused; }, { timeout: 5000 });
     await new Promise((r) => setTimeout(r, 400)); // the sound has taken the clock
     const clicked = await quiet.evaluate(() => { const p = document.querySelector('chartoon-player').player; return { t: p.time, heard: p.audio.currentTime }; });
@@ -112,7 +113,7 @@ await main(async () => {
     await quiet.evaluate(() => document.querySelector('chartoon-player').setAttribute('audio', 'no-such-sound.wav'));
     await new Promise((r) => setTimeout(r, 800));
     const after = await quiet.evaluate(() => ({ state: document.querySelector('chartoon-player').dataset.state,
-                                                 shown: document.querySelector('.chartoon-error').offsetHeight > 0,
+                                                 shown: document.querySelector('chartoon-player').shadowRoot.querySelector('[part~="error"]').offsetHeight > 0,
                                                  playing: document.querySelector('chartoon-player').player.playing }));
     check(after.state === 'ready' && !after.shown && after.playing, 'a sound that is not there leaves the face playing, with a warning');
     check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join('; ') : ''}`);
