@@ -150,7 +150,8 @@ Action addLipsyncCommand(CLI::App& app) {
             for (const auto* t : {theirs, mouth})
                 for (const auto& l : t->labels) end = std::max(end, l.end);
             std::cout << "the same mouth shape as " << a->compare << " for " << formatNumber(std::round(core::shapeAgreement(mouth->labels, theirs->labels, end) * 1000) / 10)
-                      << "% of " << formatNumber(std::round(end * 1000) / 1000) << " s\n";
+                      << "% of " << formatNumber(std::round(end * 1000) / 1000) << " s, the same group of shapes (closed, B, open, rounded, G/H) for "
+                      << formatNumber(std::round(core::shapeAgreement(mouth->labels, theirs->labels, end, true) * 1000) / 10) << "%\n";
         }
         return 0;
     };

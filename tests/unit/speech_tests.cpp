@@ -101,6 +101,18 @@ TEST_CASE("speech: phonemes become mouth shapes, and silence that sounds opens t
     CHECK(s.loudnessShare == Approx(0.1 / 0.7));
 }
 
+TEST_CASE("speech: a short pause within speech takes the shape of what follows; a long one rests") {
+    // AA (D), a 0.1 s pause, P (A), a 0.3 s pause, IY (B); all quiet outside the phonemes.
+    const std::vector<Label> heard{{0, 0.1, "AA"}, {0.1, 0.2, "SIL"}, {0.2, 0.3, "P"}, {0.3, 0.6, "SIL"}, {0.6, 0.7, "IY"}};
+    const std::vector<double> level(18, 0.0);
+    const SoundLipsync s = shapesOf(heard, level, 0.04, 0.7);
+    // The short pause is P's closure: the lips already meet (A from 0.1 s); the long one rests.
+    CHECK(s.mouth.labels == std::vector<Label>{{0, 0.1, "D"}, {0.1, 0.3, "A"}, {0.3, 0.6, "X"}, {0.6, 0.7, "B"}});
+    // A pause before anything is heard, or at the end, is rest whatever its length.
+    const SoundLipsync edges = shapesOf({{0, 0.1, "SIL"}, {0.1, 0.2, "AA"}, {0.2, 0.3, "SIL"}}, level, 0.04, 0.3);
+    CHECK(edges.mouth.labels == std::vector<Label>{{0, 0.1, "X"}, {0.1, 0.2, "D"}, {0.2, 0.3, "X"}});
+}
+
 TEST_CASE("speech: docs/lipsync.md gives the loudness thresholds the code uses") {
     // Each figure of the doc's sentence, made from the constants the code decides by.
     std::ifstream in(std::filesystem::path(CHARTOON_SOURCE_DIR) / "docs/lipsync.md");
@@ -131,6 +143,11 @@ TEST_CASE("speech: the agreement of two tracks of mouth shapes is the share of t
     CHECK(core::shapeAgreement({{0, 1, "A"}, {1, 2, "B"}}, {{0, 0.5, "A"}, {0.5, 2, "B"}}, 2) == Approx(0.75));
     CHECK(core::shapeAgreement({{0, 1, "A"}}, {{0, 1, "A"}, {1, 2, "X"}}, 2) == Approx(1));
     CHECK(core::shapeAgreement({}, {{0, 1, "D"}}, 4) == Approx(0.75));
+    // By group: C for D is open either way, A for X closed; B for C is not.
+    CHECK(core::shapeAgreement({{0, 1, "C"}, {1, 2, "A"}, {2, 3, "B"}}, {{0, 1, "D"}, {1, 2, "X"}, {2, 3, "C"}}, 3) == Approx(0));
+    CHECK(core::shapeAgreement({{0, 1, "C"}, {1, 2, "A"}, {2, 3, "B"}}, {{0, 1, "D"}, {1, 2, "X"}, {2, 3, "C"}}, 3, true) == Approx(2.0 / 3));
+    CHECK(core::shapeGroup("F") == core::shapeGroup("E"));
+    CHECK(core::shapeGroup("H") == core::shapeGroup("G"));
 }
 
 TEST_CASE("speech: what cannot be heard is said, at its file") {
@@ -148,7 +165,7 @@ TEST_CASE("speech: on speech synthesised by espeak-ng the recognised mouth shape
         "The quick brown fox jumps over the lazy dog.",
         "My mother bought five very fine apples at the market.",
     };
-    double freeSum = 0, alignedSum = 0, restSum = 0, loudSum = 0, total = 0;
+    double freeSum = 0, alignedSum = 0, restSum = 0, loudSum = 0, total = 0, freeGroupSum = 0, alignedGroupSum = 0;
     for (std::size_t i = 0; i < sentences.size(); ++i) {
         const fs::path wav = test::outputDir() / ("speech-" + std::to_string(i) + ".wav");
         const Synthesised said = speak(sentences[i], wav);
@@ -165,8 +182,11 @@ TEST_CASE("speech: on speech synthesised by espeak-ng the recognised mouth shape
         const double d = said.duration;
         const double a = core::shapeAgreement(free.mouth.labels, said.shapes, d), b = core::shapeAgreement(aligned.mouth.labels, said.shapes, d);
         const double r = core::shapeAgreement({}, said.shapes, d), l = core::shapeAgreement(loud.mouth.labels, said.shapes, d);
-        std::cout << "speech agreement, \"" << sentences[i] << "\" (" << d << " s): recognised " << a << ", aligned to the text " << b
-                  << ", rest only " << r << ", loudness only " << l << "\n";
+        const double ag = core::shapeAgreement(free.mouth.labels, said.shapes, d, true), bg = core::shapeAgreement(aligned.mouth.labels, said.shapes, d, true);
+        std::cout << "speech agreement, \"" << sentences[i] << "\" (" << d << " s): recognised " << a << " (" << ag << " by group), aligned to the text " << b
+                  << " (" << bg << " by group), rest only " << r << ", loudness only " << l << "\n";
+        freeGroupSum += ag * d;
+        alignedGroupSum += bg * d;
         freeSum += a * d;
         alignedSum += b * d;
         restSum += r * d;
@@ -174,7 +194,9 @@ TEST_CASE("speech: on speech synthesised by espeak-ng the recognised mouth shape
         total += d;
     }
     const double a = freeSum / total, b = alignedSum / total, r = restSum / total, l = loudSum / total;
-    std::cout << "speech agreement over " << total << " s: recognised " << a << ", aligned " << b << ", rest only " << r << ", loudness only " << l << "\n";
+    const double ag = freeGroupSum / total, bg = alignedGroupSum / total;
+    std::cout << "speech agreement over " << total << " s: recognised " << a << " (" << ag << " by group), aligned " << b << " (" << bg
+              << " by group), rest only " << r << ", loudness only " << l << "\n";
     // Both beat the baselines clearly; the figures are in docs/lipsync.md.
     CHECK(a > r + 0.15);
     CHECK(a > l + 0.15);
@@ -217,7 +239,9 @@ TEST_CASE("speech: on the Papagayo example the recognised mouth shapes agree wit
     const SoundLipsync aligned = lipsyncFromSound(dir / "example1.wav", withText);
     const double a = core::shapeAgreement(free.mouth.labels, theirs->labels, d), b = core::shapeAgreement(aligned.mouth.labels, theirs->labels, d);
     const double r = core::shapeAgreement({}, theirs->labels, d);
-    std::cout << "speech agreement with example1.pgo (" << d << " s): recognised " << a << ", aligned to its text " << b << ", rest only " << r << "\n";
+    const double ag = core::shapeAgreement(free.mouth.labels, theirs->labels, d, true), bg = core::shapeAgreement(aligned.mouth.labels, theirs->labels, d, true);
+    std::cout << "speech agreement with example1.pgo (" << d << " s): recognised " << a << " (" << ag << " by group), aligned to its text " << b << " ("
+              << bg << " by group), rest only " << r << "\n";
     CHECK(a > r + 0.1);
     CHECK(b > r + 0.1);
 }

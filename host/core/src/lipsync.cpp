@@ -133,7 +133,15 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
     return out;
 }
 
-double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, double duration) {
+std::string shapeGroup(const std::string& shape) {
+    if (shape == "A" || shape == "X") return "closed";
+    if (shape == "C" || shape == "D") return "open";
+    if (shape == "E" || shape == "F") return "rounded";
+    if (shape == "G" || shape == "H") return "G/H";
+    return shape;
+}
+
+double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, double duration, bool byGroup) {
     if (!(duration > 0)) return 0;
     // Every boundary of either track cuts [0, duration] into spans of one shape each.
     std::vector<double> cuts{0, duration};
@@ -161,7 +169,8 @@ double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, 
     double same = 0;
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
         const double mid = (cuts[i] + cuts[i + 1]) / 2;
-        if (wa.at(mid) == wb.at(mid)) same += cuts[i + 1] - cuts[i];
+        const std::string x = wa.at(mid), y = wb.at(mid);
+        if (byGroup ? shapeGroup(x) == shapeGroup(y) : x == y) same += cuts[i + 1] - cuts[i];
     }
     return same / duration;
 }

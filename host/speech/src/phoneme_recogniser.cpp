@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // PocketSphinx counts in frames of 10 ms.
-constexpr double frameSeconds = 0.01;
+// PocketSphinx's frames: 100 a second. Times are frames divided by it, the double nearest the
+// decimal (47 / 100 is 0.47; 47 × 0.01 would be saved as 0.47000000000000003).
+constexpr double framesPerSecond = 100;
 
 struct Config {
     cmd_ln_t* c = nullptr;
@@ -42,7 +44,7 @@ std::vector<Label> segments(ps_decoder_t* ps, bool phoneWords) {
         if (w.empty() || w[0] == '<' || w[0] == '[' || w[0] == '+' || w == "SIL") w = "SIL";
         else if (phoneWords && w.rfind("ph_", 0) == 0) w = w.substr(3);
         for (auto& ch : w) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-        out.push_back({sf * frameSeconds, (ef + 1) * frameSeconds, w});
+        out.push_back({sf / framesPerSecond, (ef + 1) / framesPerSecond, w});
     }
     return out;
 }

@@ -33,11 +33,31 @@ SoundLipsync shapesOf(const std::vector<Label>& phonemes, const std::vector<doub
         }
     };
     double at = 0;
+    // The phonemes heard, silence left out, to look across a short pause.
+    std::vector<const Label*> heard;
+    for (const auto& p : phonemes)
+        if (p.text != "SIL" && shapeOfPhoneme(p.text, PhonemeSet::Cmu)) heard.push_back(&p);
+    auto nextHeard = [&](double t) -> const Label* {
+        for (const Label* h : heard)
+            if (h->start >= t - 1e-9) return h;
+        return nullptr;
+    };
+    auto lastHeardBefore = [&](double t) -> const Label* {
+        const Label* last = nullptr;
+        for (const Label* h : heard)
+            if (h->end <= t + 1e-9) last = h;
+        return last;
+    };
     for (const auto& p : phonemes) {
         const double start = std::max(p.start, at), end = std::min(p.end, duration);
         if (end <= start) continue;
         if (start > at) byLoudness(at, start);
-        const auto shape = p.text == "SIL" ? std::optional<std::string>() : shapeOfPhoneme(p.text, PhonemeSet::Cmu);
+        auto shape = p.text == "SIL" ? std::optional<std::string>() : shapeOfPhoneme(p.text, PhonemeSet::Cmu);
+        // A pause within speech shorter than a blink of the mouth is a stop's closure or the
+        // breath before the next word: the mouth does not go to rest, it is already on its way
+        // to what comes next.
+        if (!shape && end - start < shortPause && lastHeardBefore(start))
+            if (const Label* n = nextHeard(end); n && n->start - end < 1e-6) shape = shapeOfPhoneme(n->text, PhonemeSet::Cmu);
         if (shape) {
             out.phonemes.labels.push_back({start, end, p.text});
             out.mouth.labels.push_back({start, end, *shape});

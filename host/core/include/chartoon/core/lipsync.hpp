@@ -50,7 +50,11 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
 
 // The share of [0, duration] over which two tracks of mouth shapes show the same shape (the
 // time neither covers is rest, X): how well a recognised lip-sync agrees with a known one.
-double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, double duration);
+// By group, shapes of one group count as the same: closed (A, X), B, open (C, D), rounded
+// (E, F), and G with H — what a viewer tells apart at a glance.
+double shapeAgreement(const std::vector<Label>& a, const std::vector<Label>& b, double duration, bool byGroup = false);
+// The group of a shape, as shapeAgreement counts them ("A" and "X" are "closed").
+std::string shapeGroup(const std::string& shape);
 
 // The animation with the lip-sync's channels in place of its own of the same parameters over
 // [from, to] (the speech), its own before and after; the rest of it (brows, eyes, a smile) kept.

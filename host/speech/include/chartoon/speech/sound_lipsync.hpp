@@ -21,6 +21,8 @@ constexpr double speechLoudness = 0.02;
 // percentile): rest up to restLoudness, B up to loudnessB, C up to loudnessC, D beyond.
 // docs/lipsync.md gives these figures; a test keeps it to them.
 constexpr double restLoudness = 0.15, loudnessB = 0.35, loudnessC = 0.7;
+// A silence within speech shorter than this (seconds) takes the shape of the phoneme after it.
+constexpr double shortPause = 0.15;
 
 SoundLipsync lipsyncFromSound(const std::filesystem::path& sound, const RecogniserOptions& options, Diagnostics* warnings = nullptr);
 
