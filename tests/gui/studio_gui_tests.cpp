@@ -576,6 +576,36 @@ TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, n
     CHECK(a != n); // the picture differs from what is behind it there
 }
 
+TEST_CASE("studio: Fit shows every component, one dragged off the canvas among them") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    FaceCanvas* canvas = s.frame->canvas();
+    const wxSize size = canvas->GetClientSize();
+    auto onScreen = [&](const std::string& id) {
+        const PosedComponent* pc = s.state.pose().find(id);
+        REQUIRE(pc);
+        const Bounds b = pc->bounds();
+        const wxPoint a = canvas->toWindow({b.minX, b.minY}), z = canvas->toWindow({b.maxX, b.maxY});
+        return a.x >= 0 && a.y >= 0 && z.x <= size.x && z.y <= size.y;
+    };
+    // The brow dragged 700 units right, far past the canvas (400 wide) and the window.
+    REQUIRE(s.state.run([&] { core::moveComponents(s.state.document(), {"brow.left"}, {700, 300}, ""); }));
+    settle(100);
+    CHECK_FALSE(onScreen("brow.left"));
+    canvas->fit();
+    settle(100);
+    CHECK(onScreen("brow.left"));
+    CHECK(onScreen("head"));
+    // With everything back on the canvas, Fit is the canvas as it fits the window.
+    REQUIRE(s.state.document().undo());
+    s.state.changed(Change::Document);
+    canvas->fit();
+    settle(100);
+    const wxPoint corner = canvas->toWindow({0, 0}), far = canvas->toWindow({400, 500});
+    CHECK((corner.x <= 12 || corner.y <= 12)); // the canvas touches the window's margin
+    CHECK(far.x <= size.x);
+    CHECK(far.y <= size.y);
+}
+
 TEST_CASE("studio: Properties show the value kept, and say beside it why one typed was refused") {
     Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
     PropertiesPanel* panel = s.frame->properties();

@@ -67,8 +67,26 @@ void FaceCanvas::zoomBy(double f) {
 }
 
 void FaceCanvas::fit() {
-    zoom_ = 1;
-    pan_ = {};
+    // The face's canvas and every component, wherever it was dragged: a brow left beyond the
+    // canvas's edge is found again.
+    const Face& f = state_.document().face();
+    Bounds all;
+    all.include(Point{0, 0});
+    all.include(Point{f.width, f.height});
+    for (const auto& pc : state_.pose().components) all.include(pc.bounds());
+    const wxSize s = GetClientSize();
+    const double w = std::max(1, s.x - 20), h = std::max(1, s.y - 20);
+    const Affine base = fitTransform(f.width, f.height, w, h);
+    const Point a = base.apply({all.minX, all.minY}), b = base.apply({all.maxX, all.maxY});
+    const double spanX = std::max(1e-9, b.x - a.x), spanY = std::max(1e-9, b.y - a.y);
+    zoom_ = std::clamp(std::min({1.0, w / spanX, h / spanY}), 0.1, 1.0);
+    if (zoom_ >= 1 && a.x >= -1e-6 && a.y >= -1e-6 && b.x <= w + 1e-6 && b.y <= h + 1e-6) {
+        pan_ = {}; // all on the canvas: the canvas as it fits
+    } else {
+        // Scaled about the window's middle, the middle of everything comes there.
+        const Point mid{(a.x + b.x) / 2, (a.y + b.y) / 2}, centre{w / 2, h / 2};
+        pan_ = {-zoom_ * (mid.x - centre.x), -zoom_ * (mid.y - centre.y)};
+    }
     Refresh();
 }
 

@@ -27,6 +27,7 @@ public:
     bool snap = false;
 
     void zoomBy(double factor);
+    // Shows the face's canvas and every component on it or off it (View ▸ Fit).
     void fit();
     // Drawing ↔ window pixels.
     Affine view() const;
