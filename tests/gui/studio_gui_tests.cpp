@@ -576,6 +576,38 @@ TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, n
     CHECK(a != n); // the picture differs from what is behind it there
 }
 
+TEST_CASE("studio: a right-click on a point of a component not selected offers the point's operations, in Test Mode too") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    FaceCanvas* canvas = s.frame->canvas();
+    auto labels = [&] {
+        std::vector<std::string> out;
+        for (const auto& item : canvas->menuItems()) out.push_back(item.label);
+        return out;
+    };
+    auto has = [](const std::vector<std::string>& l, const std::string& x) { return std::find(l.begin(), l.end(), x) != l.end(); };
+    // The mouth's left corner (150, 368), nothing selected.
+    REQUIRE(s.state.selection().empty());
+    REQUIRE(canvas->grabPointForMenu(canvas->toWindow({150, 368})));
+    CHECK(s.state.selection().ids() == std::vector<std::string>{"mouth"});
+    REQUIRE(s.state.selectedPoint());
+    CHECK(s.state.selectedPoint()->index == 0);
+    CHECK(has(labels(), "Make frozen"));
+    CHECK(has(labels(), "Add a point after this one"));
+    // In Test Mode, the same.
+    s.state.selection().clear();
+    s.state.selectedPoint().reset();
+    s.state.setTestMode(true);
+    settle(50);
+    REQUIRE(canvas->grabPointForMenu(canvas->toWindow({150, 368})));
+    CHECK(has(labels(), "Make frozen"));
+    // Away from every point, nothing is grabbed (the click selects as a click does).
+    CHECK_FALSE(canvas->grabPointForMenu(canvas->toWindow({5, 5})));
+    // A locked layer's points are not offered.
+    s.state.setTestMode(false);
+    s.state.lockedLayers[s.state.document().face().find("mouth")->layer.order()] = true;
+    CHECK_FALSE(canvas->grabPointForMenu(canvas->toWindow({150, 368})));
+}
+
 TEST_CASE("studio: Fit shows every component, one dragged off the canvas among them") {
     Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
     FaceCanvas* canvas = s.frame->canvas();

@@ -477,8 +477,12 @@ void FaceCanvas::mouse(wxMouseEvent& e) {
         }
         drag(e.GetPosition());
     } else if (t == wxEVT_RIGHT_DOWN) {
-        press(e.GetPosition(), false);
-        release();
+        // On a point, of any component, selected or not, in Test Mode too: the point's
+        // operations. Elsewhere, what a click there selects.
+        if (!grabPointForMenu(e.GetPosition())) {
+            press(e.GetPosition(), false);
+            release();
+        }
         contextMenu(e.GetPosition());
     }
 }
@@ -585,6 +589,29 @@ std::vector<FaceCanvas::MenuItem> FaceCanvas::menuItems() {
         item("Delete", [&, ids] { state_.run([&] { core::removeComponents(doc, ids); }); });
     }
     return items;
+}
+
+bool FaceCanvas::grabPointForMenu(wxPoint at) {
+    if (tool_ != Tool::Select || !state_.hasDocument()) return false;
+    const Point p = toDrawing(at);
+    const Face& face = state_.document().face();
+    std::optional<PointRef> nearest;
+    double best = 7 / std::max(1e-9, view().a);
+    for (const auto& pc : state_.pose().components) {
+        if (!pc.visible) continue;
+        const int top = face.topLevelIndexOf(pc.component->id);
+        if (top >= 0 && state_.lockedLayers[static_cast<std::size_t>(face.components()[static_cast<std::size_t>(top)]->layer.order())]) continue;
+        for (std::size_t i = 0; i < pc.points.size(); ++i)
+            if (const double d = distance(pc.points[i], p); d < best) {
+                best = d;
+                nearest = PointRef{pc.component->id, i};
+            }
+    }
+    if (!nearest) return false;
+    state_.selection().set({nearest->component});
+    state_.selectedPoint() = nearest;
+    state_.changed(Change::Selection);
+    return true;
 }
 
 void FaceCanvas::contextMenu(wxPoint at) {

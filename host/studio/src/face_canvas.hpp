@@ -29,6 +29,9 @@ public:
     void zoomBy(double factor);
     // Shows the face's canvas and every component on it or off it (View ▸ Fit).
     void fit();
+    // A right-click's point: the nearest control point of any visible, unlocked component
+    // under `at` becomes the selected point (its component selected). False when none is near.
+    bool grabPointForMenu(wxPoint at);
     // Drawing ↔ window pixels.
     Affine view() const;
     Affine viewFor(wxSize size) const;
