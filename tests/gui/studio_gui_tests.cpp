@@ -25,6 +25,8 @@
 #include <wx/infobar.h>
 #include <wx/image.h>
 #include <wx/propgrid/propgrid.h>
+#include <wx/radiobox.h>
+#include <wx/spinctrl.h>
 #include <wx/slider.h>
 #include <wx/uiaction.h>
 #include <wx/utils.h>
@@ -488,8 +490,9 @@ TEST_CASE("studio: segments only where a type has them, masters with their param
     const ControlPoint& tip = doc.face().find("nose")->points[0];
     CHECK(tip.kind == PointKind::Master);
     CHECK(tip.y.parameter == "nose.tip");
-    CHECK(tip.y.atMin == Approx(tip.rest.y - 10));
-    CHECK(tip.y.atMax == Approx(tip.rest.y + 10));
+    // At the parameter's max the point rises (y up the screen is less): a smile's corners do.
+    CHECK(tip.y.atMin == Approx(tip.rest.y + 10));
+    CHECK(tip.y.atMax == Approx(tip.rest.y - 10));
     REQUIRE(doc.face().profile.find("nose.tip"));
     REQUIRE(doc.undo());
     s.state.changed(Change::Document);
@@ -506,8 +509,9 @@ TEST_CASE("studio: segments only where a type has them, masters with their param
     CHECK(askedFor == "nose/2y");
     const ControlPoint& dragged = doc.face().find("nose")->points[2];
     CHECK(dragged.y.parameter == "nose.tip");
-    CHECK(dragged.y.atMin == Approx(rest.y - 30).margin(1.5));
-    CHECK(dragged.y.atMax == Approx(rest.y + 30).margin(1.5));
+    // The upper cross is the max: dragged 30 up, the max is there and the min mirrors it.
+    CHECK(dragged.y.atMax == Approx(rest.y - 30).margin(1.5));
+    CHECK(dragged.y.atMin == Approx(rest.y + 30).margin(1.5));
 
     // A slider moved outside Test Mode enters it, and the panel says so; leaving puts the
     // sliders and the canvas back at neutral together.
@@ -574,6 +578,90 @@ TEST_CASE("studio: a component hidden for good is drawn faintly in the editor, n
         CHECK(std::abs(g[c] - (n[c] + (a[c] - n[c]) / 4.0)) <= 3);
     }
     CHECK(a != n); // the picture differs from what is behind it there
+}
+
+TEST_CASE("studio: Make master asks which way its max goes and how far, showing it on the canvas as it is chosen") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    auto& doc = s.state.document();
+    FaceCanvas* canvas = s.frame->canvas();
+    // The nose's first point, frozen: a master of a new parameter, through the dialog itself.
+    REQUIRE(canvas->grabPointForMenu(canvas->toWindow(doc.face().find("nose")->points[0].rest)));
+    const std::size_t point = s.state.selectedPoint()->index;
+    const double rest = doc.face().find("nose")->points[point].rest.y;
+    const std::size_t steps = doc.history().undoCount();
+    std::vector<std::pair<double, double>> seen; // the tried range, (at min, at max), each time
+    auto tried = [&] {
+        const ControlPoint& q = doc.face().find("nose")->points[point];
+        seen.push_back({q.y.atMin, q.y.atMax});
+    };
+    bool answered = false;
+    auto findIn = [](wxWindow* top, const char* name) { return wxWindow::FindWindowByName(name, top); };
+    s.frame->CallAfter([&] {
+        wxWindow* dialog = nullptr;
+        for (wxWindow* w : wxTopLevelWindows)
+            if (dynamic_cast<wxDialog*>(w) && w->IsShown()) dialog = w;
+        REQUIRE(dialog);
+        tried(); // as it opened: the suggestion, shown already
+        auto* way = dynamic_cast<wxRadioBox*>(findIn(dialog, "master-direction"));
+        auto* reach = dynamic_cast<wxSpinCtrlDouble*>(findIn(dialog, "master-reach"));
+        REQUIRE(way);
+        REQUIRE(reach);
+        way->SetSelection(1); // down at its max
+        wxCommandEvent e(wxEVT_RADIOBOX, way->GetId());
+        e.SetEventObject(way);
+        way->GetEventHandler()->ProcessEvent(e);
+        tried();
+        reach->SetValue(25);
+        wxSpinDoubleEvent r(wxEVT_SPINCTRLDOUBLE, reach->GetId(), 25);
+        r.SetEventObject(reach);
+        reach->GetEventHandler()->ProcessEvent(r);
+        tried();
+        answered = true;
+        dynamic_cast<wxDialog*>(dialog)->EndModal(wxID_OK);
+    });
+    REQUIRE(runMenu(canvas, "Make master (control point)…"));
+    REQUIRE(answered);
+    REQUIRE(seen.size() == 3);
+    // Suggested: up at its max, 10 either side; then down; then 25 away.
+    CHECK(seen[0] == std::pair{rest + 10, rest - 10});
+    CHECK(seen[1] == std::pair{rest - 10, rest + 10});
+    CHECK(seen[2] == std::pair{rest - 25, rest + 25});
+    // Chosen: one step, as the last preview showed it.
+    CHECK(doc.history().undoCount() == steps + 1);
+    const ControlPoint& q = doc.face().find("nose")->points[point];
+    CHECK(q.kind == PointKind::Master);
+    CHECK(q.y.atMin == rest - 25);
+    CHECK(q.y.atMax == rest + 25);
+    // The new parameter's group is its kin's ("nose.…" has none: the component's).
+    REQUIRE(doc.face().profile.find(q.y.parameter));
+
+    // Cancelled: nothing is left of what was tried.
+    REQUIRE(doc.undo());
+    s.state.changed(Change::Document);
+    REQUIRE(canvas->grabPointForMenu(canvas->toWindow(doc.face().find("nose")->points[0].rest)));
+    const std::string before = writeXmlText(faceToXml(doc.face(), "."));
+    s.frame->CallAfter([&] {
+        for (wxWindow* w : wxTopLevelWindows)
+            if (auto* d = dynamic_cast<wxDialog*>(w); d && d->IsShown()) d->EndModal(wxID_CANCEL);
+    });
+    REQUIRE(runMenu(canvas, "Make master (control point)…"));
+    CHECK(writeXmlText(faceToXml(doc.face(), ".")) == before);
+    CHECK(doc.history().undoCount() == steps);
+}
+
+TEST_CASE("studio: a parameter's group is shown once, whichever component made it") {
+    Studio s(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/faces/default.ctface");
+    // A mouth parameter added last (after the cheeks' group): it joins the mouth's heading.
+    REQUIRE(s.state.run([&] { core::addParameter(s.state.document(), {"mouth.pout", "Pout", "mouth", 0, 0, 1, 0}); }));
+    settle(150);
+    int headings = 0;
+    for (wxWindow* w : s.frame->parameters()->GetChildren())
+        if (w->GetName() == "group:mouth") ++headings;
+    CHECK(headings == 1);
+    // A new parameter named like the mouth's gets the mouth's group.
+    const ControlPoint& p = s.state.document().face().find("nose")->points[0];
+    CHECK(masterSetupFor(s.state.document().face(), "nose", p, "mouth.sneer", 'y').create->group == "mouth");
+    CHECK(masterSetupFor(s.state.document().face(), "nose", p, "snout", 'y').create->group == "nose");
 }
 
 TEST_CASE("studio: a right-click on a point of a component not selected offers the point's operations, in Test Mode too") {

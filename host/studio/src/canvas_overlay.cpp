@@ -33,8 +33,10 @@ std::vector<RangeHandle> rangeHandles(StudioState& state, const std::string& id)
             out.push_back({{id, i}, 'y', true, place({p.rest.x, p.y.atMax})});
         }
         if (!p.driven()) {
-            out.push_back({{id, i}, 'y', false, place({p.rest.x, p.rest.y - pendingReach}), true});
-            out.push_back({{id, i}, 'y', true, place({p.rest.x, p.rest.y + pendingReach}), true});
+            // The upper cross is the max, as a new master's range has it (the point rises as its
+            // parameter grows).
+            out.push_back({{id, i}, 'y', true, place({p.rest.x, p.rest.y - pendingReach}), true});
+            out.push_back({{id, i}, 'y', false, place({p.rest.x, p.rest.y + pendingReach}), true});
         }
     }
     return out;
@@ -185,6 +187,14 @@ void drawOverlay(cairo_t* cr, StudioState& state, const Affine& view, const Over
                 cairo_move_to(cr, d.x + 4, d.y - 4);
                 cairo_line_to(cr, d.x - 4, d.y + 4);
                 cairo_stroke(cr);
+                // The selected point's ends say which is which: a range is symmetric as often as
+                // not, and which way the max goes is what one sets it for.
+                if (state.selectedPoint() && state.selectedPoint()->component == c.id && state.selectedPoint()->index == h.point.index && !h.pending) {
+                    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+                    cairo_set_font_size(cr, 10);
+                    cairo_move_to(cr, d.x + 7, d.y + 4);
+                    cairo_show_text(cr, h.atMax ? "max" : "min");
+                }
             }
     }
     cairo_restore(cr);

@@ -67,13 +67,19 @@ void FaceCanvas::zoomBy(double f) {
 }
 
 void FaceCanvas::fit() {
-    // The face's canvas and every component, wherever it was dragged: a brow left beyond the
-    // canvas's edge is found again.
+    // The face's canvas and every component wholly off it, wherever it was dragged: a brow
+    // left beyond the canvas's edge is found again. One that reaches onto the canvas (a
+    // shirt cut by its bottom edge) is seen already and does not shrink the view.
     const Face& f = state_.document().face();
     Bounds all;
     all.include(Point{0, 0});
     all.include(Point{f.width, f.height});
-    for (const auto& pc : state_.pose().components) all.include(pc.bounds());
+    for (const auto& pc : state_.pose().components) {
+        const Bounds b = pc.bounds();
+        if (b.empty()) continue;
+        const bool onCanvas = b.maxX >= 0 && b.minX <= f.width && b.maxY >= 0 && b.minY <= f.height;
+        if (!onCanvas) all.include(b);
+    }
     const wxSize s = GetClientSize();
     const double w = std::max(1, s.x - 20), h = std::max(1, s.y - 20);
     const Affine base = fitTransform(f.width, f.height, w, h);
@@ -372,9 +378,36 @@ void FaceCanvas::makeMaster(const PointRef& ref, char axis, std::optional<std::p
     const Component* c = doc.face().find(ref.component);
     if (!c || ref.index >= c->points.size()) return;
     const ControlPoint p = c->points[ref.index];
+    // The dialog's choices are tried on the face as they change (one step, undone before the
+    // next and on Cancel), so the canvas shows the point's range where the choice puts it.
+    const Face before = doc.face();
+    bool tried = false;
+    auto untry = [&] {
+        if (!tried) return;
+        doc.undo();
+        tried = false;
+    };
+    auto preview = [&](const core::MasterSetup& s) {
+        untry();
+        tried = state_.run([&] { core::makeMaster(doc, ref.component, ref.index, s); });
+        state_.selectedPoint() = ref;
+        state_.changed(Change::Document | Change::Selection);
+        Update();
+    };
     std::optional<core::MasterSetup> setup =
-        state_.askMaster ? state_.askMaster(ref.component, ref.index, axis) : askMasterSetup(this, doc.face(), ref.component, p, axis);
-    if (!setup) return;
+        state_.askMaster ? state_.askMaster(ref.component, ref.index, axis) : askMasterSetup(this, before, ref.component, p, axis, preview, [&] {
+                      // The point and its range's reach either side, on the screen.
+                      const PosedComponent* pc = state_.pose().find(ref.component);
+                      const Point at = pc && ref.index < pc->points.size() ? pc->points[ref.index] : p.rest;
+                      const wxPoint centre = ClientToScreen(toWindow(at));
+                      const int reach = static_cast<int>(std::lround(40 * std::max(1.0, view().a))) + 30;
+                      return wxRect(centre.x - reach, centre.y - reach, 2 * reach, 2 * reach);
+                  }());
+    untry();
+    if (!setup) {
+        state_.changed(Change::Document);
+        return;
+    }
     if (dragged && setup->axis == axis) {
         // The dragged end lands where it was let go; the other mirrors it (where it moves).
         const double rest = axis == 'x' ? p.rest.x : p.rest.y;

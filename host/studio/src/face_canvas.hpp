@@ -27,7 +27,7 @@ public:
     bool snap = false;
 
     void zoomBy(double factor);
-    // Shows the face's canvas and every component on it or off it (View ▸ Fit).
+    // Shows the face's canvas and every component wholly off it (View ▸ Fit).
     void fit();
     // A right-click's point: the nearest control point of any visible, unlocked component
     // under `at` becomes the selected point (its component selected). False when none is near.

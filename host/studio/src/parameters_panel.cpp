@@ -9,7 +9,9 @@
 #include <wx/slider.h>
 #include <wx/stattext.h>
 #include <wx/textdlg.h>
+#include <wx/weakref.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -62,12 +64,24 @@ void ParametersPanel::rebuild() {
     // Two eyes made from one feature share labels ("Eye open"): those rows show their ids.
     std::map<std::string, int> labelUses;
     for (const auto& p : prof.parameters()) ++labelUses[p.label];
-    std::string group = "\x01";
+    // Each group once, where its first parameter is, with all of its parameters: a parameter
+    // added later to "mouth" joins the mouth's heading instead of starting a second one.
+    std::vector<std::pair<std::string, std::vector<const Parameter*>>> groups;
     for (const auto& p : prof.parameters()) {
+        auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first == p.group; });
+        if (g == groups.end()) groups.push_back({p.group, {&p}});
+        else g->second.push_back(&p);
+    }
+    std::vector<const Parameter*> ordered;
+    for (const auto& g : groups) ordered.insert(ordered.end(), g.second.begin(), g.second.end());
+    std::string group = "\x01";
+    for (const Parameter* pp : ordered) {
+        const Parameter& p = *pp;
         if (p.group != group) {
             group = p.group;
             auto* head = new wxStaticText(this, wxID_ANY, group.empty() ? "(no group)" : wxString::FromUTF8(group));
             head->SetFont(head->GetFont().Bold());
+            head->SetName(wxString::FromUTF8("group:" + group));
             sizer->Add(head, 0, wxLEFT | wxTOP, 6);
         }
         auto* row = new wxBoxSizer(wxHORIZONTAL);
@@ -117,7 +131,9 @@ void ParametersPanel::syncValues() {
             r.slider->SetValue(pos);
             // GTK can leave the knob drawn where the user dragged it (until the pointer
             // passes over it) when only the value is set: draw it again once GTK has placed it.
-            CallAfter([slider = r.slider] {
+            // (Weakly: the panel may be rebuilt, its sliders gone, before then.)
+            CallAfter([slider = wxWeakRef<wxSlider>(r.slider)] {
+                if (!slider) return;
                 slider->Refresh();
                 slider->Update();
             });

@@ -146,8 +146,12 @@ void PropertiesPanel::rebuild() {
                     if (auto i = face.profile.indexOf(d.parameter)) sel = static_cast<int>(*i) + 1;
                 const std::string a(1, axis);
                 grid_->Append(new wxEnumProperty(a + " parameter", "pt." + a + ".param", params, wxArrayInt(), sel));
-                grid_->Append(new wxFloatProperty(a + " at min", "pt." + a + ".min", d.active() ? d.atMin : (axis == 'x' ? p.rest.x : p.rest.y)));
-                grid_->Append(new wxFloatProperty(a + " at max", "pt." + a + ".max", d.active() ? d.atMax : (axis == 'x' ? p.rest.x : p.rest.y)));
+                // The ends only of an axis a parameter drives: an axis without one has no range
+                // to show (its rest is the point's place).
+                if (d.active()) {
+                    grid_->Append(new wxFloatProperty(a + " at min", "pt." + a + ".min", d.atMin));
+                    grid_->Append(new wxFloatProperty(a + " at max", "pt." + a + ".max", d.atMax));
+                }
             }
         }
     } else if (state_.selection().ids().size() == 1) {
