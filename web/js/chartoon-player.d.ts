@@ -54,15 +54,21 @@ export interface ChartoonMessageDetail { message: string; }
 export interface ChartoonFrameDetail {
   /** Seconds into the motion. */
   time: number;
-  /** Frames into the segment playing, or into the whole motion without one (lottie-web's). */
+  /** Frames into the segment playing, or into the whole motion without one (lottie-web's);
+   *  with its part of a frame. */
   currentTime: number;
-  /** Frames of the segment playing, or of the whole motion without one. */
+  /** Frames of the segment playing, or of the whole motion without one: a whole number. */
   totalTime: number;
   direction: 1 | -1;
 }
 export interface ChartoonLoopDetail { currentLoop: number; direction: 1 | -1; }
 export interface ChartoonCompleteDetail { direction: 1 | -1; }
-export interface ChartoonSegmentDetail { firstFrame: number; totalFrames: number; direction: 1 | -1; }
+export interface ChartoonSegmentDetail {
+  firstFrame: number;
+  /** A whole number of frames. */
+  totalFrames: number;
+  direction: 1 | -1;
+}
 
 export interface ChartoonPlayerEventMap {
   load: CustomEvent<ChartoonLoadDetail>;
@@ -121,7 +127,9 @@ export declare class ChartoonPlayer extends EventTarget {
   readonly time: number;
   /** A movie script's own rate, else the rate animations are sampled at (25 unless set). */
   frameRate: number;
+  /** The motion's length in whole frames, to the nearest. */
   readonly totalFrames: number;
+  /** Where the clock is, in frames (with its part of a frame). */
   readonly currentFrame: number;
   getDuration(inFrames?: boolean): number;
   /** Frames drawn in the last second. */

@@ -400,8 +400,8 @@ export class ChartoonPlayer extends EventTarget {
     if (!Number.isFinite(fps) || fps <= 0) throw new RangeError(`frameRate is a number of frames a second above 0, not ${fps}`);
     this._frameRate = fps;
   }
-  get totalFrames() { return Math.round(this.duration * this.frameRate * 1e6) / 1e6; }
-  get currentFrame() { return this.time * this.frameRate; }
+  get totalFrames() { return frameCount(this.duration * this.frameRate); }
+  get currentFrame() { return framePosition(this.time * this.frameRate); }
   getDuration(inFrames = false) {
     this._alive();
     return inFrames ? this.totalFrames : this.duration;
@@ -476,7 +476,7 @@ export class ChartoonPlayer extends EventTarget {
       const m = this._marker(value, 'goToAndPlay');
       if (m.duration > 0) {
         const fps = this.frameRate;
-        this.playSegments([m.time * fps, (m.time + m.duration) * fps], true);
+        this.playSegments([framePosition(m.time * fps), framePosition((m.time + m.duration) * fps)], true);
         return;
       }
     }
@@ -605,7 +605,7 @@ export class ChartoonPlayer extends EventTarget {
     if (this._audio && this._time < this._audio.duration) this._audio.currentTime = this._time;
     this._startAudio();
     const fps = this.frameRate;
-    const event = ['segmentStart', { firstFrame: (s.dir > 0 ? s.lo : s.hi) * fps, totalFrames: (s.hi - s.lo) * fps, direction: s.dir }];
+    const event = ['segmentStart', { firstFrame: framePosition((s.dir > 0 ? s.lo : s.hi) * fps), totalFrames: frameCount((s.hi - s.lo) * fps), direction: s.dir }];
     if (events) events.push(event);
     else this._emit(...event);
   }
@@ -774,8 +774,7 @@ export class ChartoonPlayer extends EventTarget {
   _frameDetail() {
     const fps = this.frameRate;
     const { lo, hi, dir } = this._span();
-    const frames = (x) => Math.round(x * fps * 1e6) / 1e6;
-    return { time: this._time, currentTime: frames(this._time - lo), totalTime: frames(hi - lo), direction: dir };
+    return { time: this._time, currentTime: framePosition((this._time - lo) * fps), totalTime: frameCount((hi - lo) * fps), direction: dir };
   }
 
   // --- parameters ------------------------------------------------------------------------
@@ -1144,6 +1143,16 @@ function warn(target, message) {
   target.dispatchEvent(new CustomEvent('warning', { detail: { message } }));
 }
 
+// Frames from times (seconds times the rate), without the float's noise: 0.56 s at 25 fps is
+// frame 14, not 14.000000000000002. A position keeps its part of a frame (the clock runs between
+// frames); a count (of the motion's or a segment's frames) is whole, to the nearest frame.
+function framePosition(frames) {
+  return Math.round(frames * 1e6) / 1e6;
+}
+function frameCount(frames) {
+  return Math.round(framePosition(frames));
+}
+
 // Whether a string given for a time is a number (lottie-web's Number(value)), else a marker's name.
 function numeric(value) {
   return /\S/.test(value) && !Number.isNaN(Number(value));
@@ -1253,6 +1262,7 @@ export class ChartoonPlayerElement extends ElementBase {
   constructor() {
     super();
     this.player = null;
+    this._facesLoading = 0;
     let resolve, reject;
     this._ready = new Promise((res, rej) => { resolve = res; reject = rej; });
     this._readyDone = { resolve, reject };
@@ -1341,7 +1351,7 @@ export class ChartoonPlayerElement extends ElementBase {
       player.loop = this.hasAttribute('loop');
       const face = this.getAttribute('face');
       if (!face) throw new Error('<chartoon-player> needs a face="…" attribute');
-      await player.loadFace(face);
+      await this._loadFace(face);
       this._updateA11y();
       // Live, the stream plays instead of the animation and its sound; the page waits for its
       // performer, and for them again after a break.
@@ -1414,11 +1424,11 @@ export class ChartoonPlayerElement extends ElementBase {
     const live = this.getAttribute('live');
     if (name === 'loop') this.player.loop = after !== null;
     // A face that replaces a broken one also gets the animation the broken one never reached.
-    else if (name === 'face' && after) this.player.loadFace(after).then(() => !live && this._loadMotionAndSound()).then(() => {
+    else if (name === 'face' && after) this._loadFace(after).then(() => !live && this._loadMotionAndSound()).then(() => {
       if (this.hasAttribute('autoplay') || live) this._autoplay();
       if (!this._errorFrom) this._becomeReady();
     }).catch(shown('face'));
-    else if (name === 'animation' && after && !live) this.player.loadMotion(after).then(() => { this._motionLoaded = after; }).catch(shown('animation'));
+    else if (name === 'animation' && after && !live) this._motionChanged();
     else if (name === 'animation' && !after) { this.player.clearMotion(); this._motionLoaded = null; }
     else if (name === 'audio' && after && !live) this.player.loadAudio(after).then(() => { this._audioLoaded = after; }, (e) => this._warn(e.message));
     else if (name === 'audio' && !after) { this.player.clearAudio(); this._audioLoaded = null; }
@@ -1448,6 +1458,33 @@ export class ChartoonPlayerElement extends ElementBase {
   set controls(v) { this.toggleAttribute('controls', !!v); }
   get label() { return this.getAttribute('label'); }
   set label(v) { v == null ? this.removeAttribute('label') : this.setAttribute('label', v); }
+
+  // The face, counted while it loads: an animation set meanwhile waits for it (below).
+  async _loadFace(url) {
+    ++this._facesLoading;
+    try {
+      await this.player.loadFace(url);
+    } finally {
+      --this._facesLoading;
+    }
+  }
+
+  // A new animation is loaded after what else the page's script changed before it yielded: a
+  // face set just after it (el.animation = …; el.face = …) comes first, as in the other order. While a
+  // face loads, or before any has, the animation is left to the face, which loads it once it
+  // is there: an animation cannot be read without its face.
+  _motionChanged() {
+    if (this._motionQueued) return;
+    this._motionQueued = true;
+    queueMicrotask(() => {
+      this._motionQueued = false;
+      const p = this.player;
+      const motion = this.getAttribute('animation');
+      if (this._destroyed || !p || p.destroyed || !motion || this.getAttribute('live')) return;
+      if (this._facesLoading || !p.engine.hasFace()) return;
+      p.loadMotion(motion).then(() => { this._motionLoaded = motion; }).catch((e) => this._report(e, 'animation'));
+    });
+  }
 
   async _loadMotionOnce() {
     const motion = this.getAttribute('animation');

@@ -91,6 +91,9 @@ await main(async () => {
       out.frame12 = p.time;
       p.goToAndStop('750');
       out.ms750 = p.time;
+      // Frames from times come back whole where they are (0.56 s * 25 is 14.000000000000002).
+      p.goToAndStop(14, true);
+      out.frame14 = p.currentFrame;
       p.goToAndPlay('25', true);
       out.playedString = { time: p.time, playing: p.playing };
       p.pause();
@@ -112,7 +115,7 @@ await main(async () => {
       const times = heard.enterFrame.map((d) => d.time);
       const split = times.findIndex((t) => t > 1.0);
       // lottie-web's enterFrame: frames into, and of, the segment playing.
-      const inSegment = (d) => { const lo = d.time > 1.0 ? 1.2 : 0.4; return Math.abs(d.currentTime - (d.time - lo) * 25) < 1e-6 && Math.abs(d.totalTime - 10) < 1e-6; };
+      const inSegment = (d) => { const lo = d.time > 1.0 ? 1.2 : 0.4; return Math.abs(d.currentTime - (d.time - lo) * 25) < 1e-6 && d.totalTime === 10; };
       // The second segment starts in the frame loop: told after its first frame, as loopComplete is.
       const second = heard.order.lastIndexOf('segmentStart');
       out.segments = { time: p.time, playing: p.playing, starts: heard.segmentStart, complete: heard.complete,
@@ -205,6 +208,14 @@ await main(async () => {
       out.params.again = calls - out.params.reloaded;
       out.params.warned = said(() => p.set('mouth.open', 7));
       out.params.list = p.parameters.length;
+      // A motion whose length is no whole number of frames (2.3 s is 57.5 frames, and
+      // 2.3 * 25 is 57.49999999999999) is counted in whole frames.
+      await p.loadMotion({ name: 'short.ctanim', text: '<?xml version="1.0" encoding="utf-8"?>\n<chartoon-animation format="1" name="short">\n' +
+        '  <channel param="mouth.open">\n    <knot t="0" v="0"/>\n    <knot t="2.3" v="1"/>\n  </channel>\n</chartoon-animation>\n' });
+      const drawn = new Promise((res) => p.addEventListener('drawnFrame', (e) => res(e.detail), { once: true }));
+      p.seek(1);
+      const frame = await drawn;
+      out.short = { duration: p.duration, total: p.totalFrames, inFrames: p.getDuration(true), totalTime: frame.totalTime, currentTime: frame.currentTime };
       return out;
     });
 
@@ -226,6 +237,12 @@ await main(async () => {
     check(s.starts.length === 2 && s.complete === 1 && !s.playing && Math.abs(s.time - 1.2) < 1e-9 && s.forward.length > 3 && s.backward.length > 3 && up && down &&
           s.forward[0] >= 0.4 && s.forward.at(-1) <= 0.8 && s.backward[0] <= 1.6 && s.backward.at(-1) >= 1.2,
           `playSegments([[10, 20], [40, 30]], true): ${s.forward[0].toFixed(2)}→${s.forward.at(-1).toFixed(2)} s, then backwards ${s.backward[0].toFixed(2)}→${s.backward.at(-1).toFixed(2)} s, complete at frame 30`);
+    check(s.starts.length === 2 && s.starts.every((st) => st.totalFrames === 10) && s.starts[0].firstFrame === 10 && s.starts[1].firstFrame === 40 &&
+          s.starts[0].direction === 1 && s.starts[1].direction === -1,
+          `segmentStart counts whole frames: ${JSON.stringify(s.starts)}`);
+    check(r.frame14 === 14, `goToAndStop(14, true): currentFrame is ${r.frame14}`);
+    check(r.short.duration === 2.3 && r.short.total === 58 && r.short.inFrames === 58 && r.short.totalTime === 58 && r.short.currentTime === 25,
+          `a 2.3 s motion is 58 whole frames (57.5 rounded): totalFrames ${r.short.total}, getDuration(true) ${r.short.inFrames}, drawnFrame at 1 s ${r.short.currentTime} of ${r.short.totalTime}`);
     check(s.relative, `enterFrame's currentTime and totalTime are frames into and of the segment, as lottie-web's (${JSON.stringify(s.sample)})`);
     check(s.firstEvent === 'segmentStart' && typeof s.before === 'number' && s.before >= 1.2,
           `the first segment (forced) starts at once; the next is told after its first frame is drawn (at ${s.before} s), not inside the frame loop`);
@@ -310,32 +327,53 @@ await main(async () => {
     check(pkg.name && pkg.version === version && pkg.type === 'module' && pkg.types === pkg.exports['.'].types && pkg.exports['.'].default === './js/chartoon-player.js' &&
           Array.isArray(pkg.files) && pkg.files.every(there) && targets.every((t) => pkg.files.includes(t)),
           `web/package.json: ${pkg.name} ${pkg.version} (the project's ${version}), an ES module with exports, types and files, each there (the engine's from the web build)`);
+    // What the player imports is published, whether exported or not.
+    const code = fs.readFileSync(path.join(web, 'js/chartoon-player.js'), 'utf8').replace(/^\s*\/\/.*$/gm, '');
+    const imported = [...new Set([...code.matchAll(/'\.\/([\w.-]+\.(?:js|mjs|wasm))'/g)].map((m) => `js/${m[1]}`))];
+    check(imported.length >= 2 && imported.every((f) => pkg.files.includes(f)), `the files the player imports are in the package: ${imported.join(', ')}`);
+    // Its README: what it is, how to install it from the tarball, both ways to use it, where the rest is.
+    const readme = fs.existsSync(path.join(web, 'README.md')) ? fs.readFileSync(path.join(web, 'README.md'), 'utf8') : '';
+    check(pkg.files.includes('README.md') && /npm (install|i) [^\n]*chartoon-player-[^\n]*\.tgz/.test(readme) && readme.includes('<chartoon-player') &&
+          readme.includes('ChartoonPlayer.create') && /docs\/web\.md/.test(readme),
+          `web/README.md is in the package's files, and says how to install the tarball, both ways to use it and where docs/web.md is`);
     // TypeScript (Debian's node-typescript, which scripts/setup.sh installs): the declarations
-    // compile strictly, and a page's use of the API type-checks.
+    // compile strictly, and a page's use of every typed export of the package, by the package's
+    // name, type-checks under both ways TypeScript resolves packages: `node` (package.json's
+    // types, no exports) and `node16` (its exports), and without --skipLibCheck.
     let tsc = null;
     try { tsc = execFileSync('sh', ['-c', 'command -v tsc'], { encoding: 'utf8' }).trim(); } catch (e) { /* not installed */ }
     if (!tsc) throw new Error('tsc is not installed (apt-get install node-typescript; scripts/setup.sh does): the declarations cannot be compiled');
     {
-      const use = path.join(work, 'use.ts');
-      fs.writeFileSync(use, `import { ChartoonPlayer, ChartoonPlayerElement, ChartoonMarker } from '${path.join(web, 'js/chartoon-player.js')}';
-async function page(canvas: HTMLCanvasElement): Promise<void> {
+      const ts = freshDir(path.join(work, 'ts'));
+      fs.mkdirSync(path.join(ts, 'node_modules'));
+      fs.symlinkSync(web, path.join(ts, 'node_modules', pkg.name));
+      fs.writeFileSync(path.join(ts, 'package.json'), JSON.stringify({ name: 'a-page', private: true, type: 'module' }));
+      const typed = Object.entries(pkg.exports).filter(([, e]) => typeof e === 'object' && e.types).map(([k]) => pkg.name + k.slice(1));
+      const others = typed.filter((n) => n !== pkg.name).map((n, i) => `import * as other${i} from '${n}';\nvoid other${i};\n`).join('');
+      const use = path.join(ts, 'use.ts');
+      fs.writeFileSync(use, `import { ChartoonPlayer, ChartoonPlayerElement, ChartoonMarker } from '${pkg.name}';
+${others}async function page(canvas: HTMLCanvasElement): Promise<void> {
   const p: ChartoonPlayer = await ChartoonPlayer.create(canvas, { pauseWhenHidden: false });
   await p.loadFace('face.ctface');
   p.goToAndStop(30, true); p.goToAndPlay('hello'); p.playSegments([[0, 10], [20, 5]], true); p.setDirection(-1);
   p.set('mouth.open', 0.5);
   const m: ChartoonMarker[] = p.markers;
   p.addEventListener('enterFrame', (e) => console.log(e.detail.currentTime, e.detail.totalTime, m.length));
+  p.addEventListener('segmentStart', (e) => console.log(e.detail.firstFrame, e.detail.totalFrames));
   const el: ChartoonPlayerElement = document.createElement('chartoon-player');
   el.addEventListener('error', (e) => console.log(e.detail.message));
   (await el.ready).play();
 }
 void page;
 `);
-      try {
-        execFileSync(tsc, ['--noEmit', '--strict', '--target', 'es2022', '--module', 'es2022', '--moduleResolution', 'node', '--lib', 'es2022,dom', use], { encoding: 'utf8' });
-        check(true, `${tsc}: the declarations compile strictly, and a page's use of them type-checks`);
-      } catch (e) {
-        throw new Error(`tsc found fault with the declarations:\n${e.stdout}${e.stderr}`);
+      for (const [resolution, module] of [['node', 'es2022'], ['node16', 'node16']]) {
+        try {
+          execFileSync(tsc, ['--noEmit', '--strict', '--target', 'es2022', '--module', module, '--moduleResolution', resolution, '--lib', 'es2022,dom', use],
+                       { encoding: 'utf8', cwd: ts });
+          check(true, `${tsc} --moduleResolution ${resolution}: the declarations compile strictly, and a page's use of ${typed.join(', ')} type-checks`);
+        } catch (e) {
+          throw new Error(`tsc --moduleResolution ${resolution} found fault with the package's declarations:\n${e.stdout}${e.stderr}`);
+        }
       }
     }
     check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join('; ') : ''}`);

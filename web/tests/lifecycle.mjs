@@ -330,6 +330,28 @@ await main(async () => {
     const heard = await tab.evaluate(() => window.heard);
     check(/^rejected: .*no-such-face\.ctface: the server answered 404/.test(ready) && heard.length === 1,
           `with a face that is not there, ready ${ready}; 'error' heard ${heard.length} time(s)`);
+    // After a broken first face, an animation and a good face set in the same tick, in either
+    // order, are applied face first: the animation waits for it, and no error is told.
+    for (const order of [['animation', 'face'], ['face', 'animation']]) {
+      if (order[0] === 'face') {
+        await tab.goto(`${server.url}/missing.html`);
+        await tab.evaluate(() => customElements.whenDefined('chartoon-player').then(() => document.getElementById('p').ready).catch(() => {}));
+      }
+      const mended = await tab.evaluate(async (f, m, order) => {
+        const e = document.getElementById('p');
+        const before = window.heard.length;
+        const ready = new Promise((res) => e.addEventListener('ready', () => res(true), { once: true }));
+        const value = { animation: m, face: `face/${f}` };
+        for (const name of order) e[name] = value[name];
+        const heardReady = await Promise.race([ready, new Promise((r) => setTimeout(() => r(false), 10000))]);
+        const duration = e.player.duration;
+        await new Promise((r) => setTimeout(r, 500));
+        return { ready: heardReady, duration, errors: window.heard.slice(before), state: e.dataset.state };
+      }, faceFile, motionFile, order);
+      check(mended.ready && mended.duration === 6 && mended.state === 'ready' && mended.errors.length === 0,
+            `after a broken first face, el.${order[0]} = … then el.${order[1]} = … in one tick: ready with the animation (${mended.duration} s), state ${mended.state}, ` +
+            `${mended.errors.length} errors${mended.errors.length ? ` (${mended.errors.map((x) => JSON.stringify(x)).join(', ')})` : ''}`);
+    }
     check(errors.length === 0, `no page errors (no unhandled rejection either)${errors.length ? ': ' + errors.join('; ') : ''}`);
   } finally {
     await chromium.close();
