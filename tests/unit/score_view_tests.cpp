@@ -121,3 +121,24 @@ TEST_CASE("score view: the drawing of the default animation with a label track m
     CHECK_FALSE(d.sizeMismatch);
     CHECK(d.differing <= 20);
 }
+
+TEST_CASE("score view: the ruler's ticks fall on frames, at round seconds where they can") {
+    // 25 fps, ticks 70 px apart: at 120 px/s 0.58 s is asked; 1 s (25 frames) is near enough.
+    CHECK(score::rulerStep(120, 70, 25) == Approx(1));
+    // At 217 px/s (5 s across a score) 0.32 s is asked; 0.5 s is 12.5 frames, 1 s too coarse:
+    // 10 frames, 0.4 s.
+    CHECK(score::rulerStep(217, 70, 25) == Approx(0.4));
+    // At 700 px/s, 0.1 s is asked: 2.5 frames at 25 fps; 0.2 s (5 frames) is twice that, taken.
+    CHECK(score::rulerStep(700, 70, 25) == Approx(0.2));
+    // 30 fps, 0.32 s asked: 0.5 s is 15 frames.
+    CHECK(score::rulerStep(217, 70, 30) == Approx(0.5));
+    // Every step is a whole number of frames.
+    for (double pps : {20.0, 50.0, 90.0, 130.0, 217.0, 400.0, 1000.0, 3000.0})
+        for (double fps : {24.0, 25.0, 30.0, 60.0}) {
+            const double frames = score::rulerStep(pps, 70, fps) * fps;
+            CHECK(std::abs(frames - std::round(frames)) < 1e-6);
+            CHECK(score::rulerStep(pps, 70, fps) * pps >= 70 - 1e-6); // never closer than asked
+        }
+    // Without a rate, round seconds.
+    CHECK(score::rulerStep(217, 70, 0) == Approx(0.5));
+}

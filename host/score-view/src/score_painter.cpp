@@ -61,11 +61,13 @@ double niceStep(double pixelsPerSecond, double minPixels) {
 
 std::string timeText(double t, double step) {
     char b[32];
+    // As many decimals as the step needs: 0.12 s steps show 0.12, 0.24, …
+    const bool tenths = std::abs(step * 10 - std::round(step * 10)) < 1e-6;
     if (t >= 60) {
         const int m = static_cast<int>(t / 60);
-        std::snprintf(b, sizeof b, step < 1 ? "%d:%04.1f" : "%d:%02.0f", m, t - 60 * m);
+        std::snprintf(b, sizeof b, step < 1 ? (tenths ? "%d:%04.1f" : "%d:%05.2f") : "%d:%02.0f", m, t - 60 * m);
     } else {
-        std::snprintf(b, sizeof b, step < 0.1 ? "%.2f" : step < 1 ? "%.1f" : "%.0f", t);
+        std::snprintf(b, sizeof b, step < 0.1 || !tenths ? "%.2f" : step < 1 ? "%.1f" : "%.0f", t);
     }
     return b;
 }
@@ -74,7 +76,7 @@ void paintRuler(cairo_t* cr, const ScoreLayout& L) {
     const Rect r = L.ruler();
     fillRect(cr, r.x, r.y, r.width, r.height, groupBar);
     const ScoreView& v = L.view();
-    const double step = niceStep(v.pixelsPerSecond, 70);
+    const double step = rulerStep(v.pixelsPerSecond, 70, v.fps);
     const double t0 = L.timeAt(r.x), t1 = L.timeAt(r.right());
     cairo_set_line_width(cr, 1);
     // Frames, when they are far enough apart to see.
@@ -97,7 +99,8 @@ void paintRuler(cairo_t* cr, const ScoreLayout& L) {
     for (double k = std::ceil(t0 / step); k * step <= t1; ++k) {
         const double t = k * step;
         std::string s = timeText(t, step) + (t >= 60 ? "" : " s");
-        if (v.fps > 0 && step * v.fps >= 1 && std::fmod(t * v.fps, 1) < 1e-6) s += "  " + std::to_string(static_cast<long>(std::lround(t * v.fps)));
+        const double frame = t * v.fps;
+        if (v.fps > 0 && step * v.fps >= 1 - 1e-9 && std::abs(frame - std::round(frame)) < 1e-6) s += "  " + std::to_string(static_cast<long>(std::lround(frame)));
         text(cr, L.xAt(t) + 3, r.y + 13, s, ink, 10);
     }
 }
@@ -335,6 +338,25 @@ void paintStaff(cairo_t* cr, const ScoreLayout& L, const Staff& s, std::size_t n
 }
 
 } // namespace
+
+// With a frame rate, a step of whole frames: a tick between two frames marks a time nothing
+// can be at. Round seconds (0.1, 0.2, 0.5, 1, 2, 5 … s) that are whole frames when one is not
+// much coarser than asked; else 1, 2, 5 × 10^k frames (at 25 fps: 0.2 s, 10 frames, 1 s, 2 s…).
+double rulerStep(double pixelsPerSecond, double minPixels, double fps) {
+    const double seconds = niceStep(pixelsPerSecond, minPixels);
+    if (!(fps > 0)) return seconds;
+    const double raw = minPixels / std::max(pixelsPerSecond, 1e-9) * fps; // frames
+    double inFrames = 1e300, inSeconds = 1e300;
+    for (double p = 1; p < 1e9; p *= 10)
+        for (double m : {1.0, 2.0, 5.0}) {
+            if (m * p >= raw - 1e-9) inFrames = std::min(inFrames, m * p);
+            const double s = m * p / 10 * fps; // 0.1, 0.2, 0.5, 1, 2, … s in frames
+            if (s >= raw - 1e-9 && s >= 1 - 1e-9 && std::abs(s - std::round(s)) < 1e-9) inSeconds = std::min(inSeconds, s);
+        }
+    const double best = inSeconds <= 2.5 * std::max(raw, 1.0) ? inSeconds : std::min(inFrames, inSeconds);
+    return std::max(1.0, best) / fps;
+}
+
 
 void paintScore(cairo_t* cr, const ScoreLayout& L, const Animation& a, const std::vector<LabelTrack>& labels, const ScoreMarks& m) {
     cairo_save(cr);

@@ -61,6 +61,8 @@ enum Id {
     IdAnimSave,
     IdAnimSaveAs,
     IdAnimClose,
+    IdStavesTaller,
+    IdStavesShorter,
     IdAnimUndo,
     IdAnimRedo,
     IdPanePalette, // View ▸ Panels, in panes() order
@@ -451,6 +453,10 @@ void MainFrame::buildMenus() {
     anim->Append(IdAnimSaveAs, wxString::FromUTF8("Save animation &as…"));
     anim->Append(IdAnimClose, "&Close animation");
     anim->AppendSeparator();
+    // Also Ctrl+↑ and Ctrl+↓ (or Ctrl+Shift+wheel) in the score, which takes them there.
+    anim->Append(IdStavesTaller, wxString::FromUTF8("&Taller staves (Ctrl+\u2191 in the score)"));
+    anim->Append(IdStavesShorter, wxString::FromUTF8("S&horter staves (Ctrl+\u2193 in the score)"));
+    anim->AppendSeparator();
     anim->Append(IdAnimUndo, "&Undo in the score (Ctrl+Z there)");
     anim->Append(IdAnimRedo, "&Redo in the score (Ctrl+Shift+Z there)");
     auto* help = new wxMenu;
@@ -574,6 +580,10 @@ void MainFrame::buildMenus() {
         if (d.ShowModal() == wxID_OK && score_->saveAs(score_->current(), d.GetPath().utf8_string())) animationHistory_.AddFileToHistory(d.GetPath());
     });
     on(IdAnimClose, [this] { score_->close(score_->current()); });
+    for (const auto& [id, by] : {std::pair{IdStavesTaller, 1.25}, std::pair{IdStavesShorter, 0.8}})
+        on(id, [this, factor = by] {
+            if (auto* c = score_->current()) c->zoomValues(factor);
+        });
     on(IdAnimUndo, [this] {
         if (auto* c = score_->current()) c->undo();
     });

@@ -223,6 +223,11 @@ void ScoreCanvas::redo() {
     }
 }
 
+void ScoreCanvas::zoomValues(double factor) {
+    view_.valueZoom = std::clamp(view_.valueZoom * factor, 0.3, 8.0);
+    Refresh();
+}
+
 void ScoreCanvas::fitAll() {
     const ScoreLayout L = layout();
     view_.timeStart = 0;
@@ -344,8 +349,7 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
     if (e.GetEventType() == wxEVT_MOUSEWHEEL) {
         const int steps = e.GetWheelRotation() / std::max(1, e.GetWheelDelta());
         if (e.ControlDown() && e.ShiftDown()) {
-            view_.valueZoom = std::clamp(view_.valueZoom * std::pow(1.25, steps), 0.3, 8.0);
-            Refresh();
+            zoomValues(std::pow(1.25, steps));
         } else if (e.ControlDown()) zoomTime(std::pow(1.25, steps), p.x);
         else if (e.ShiftDown()) {
             view_.timeStart = std::max(0.0, view_.timeStart - steps * 60 / view_.pixelsPerSecond);
@@ -597,8 +601,7 @@ void ScoreCanvas::key(wxKeyEvent& e) {
     else if (!ctrl && (k == 'F' || k == 'f')) e.ShiftDown() ? fitSlice() : fitAll();
     else if (ctrl && (k == WXK_UP || k == WXK_DOWN)) {
         // Taller or shorter staves: the values' zoom.
-        view_.valueZoom = std::clamp(view_.valueZoom * (k == WXK_UP ? 1.25 : 0.8), 0.3, 8.0);
-        Refresh();
+        zoomValues(k == WXK_UP ? 1.25 : 0.8);
     } else if (k == WXK_PAGEUP || k == WXK_PAGEDOWN || k == WXK_UP || k == WXK_DOWN) {
         const ScoreLayout L = layout();
         const int by = k == WXK_PAGEUP ? -L.staves().height + 40 : k == WXK_PAGEDOWN ? L.staves().height - 40 : k == WXK_UP ? -40 : 40;

@@ -61,6 +61,8 @@ public:
     void undo();
     void redo();
     void fitAll();
+    // Taller (factor > 1) or shorter staves.
+    void zoomValues(double factor);
     // Shows [0, seconds] across the staves, now or, before the score has its size, when it
     // gets it (a new animation opens showing its first 5 s).
     void showFirstSeconds(double seconds);

@@ -31,6 +31,10 @@ struct ScoreMarks {
     const Waveform* waveform = nullptr;
 };
 
+// The ruler's step in seconds for a zoom: ticks at least `minPixels` apart, on whole frames when
+// there is a frame rate (round seconds when one is near, else 1, 2, 5 × 10^k frames).
+double rulerStep(double pixelsPerSecond, double minPixels, double fps);
+
 void paintScore(cairo_t* cr, const ScoreLayout& layout, const Animation& animation, const std::vector<LabelTrack>& labels,
                 const ScoreMarks& marks);
 
