@@ -2,8 +2,11 @@
 #include <chartoon/input_file.hpp>
 #include <chartoon/registry.hpp>
 
+#include <chartoon/xml.hpp>
+
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 
 namespace chartoon {
@@ -70,6 +73,42 @@ std::string lowerExtension(const std::filesystem::path& file) {
     return ext;
 }
 
+std::string number(double v) {
+    if (std::isnan(v)) return "NaN";
+    if (std::isinf(v)) return v > 0 ? "infinity" : "-infinity";
+    return formatNumber(v);
+}
+
+// What an importer hands back, checked before anything uses it: a NaN would spread to every
+// frame posed from it and be written out as files our own readers refuse. Empty when sound.
+std::string problemWith(const ImportedData& d) {
+    if (d.frames) {
+        const MovieScript& m = *d.frames;
+        if (!(std::isfinite(m.fps) && m.fps > 0)) return "a frame rate of " + number(m.fps) + " (frames need a positive rate)";
+        if (m.rows.empty()) return "no frames";
+        for (std::size_t f = 0; f < m.rows.size(); ++f) {
+            if (m.rows[f].size() != m.columns.size())
+                return "frame " + std::to_string(f) + " has " + std::to_string(m.rows[f].size()) + " values for " + std::to_string(m.columns.size()) + " columns";
+            for (std::size_t c = 0; c < m.rows[f].size(); ++c)
+                if (!std::isfinite(m.rows[f][c])) return "frame " + std::to_string(f) + " gives " + m.columns[c] + " the value " + number(m.rows[f][c]);
+        }
+    }
+    if (!(std::isfinite(d.rate) && d.rate >= 0)) return "a rate of " + number(d.rate);
+    for (const auto& c : d.animation.channels)
+        for (std::size_t k = 0; k < c.knots.size(); ++k) {
+            const Knot& x = c.knots[k];
+            if (!std::isfinite(x.time) || x.time < 0) return "channel " + c.parameter + " has a knot at " + number(x.time) + " s";
+            if (!std::isfinite(x.value)) return "channel " + c.parameter + " has the value " + number(x.value) + " at " + number(x.time) + " s";
+            if (k > 0 && x.time < c.knots[k - 1].time)
+                return "channel " + c.parameter + "'s knots are out of order (" + number(x.time) + " s after " + number(c.knots[k - 1].time) + " s)";
+        }
+    for (const auto& t : d.labels)
+        for (const auto& l : t.labels)
+            if (!std::isfinite(l.start) || !std::isfinite(l.end) || l.start < 0 || l.end < l.start)
+                return "label track " + t.name + " has a label '" + l.text + "' from " + number(l.start) + " to " + number(l.end) + " s";
+    return {};
+}
+
 } // namespace
 
 // The choice of importerFor(); `recognised` says whether a sniff (or the absence of one)
@@ -123,8 +162,9 @@ ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics
             if (std::find(imp->extensions.begin(), imp->extensions.end(), ext) != imp->extensions.end())
                 others += (others.empty() ? "" : ", ") + imp->displayName;
     }
+    ImportedData read;
     try {
-        return t->read(file, warnings);
+        read = t->read(file, warnings);
     } catch (const Error& e) {
         // One format of that extension: its reader's reason says it all.
         if (others.find(", ") == std::string::npos) throw;
@@ -138,6 +178,11 @@ ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics
     } catch (...) {
         throw Error("importer '" + t->id + "' (plugin '" + t->pluginId + "') failed", file.string());
     }
+    if (const std::string why = problemWith(read); !why.empty())
+        throw Error("importer '" + t->id + "' (plugin '" + (t->pluginId.empty() ? std::string("built in") : t->pluginId) + "') handed back " + why +
+                        ": refused (an importer refuses what it cannot read, or leaves it out; tell its author)",
+                    file.string());
+    return read;
 }
 
 } // namespace chartoon

@@ -369,6 +369,74 @@ TEST_CASE("moving and scaling a component without a scale behaviour leaves its a
     CHECK(doc.face().find("nose")->behaviours.scaleAnchor == Point{-810, -2010});
 }
 
+TEST_CASE("the host refuses what an importer hands back unfit: NaN, infinities, knots out of order, ragged or no frames, no rate") {
+    const fs::path file = test::outputDir() / "handed.bad";
+    test::writeFile(file, "anything\n");
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    auto frames = [](double fps, std::vector<std::vector<double>> rows) {
+        ImportedData d;
+        MovieScript m;
+        m.fps = fps;
+        m.columns = {"a", "b"};
+        m.rows = std::move(rows);
+        d.frames = std::move(m);
+        return d;
+    };
+    auto knots = [](std::vector<Knot> k) {
+        ImportedData d;
+        d.animation.channel("x").knots = std::move(k);
+        return d;
+    };
+    ImportedData badLabel;
+    badLabel.labels.push_back({"words", {{1, 0.5, "backwards"}}});
+    ImportedData badRate = knots({{0, 1}});
+    badRate.rate = nan;
+    const std::vector<std::pair<ImportedData, std::string>> cases = {
+        {frames(25, {{0, 1}, {nan, 1}}), "handed back frame 1 gives a the value NaN"},
+        {frames(25, {{0, inf}}), "frame 0 gives b the value infinity"},
+        {frames(25, {{0, 1}, {0}}), "frame 1 has 1 values for 2 columns"},
+        {frames(25, {}), "handed back no frames"},
+        {frames(0, {{0, 1}}), "a frame rate of 0"},
+        {frames(nan, {{0, 1}}), "a frame rate of NaN"},
+        {knots({{0, 1}, {0.5, nan}}), "channel x has the value NaN at 0.5 s"},
+        {knots({{nan, 1}}), "channel x has a knot at NaN s"},
+        {knots({{-1, 1}}), "channel x has a knot at -1 s"},
+        {knots({{1, 1}, {0.5, 2}}), "channel x's knots are out of order (0.5 s after 1 s)"},
+        {badLabel, "label track words has a label 'backwards' from 1 to 0.5 s"},
+        {badRate, "a rate of NaN"},
+    };
+    for (const auto& [data, message] : cases) {
+        INFO(message);
+        Registry r;
+        ImporterType t;
+        t.id = "test.bad";
+        t.pluginId = "org.example.careless";
+        t.extensions = {".bad"};
+        t.read = [d = data](const fs::path&, Diagnostics*) { return d; };
+        r.addImporter(t);
+        try {
+            (void)r.importFile(file);
+            FAIL("accepted");
+        } catch (const Error& e) {
+            CHECK_THAT(e.what(), Catch::Contains("handed.bad") && Catch::Contains("importer 'test.bad' (plugin 'org.example.careless')") &&
+                                     Catch::Contains(message));
+        }
+    }
+    // Sound data passes: frames, knots (a step is two knots at one time), point labels.
+    Registry r;
+    ImporterType t;
+    t.id = "test.good";
+    t.extensions = {".bad"};
+    t.read = [](const fs::path&, Diagnostics*) {
+        ImportedData d = ImportedData{};
+        d.animation.channel("x").knots = {{0, 0}, {1, 0}, {1, 1}};
+        d.labels.push_back({"words", {{0.5, 0.5, "now"}}});
+        return d;
+    };
+    r.addImporter(t);
+    CHECK(r.importFile(file).animation.find("x")->knots.size() == 3);
+}
+
 TEST_CASE("importers are registered like any plugin kind and found by extension, then by content") {
     Registry r;
     ImporterType t;

@@ -208,6 +208,42 @@ TEST_CASE("100,000 malformed packets are counted exactly and change nothing") {
     CHECK(latest[0].second == "malformed packet dropped: channel 'a' is named twice in the header");
 }
 
+TEST_CASE("a decoder's frame with fewer or more values than channels is dropped and counted as malformed, with why") {
+    // A careless decoder: two channels, and a frame of one value, then of three, then of two.
+    struct Careless : LiveDecoder {
+        std::vector<std::string> names{"mouth.open", "mouth.smile"};
+        int n = 0;
+        LiveDecode decode(std::span<const unsigned char>, LiveFrameSink& sink, std::string*) override {
+            static const std::vector<std::vector<double>> sent{{0.9}, {0.8, 0.1, 0.5}, {0.4, 0.2}};
+            LiveFrame f;
+            f.channels = &names;
+            f.layout = 1;
+            f.values = sent[static_cast<std::size_t>(n++ % 3)];
+            sink.frame(f);
+            return LiveDecode::Frames;
+        }
+    };
+    LiveSourceType type;
+    type.id = "test.careless";
+    type.protocol = "careless";
+    type.transports = {"udp"};
+    type.createDecoder = [] { return std::make_unique<Careless>(); };
+    LiveMixer mixer(face().profile);
+    LiveInputOptions o;
+    o.maxPacketsPerSecond = 0;
+    LiveInput in("careless", type, parseEndpoint("udp://127.0.0.1:0", 0), o);
+    in.addTarget(target(mixer));
+    for (int i = 0; i < 3; ++i) in.receive(bytes("x"), LiveClock::now());
+    const auto s = in.stats();
+    CHECK(s.frames == 1);
+    CHECK(s.malformed == 2);
+    // Only the whole frame reached the face: not 0.9 for the mouth's opening.
+    CHECK(mixer.snapshot().get("mouth.open") == 0.4);
+    CHECK(mixer.snapshot().get("mouth.smile") == 0.2);
+    REQUIRE_FALSE(in.messages().empty());
+    CHECK_THAT(in.messages().front(), Catch::Contains("malformed frame dropped: the decoder gave 1 values for 2 channels"));
+}
+
 TEST_CASE("a sender of endless new channel names leaves the player's memory flat") {
     // Headers of 20 new random names each, with a row, as a hostile sender without a map sends
     // them: every name noted as not the face's would be kept for ever (600 MB in 30 s).

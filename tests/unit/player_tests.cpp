@@ -8,6 +8,7 @@
 #include <chartoon/player/live_mixer.hpp>
 #include <chartoon/player/video_probe.hpp>
 #include <chartoon/pose.hpp>
+#include <chartoon/registry.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -119,6 +120,61 @@ TEST_CASE("an exported frame is the face posed at that frame's time") {
     renderPose(pose(face(), v), direct, fitTransform(face().width, face().height, 200, 250), face().background);
     RasterCanvas frame = RasterCanvas::readPng(dir / "frame_002.png");
     CHECK(test::compareImages(frame, direct, 1, {}).differing == 0);
+}
+
+TEST_CASE("an exporter is told the values posed, and one that fails is named with its plugin") {
+    // mouth.open driven to 5, past its max of 1: the face is posed at 1, and the writer told 1.
+    Animation a;
+    a.channel("mouth.open").knots = {{0, 5}, {1, 5}};
+    AnimationSource src(a);
+    struct Seen {
+        std::vector<double> open;
+        bool finished = false;
+    };
+    auto seen = std::make_shared<Seen>();
+    struct Writer : FrameWriter {
+        std::shared_ptr<Seen> seen;
+        int failAt;
+        void write(const ExportFrame& f, std::shared_ptr<void>) override {
+            if (static_cast<int>(f.index) == failAt) throw std::runtime_error("the disk is on fire");
+            seen->open.push_back(f.values->get("mouth.open"));
+        }
+        void finish() override { seen->finished = true; }
+        std::string describe() const override { return "test"; }
+    };
+    auto registryWith = [&](int failAt) {
+        auto r = std::make_unique<Registry>();
+        ExporterType t;
+        t.id = "test.values";
+        t.pluginId = "org.example.careless";
+        t.extensions = {".vals"};
+        t.open = [seen, failAt](const fs::path&, const ExportFormat&) {
+            auto w = std::make_unique<Writer>();
+            w->seen = seen;
+            w->failAt = failAt;
+            return w;
+        };
+        r->addExporter(t);
+        return r;
+    };
+    ExportOptions o;
+    o.fps = 4;
+    o.to = 1;
+    const fs::path out = test::outputDir() / "told.vals";
+    exportToFile(*registryWith(-1), face(), src, o, out);
+    REQUIRE(seen->open.size() == 5);
+    for (double v : seen->open) CHECK(v == 1);
+    CHECK(seen->finished);
+    // A writer that throws at frame 2: the export fails saying whose writer, not finished.
+    *seen = {};
+    try {
+        exportToFile(*registryWith(2), face(), src, o, out);
+        FAIL("the failure was not reported");
+    } catch (const Error& e) {
+        CHECK_THAT(e.what(), Catch::Contains("told.vals") && Catch::Contains("exporter 'test.values' (plugin 'org.example.careless') failed: the disk is on fire"));
+    }
+    CHECK(seen->open.size() == 2);
+    CHECK_FALSE(seen->finished);
 }
 
 TEST_CASE("SVG sequences hold one document per frame") {

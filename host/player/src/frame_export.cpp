@@ -15,6 +15,7 @@
 #include <mutex>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 
 namespace chartoon::player {
 
@@ -111,6 +112,9 @@ ExportSummary exportFrames(const Face& face, const ValueSource& source, const Ex
                 p.time = o.from + static_cast<double>(i) / o.fps;
                 p.values.emplace(face.profile);
                 source.valuesAt(p.time, *p.values);
+                // The values the face is posed with, as the exporter is told: each within its
+                // parameter's range and on its granularity, as posing takes them.
+                for (std::size_t v = 0; v < p.values->size(); ++v) p.values->setAt(v, face.profile[v].quantize(p.values->at(v)));
                 if (needsPose) p.pose = pose(face, *p.values);
                 if (needsPixels) {
                     {
@@ -234,6 +238,48 @@ const ExporterType& chooseExporter(const Registry& registry, const std::filesyst
     return *type;
 }
 
+namespace {
+
+// A plugin's writer whose failures are said as its exporter's, with its plugin.
+class NamedWriter : public FrameWriter {
+public:
+    NamedWriter(FrameWriter& w, const ExporterType& t, const std::filesystem::path& f) : w_(w), t_(t), f_(f) {}
+    std::shared_ptr<void> prepare(const ExportFrame& frame) const override {
+        return guard([&] { return w_.prepare(frame); });
+    }
+    void write(const ExportFrame& frame, std::shared_ptr<void> prepared) override {
+        guard([&] {
+            w_.write(frame, std::move(prepared));
+            return 0;
+        });
+    }
+    void finish() override {
+        guard([&] {
+            w_.finish();
+            return 0;
+        });
+    }
+    std::string describe() const override { return w_.describe(); }
+
+private:
+    template <typename F>
+    std::invoke_result_t<F> guard(F&& f) const {
+        try {
+            return f();
+        } catch (const std::bad_alloc&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw Error("exporter '" + t_.id + "' (plugin '" + (t_.pluginId.empty() ? std::string("built in") : t_.pluginId) + "') failed: " + e.what(),
+                        f_.string());
+        }
+    }
+    FrameWriter& w_;
+    const ExporterType& t_;
+    const std::filesystem::path& f_;
+};
+
+} // namespace
+
 ExportSummary exportToFile(const Registry& registry, const Face& face, const ValueSource& source, const ExportOptions& options,
                            const std::filesystem::path& target, const Progress& progress, const ExporterType* type) {
     if (!type) type = &chooseExporter(registry, target, !options.audio.empty());
@@ -248,7 +294,10 @@ ExportSummary exportToFile(const Registry& registry, const Face& face, const Val
         throw Error("exporter '" + type->id + "' (plugin '" + type->pluginId + "') failed: " + e.what(), target.string());
     }
     if (!writer) throw Error("exporter '" + type->id + "' (plugin '" + type->pluginId + "') opened nothing", target.string());
-    return exportFrames(face, source, options, *writer, type->needsPose, type->needsPixels, progress);
+    // Whatever the plugin's writer throws is said as the exporter's, with its plugin; the
+    // writer destroyed unfinished leaves nothing behind (docs/plugins.md).
+    NamedWriter named(*writer, *type, target);
+    return exportFrames(face, source, options, named, type->needsPose, type->needsPixels, progress);
 }
 
 } // namespace chartoon::player

@@ -124,6 +124,15 @@ struct LiveInput::Impl final : LiveFrameSink {
     std::size_t notes = 0;
 
     void frame(const LiveFrame& given) override {
+        // A frame must say (or leave NaN) a value per channel: one with fewer or more was
+        // decoded wrong, and reading it would give its values to the wrong channels.
+        if (!given.channels || given.values.size() != given.channels->size()) {
+            ++malformed;
+            explain("malformed", "malformed frame dropped: the decoder gave " + std::to_string(given.values.size()) + " values for " +
+                                     std::to_string(given.channels ? given.channels->size() : 0) + " channels" +
+                                     (current ? " (from " + current->who + ")" : std::string()));
+            return;
+        }
         ++frames;
         // A decoder's layouts count from 1, and a new sender's decoder may sit where an evicted
         // one's did: the sender's own number is folded in, so that a face binds anew for it.
