@@ -17,10 +17,14 @@ target_compile_definitions(chartoon-test-support PUBLIC
   CHARTOON_CLI="$<TARGET_FILE:chartoon>"
   CHARTOON_REALDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/realdata")
 
+# Every test carries a label (README, "Tests"): quick (a Catch2 case, the default), slow (one
+# tagged [slow]: real speech recognition, real players and senders), gui, web, fuzz.
+# `ctest -L quick` is what to run while working.
 function(chartoon_add_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE chartoon-test-main chartoon_warnings)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " TEST_SPEC "~[slow]" PROPERTIES LABELS quick)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " TEST_SPEC "[slow]" PROPERTIES LABELS slow)
 endfunction()
 
 add_subdirectory(plugins)
@@ -129,13 +133,13 @@ add_test(NAME out-of-tree-plugin
     -DPLUGIN_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree-plugin
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out-of-tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/out_of_tree_plugin_test.cmake)
-set_tests_properties(out-of-tree-plugin PROPERTIES TIMEOUT 600)
+set_tests_properties(out-of-tree-plugin PROPERTIES TIMEOUT 600 LABELS slow)
 
 # No binary, built or installed, loads libraries from the working directory.
 add_test(NAME runpath
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/runpath
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/runpath_test.cmake)
-set_tests_properties(runpath PROPERTIES TIMEOUT 300)
+set_tests_properties(runpath PROPERTIES TIMEOUT 300 LABELS quick)
 
 # The tutorials of docs/plugins.md, taken from the page, built against the installed SDK and
 # run: the documentation cannot drift from what works.
@@ -145,7 +149,7 @@ add_test(NAME plugin-tutorials
     -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/plugin-tutorials
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/plugin_tutorials_test.cmake)
-set_tests_properties(plugin-tutorials PROPERTIES TIMEOUT 600)
+set_tests_properties(plugin-tutorials PROPERTIES TIMEOUT 600 LABELS slow)
 
 # The studio driven as a person would, in a real window on a virtual display.
 add_executable(studio-tests gui/studio_gui_main.cpp gui/studio_gui_tests.cpp gui/score_gui_tests.cpp)
@@ -153,14 +157,14 @@ target_link_libraries(studio-tests PRIVATE chartoon-studio-ui chartoon-test-supp
 add_dependencies(studio-tests ${CHARTOON_FIRST_PARTY_PLUGINS})
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME studio-gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:studio-tests>)
-set_tests_properties(studio-gui PROPERTIES TIMEOUT 300
+set_tests_properties(studio-gui PROPERTIES TIMEOUT 300 LABELS gui
   ENVIRONMENT "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/data;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/config;NO_AT_BRIDGE=1")
 # The player window on a virtual display.
 add_executable(player-gui-tests gui/player_gui_tests.cpp)
 target_link_libraries(player-gui-tests PRIVATE chartoon-player-ui chartoon-test-support Catch2::Catch2 chartoon_warnings)
 add_dependencies(player-gui-tests ${CHARTOON_FIRST_PARTY_PLUGINS})
 add_test(NAME player-gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:player-gui-tests>)
-set_tests_properties(player-gui PROPERTIES TIMEOUT 300
+set_tests_properties(player-gui PROPERTIES TIMEOUT 300 LABELS gui
   ENVIRONMENT "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-home/config;NO_AT_BRIDGE=1")
 add_subdirectory(fuzz)
 
@@ -183,11 +187,11 @@ endforeach()
 set(papagayo ${PROJECT_SOURCE_DIR}/../shared/realdata/papagayo-pgo)
 add_test(NAME web-sound COMMAND ${NODE} ${web_tests}/sound.mjs --chartoon $<TARGET_FILE:chartoon> --face ${web_face}
   --labels ${papagayo}/example1.pgo --audio ${papagayo}/example1.wav --work ${CMAKE_CURRENT_BINARY_DIR}/output/web-sound)
-set_tests_properties(web-engine web-frames web-live web-broken web-sound web-element web-lifecycle web-a11y web-api web-still PROPERTIES TIMEOUT 240
+set_tests_properties(web-engine web-frames web-live web-broken web-sound web-element web-lifecycle web-a11y web-api web-still PROPERTIES TIMEOUT 240 LABELS web
   ENVIRONMENT "CHARTOON_WEB_DIR=${CHARTOON_WEB_DIST_DIR};HOME=${CMAKE_CURRENT_BINARY_DIR}/web-home")
 
 # VMC written by another program's OSC encoder (osc-min, from tests/senders' lock file, which
 # scripts/setup.sh installs) into `chartoon play --live vmc` (docs/live-protocol.md, "Tests").
 add_test(NAME live-vmc-osc-min COMMAND ${NODE} ${PROJECT_SOURCE_DIR}/tests/senders/vmc.mjs --chartoon $<TARGET_FILE:chartoon>
   --repertoire ${PROJECT_SOURCE_DIR}/repertoire --work ${CMAKE_CURRENT_BINARY_DIR}/output/live-vmc-osc-min)
-set_tests_properties(live-vmc-osc-min PROPERTIES TIMEOUT 120)
+set_tests_properties(live-vmc-osc-min PROPERTIES TIMEOUT 120 LABELS web)

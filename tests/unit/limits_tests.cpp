@@ -312,7 +312,7 @@ TEST_CASE("limits: nesting hidden behind comments, processing instructions or de
     CHECK(*back.root.children[0].attribute("c.d") == "1");
 }
 
-TEST_CASE("limits: a gzip bomb in an LLV recording is refused after 1 GiB of reading, in bounded memory") {
+TEST_CASE("limits: a gzip bomb in an LLV recording is refused after 1 GiB of reading, in bounded memory", "[slow]") {
     // gzip members may follow each other in one file, and read as one stream: one member holds
     // the recording's header, and one small member of a whole 65,507-byte datagram of zeros is
     // repeated 17,000 times, 1.1 GiB unzipped from a file of about 1 MB.

@@ -466,7 +466,7 @@ TEST_CASE("UDP: another socket joining the input's port gets none of the senders
     CHECK(in.stats().packets == 100);
 }
 
-TEST_CASE("UDP: a sender of large valid datagrams does not starve a performer") {
+TEST_CASE("UDP: a sender of large valid datagrams does not starve a performer", "[slow]") {
     // The attacker's datagrams are valid: a header of 3000 channels and a row, 22 KB each, sent
     // as fast as one core can for the 2 s the performer sends a frame every 1/50 s.
     // (A performer whose first datagrams wait in the shared queue behind such a flood may lose
@@ -733,7 +733,7 @@ TEST_CASE("frames never tear: two inputs push pairs into one face while frames a
     CHECK(torn == 0);
 }
 
-TEST_CASE("chartoon send into chartoon play --headless --record: the recorded movie is the sent one, within a frame") {
+TEST_CASE("chartoon send into chartoon play --headless --record: the recorded movie is the sent one, within a frame", "[slow]") {
     // A free port for the player.
     int port = 0;
     {
@@ -792,7 +792,7 @@ TEST_CASE("chartoon send into chartoon play --headless --record: the recorded mo
     CHECK(checked > 150);
 }
 
-TEST_CASE("play and send: a protocol, a listening address, an input or a rate the command line gets wrong exits 2, saying which") {
+TEST_CASE("play and send: a protocol, a listening address, an input or a rate the command line gets wrong exits 2, saying which", "[slow]") {
     const std::string src = CHARTOON_SOURCE_DIR;
     const std::string face = src + "/repertoire/faces/default.ctface", scene = src + "/repertoire/scenes/conversation.ctscene";
     struct Case {
@@ -876,7 +876,7 @@ TEST_CASE("play and send: what is not the command line's fault exits 1, saying w
     CHECK_THAT(w.err, Catch::Contains("no display to open the player window on (DISPLAY is not set); --headless plays without a window"));
 }
 
-TEST_CASE("play --headless --loop plays its files again from the start until its --duration") {
+TEST_CASE("play --headless --loop plays its files again from the start until its --duration", "[slow]") {
     // A ramp of one second: 0 at the start, 1 at its end, held there when it is not looped.
     const fs::path dir = test::outputDir() / "play-loop";
     fs::create_directories(dir);

@@ -395,7 +395,7 @@ Counts checkDocument(const json& d, int w, int h, double fps, std::size_t frames
 
 } // namespace
 
-TEST_CASE("every repertoire animation plays in rlottie as CharToon draws it") {
+TEST_CASE("every repertoire animation plays in rlottie as CharToon draws it", "[slow]") {
     REQUIRE(repertoire().size() >= 3);
     for (const Repertoire& r : repertoire()) {
         INFO(r.name);

@@ -159,7 +159,7 @@ TEST_CASE("speech: what cannot be heard is said, at its file") {
     CHECK_THROWS_WITH(recognisePhonemes(readSpeech(wav), o), Catch::Contains("the speech recogniser's model is not there"));
 }
 
-TEST_CASE("speech: on speech synthesised by espeak-ng the recognised mouth shapes agree with espeak's own phonemes") {
+TEST_CASE("speech: on speech synthesised by espeak-ng the recognised mouth shapes agree with espeak's own phonemes", "[slow]") {
     const std::vector<std::string> sentences = {
         "Hello there, how are you doing today?",
         "The quick brown fox jumps over the lazy dog.",
@@ -205,7 +205,7 @@ TEST_CASE("speech: on speech synthesised by espeak-ng the recognised mouth shape
     CHECK(b > 0.6);
 }
 
-TEST_CASE("speech: a transcript with punctuation and a one-letter word is aligned, not given up on") {
+TEST_CASE("speech: a transcript with punctuation and a one-letter word is aligned, not given up on", "[slow]") {
     // espeak-ng's "Hello, I am a cartoon face": alignment gave up on it and fell back to free
     // recognition.
     const std::string text = "Hello, I am a cartoon face";
@@ -223,7 +223,7 @@ TEST_CASE("speech: a transcript with punctuation and a one-letter word is aligne
     CHECK(b > 0.5);
 }
 
-TEST_CASE("speech: on the Papagayo example the recognised mouth shapes agree with its hand-made labels") {
+TEST_CASE("speech: on the Papagayo example the recognised mouth shapes agree with its hand-made labels", "[slow]") {
     const fs::path dir = fs::path(CHARTOON_REALDATA_DIR) / "papagayo-pgo";
     INFO("the real data must be there (CI has ../shared/realdata): " << dir);
     REQUIRE(fs::exists(dir / "example1.wav"));

@@ -1,6 +1,6 @@
 // Live sources: plugins that turn a network protocol's packets (a tracker's stream, another
-// program's values) into named channels, and back, for `chartoon send` (docs/architecture.md,
-// "Live sources"). The host owns the sockets, the threads and the limits; a plugin only
+// program's values) into named channels, and back, for `chartoon send` (docs/plugins.md,
+// "Live sources"; docs/player.md, "Live sources"). The host owns the sockets, the threads and the limits; a plugin only
 // decodes and encodes bytes, so every protocol gets the same safety and the same counts.
 #pragma once
 
