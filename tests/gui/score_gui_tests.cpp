@@ -491,8 +491,9 @@ TEST_CASE("score: a Rhubarb file becomes a label track, a label is dragged and r
     dragTo(sim, c->ClientToScreen(wxPoint(x(0.16), rowY)), c->ClientToScreen(wxPoint(x(0.36), rowY)));
     const Label* d = labelD();
     REQUIRE(d);
-    CHECK(d->start == Approx(0.09).margin(1e-9));
-    CHECK(d->end == Approx(0.31).margin(1e-9));
+    // Exactly: saved as 0.09, not 0.09000000000000001.
+    CHECK(d->start == 0.09);
+    CHECK(d->end == 0.31);
     CHECK(c->document().undoDescription() == "Move label 'D'");
     // Double-click renames it (the question answered here).
     c->askText = [](const std::string&, const std::string& initial) -> std::optional<std::string> { return initial + "!"; };

@@ -764,10 +764,18 @@ TEST_CASE("studio: Properties show the value kept, and say beside it why one typ
     sim.Text("abc");
     sim.Char(WXK_RETURN);
     settle(300);
-    CHECK_THAT(panel->reason(), Catch::Contains("Opacity"));
+    CHECK_THAT(panel->reason(), Catch::Contains("Opacity: that is not a number (Esc puts back"));
     CHECK(s.state.document().face().find("nose")->style.opacity == 0.5);
     sim.Char(WXK_ESCAPE);
     settle(100);
+    // Another component shown: the reason was about the nose's field, and goes.
+    grid->ChangePropertyValue("p.opacity", 5.0);
+    settle(200);
+    REQUIRE_FALSE(panel->reason().empty());
+    s.state.selection().set({"head"});
+    s.state.changed(Change::Selection);
+    settle(150);
+    CHECK(panel->reason().empty());
 }
 
 TEST_CASE("studio: a closed panel comes back from View, Panels; Reset layout; an info bar lies over the canvas, whole") {

@@ -121,7 +121,7 @@ LabelRef setLabel(AnimationDocument& doc, LabelRef ref, Label label, const std::
     const std::size_t at = placeOf(t, label);
     t.labels.insert(t.labels.begin() + static_cast<std::ptrdiff_t>(at), label);
     std::string what = old.text != label.text ? "Rename label " + inQuotes(old.text) + " to " + inQuotes(label.text)
-                       : old.end - old.start != label.end - label.start ? "Retime label " + inQuotes(label.text)
+                       : std::abs((old.end - old.start) - (label.end - label.start)) > 1e-9 ? "Retime label " + inQuotes(label.text)
                                                                         : "Move label " + inQuotes(label.text);
     doc.replaceLabels(std::move(tracks), what, mergeKey);
     return {ref.track, at};

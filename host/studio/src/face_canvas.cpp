@@ -84,9 +84,13 @@ void FaceCanvas::fit() {
     const double w = std::max(1, s.x - 20), h = std::max(1, s.y - 20);
     const Affine base = fitTransform(f.width, f.height, w, h);
     const Point a = base.apply({all.minX, all.minY}), b = base.apply({all.maxX, all.maxY});
-    const double spanX = std::max(1e-9, b.x - a.x), spanY = std::max(1e-9, b.y - a.y);
+    const bool within = a.x >= -1e-6 && a.y >= -1e-6 && b.x <= w + 1e-6 && b.y <= h + 1e-6;
+    // With something beyond the canvas, a little room around it all, so that it does not lie
+    // against the window's edge.
+    const double room = within ? 1 : 1.06;
+    const double spanX = std::max(1e-9, (b.x - a.x) * room), spanY = std::max(1e-9, (b.y - a.y) * room);
     zoom_ = std::clamp(std::min({1.0, w / spanX, h / spanY}), 0.1, 1.0);
-    if (zoom_ >= 1 && a.x >= -1e-6 && a.y >= -1e-6 && b.x <= w + 1e-6 && b.y <= h + 1e-6) {
+    if (within) {
         pan_ = {}; // all on the canvas: the canvas as it fits
     } else {
         // Scaled about the window's middle, the middle of everything comes there.
@@ -112,12 +116,28 @@ void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {
     canvas.clear(Colour{0x7d, 0x80, 0x86, 255});
     cairo_t* cr = cairo_create(canvas.surface());
     const Face& face = state_.document().face();
-    // The face's canvas, with its background (a checker-free white when it has none).
-    Colour bg = face.background.value_or(Colour{255, 255, 255, 255});
+    // The face's canvas, with its background; without one, a checkerboard: it is exported
+    // transparent (or over black where a format has no transparency), not white.
     Point a = v.apply({0, 0}), b = v.apply({face.width, face.height});
-    cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
-    cairo_set_source_rgb(cr, bg.r / 255.0, bg.g / 255.0, bg.b / 255.0);
-    cairo_fill(cr);
+    if (face.background) {
+        const Colour bg = *face.background;
+        cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
+        cairo_set_source_rgb(cr, bg.r / 255.0, bg.g / 255.0, bg.b / 255.0);
+        cairo_fill(cr);
+    } else {
+        cairo_save(cr);
+        cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
+        cairo_clip(cr);
+        constexpr double square = 8;
+        for (double y = a.y, row = 0; y < b.y; y += square, ++row)
+            for (double x = a.x, col = 0; x < b.x; x += square, ++col) {
+                const double shade = static_cast<int>(row + col) % 2 ? 0.8 : 0.95;
+                cairo_set_source_rgb(cr, shade, shade, shade);
+                cairo_rectangle(cr, x, y, square, square);
+                cairo_fill(cr);
+            }
+        cairo_restore(cr);
+    }
     {
         // The face is drawn within its canvas, as it will be rendered.
         cairo_save(cr);
@@ -143,6 +163,21 @@ void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {
             }
         drawPose(r, shown);
         r.restore();
+        cairo_restore(cr);
+        // What lies beyond the canvas is drawn faintly: it is not rendered, but it is there to
+        // be found and brought back (View ▸ Fit shows it).
+        cairo_save(cr);
+        cairo_rectangle(cr, 0, 0, w, h);
+        cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
+        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+        cairo_clip(cr);
+        for (auto& pc : shown.components)
+            for (auto& d : pc.drawables) d.style.opacity *= 0.35;
+        CairoRenderer outside(cr);
+        outside.save();
+        outside.transform(v);
+        drawPose(outside, shown);
+        outside.restore();
         cairo_restore(cr);
     }
     drawOverlay(cr, state_, v, overlay_);

@@ -207,6 +207,8 @@ void MainFrame::placeInfo() {
 
 void MainFrame::resetLayout() {
     aui_.LoadPerspective(defaultLayout_, false);
+    // The first start's layout hides the score until it is wanted: an animation open wants it.
+    if (score_ && score_->count() > 0) aui_.GetPane("score").Show();
     aui_.Update();
 }
 

@@ -101,6 +101,14 @@ std::optional<core::MasterSetup> askMasterSetup(wxWindow* parent, const Face& fa
     axisBox->Bind(wxEVT_RADIOBOX, [&](wxCommandEvent&) { show(); });
     wayBox->Bind(wxEVT_RADIOBOX, [&](wxCommandEvent&) { show(); });
     reach->Bind(wxEVT_SPINCTRLDOUBLE, [&](wxSpinDoubleEvent&) { show(); });
+    // A distance typed in is shown as it is typed, not only once the arrows are used.
+    reach->Bind(wxEVT_TEXT, [&](wxCommandEvent&) {
+        double typed = 0;
+        if (reach->GetTextValue().ToDouble(&typed) && typed > 0) {
+            reach->SetValue(typed);
+            show();
+        }
+    });
     show();
     if (d.ShowModal() != wxID_OK) return std::nullopt;
     return current();

@@ -28,8 +28,11 @@ public:
         : wxPropertyGrid(parent, wxID_ANY, wxDefaultPosition, wxDefaultSize, wxPG_SPLITTER_AUTO_CENTER | wxPG_DEFAULT_STYLE), tell_(std::move(tell)) {}
 
 protected:
-    void DoShowPropertyError(wxPGProperty* p, const wxString& msg) override {
-        tell_(p->GetLabel().utf8_string() + ": " + (msg.empty() ? std::string("not a value it can take") : msg.utf8_string()));
+    void DoShowPropertyError(wxPGProperty* p, const wxString&) override {
+        // wx's own words ("You have entered invalid value") say nothing of the field: ours do.
+        const bool number = p->IsKindOf(wxCLASSINFO(wxFloatProperty)) || p->IsKindOf(wxCLASSINFO(wxIntProperty));
+        tell_(p->GetLabel().utf8_string() + ": " + (number ? std::string("that is not a number") : std::string("not a value it can take")) +
+              " (Esc puts back " + p->GetValueAsString().utf8_string() + ")");
     }
 
 private:
@@ -90,8 +93,11 @@ bool PropertiesPanel::attempt(const std::string& label, const std::function<void
         return true;
     }
     showReason(label + ": " + why);
-    // The grid still shows what was typed: back to what the face keeps.
-    CallAfter([this] { rebuild(); });
+    // The grid still shows what was typed: back to what the face keeps, the reason kept.
+    CallAfter([this] {
+        keepReason_ = true;
+        rebuild();
+    });
     return false;
 }
 
@@ -109,6 +115,9 @@ bool PropertiesPanel::shows(const core::ChangeSet& cs) const {
 
 void PropertiesPanel::rebuild() {
     if (building_ || !state_.hasDocument()) return;
+    // A refusal's reason is about the field it was given for: another object shown, it goes.
+    if (!keepReason_ && (state_.selection().ids() != shownIds_ || state_.selectedPoint() != shownPoint_)) showReason("");
+    keepReason_ = false;
     const Face& face = state_.document().face();
     ++rebuilds_;
     shownIds_ = state_.selection().ids();

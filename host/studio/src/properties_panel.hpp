@@ -34,6 +34,7 @@ private:
     wxPropertyGrid* grid_;
     wxStaticText* reasonText_;
     std::string reason_;
+    bool keepReason_ = false; // the next rebuild is a refusal's revert
     bool building_ = false;
     int rebuilds_ = 0;
     std::vector<std::string> shownIds_; // what the grid shows: the selection …

@@ -91,8 +91,9 @@ double ScoreCanvas::valueUnder(const ScoreLayout& L, const score::Staff& s, doub
 void ScoreCanvas::tellPointer(const ScoreLayout& L, wxPoint p) {
     if (!onPointer) return;
     if (p.x < L.staves().x) return onPointer("");
-    const double t = std::max(0.0, L.timeAt(p.x));
-    std::string text = formatNumber(std::round(t * 1000) / 1000) + " s";
+    // The time a click there gives: the frame's, as the cursor and the knots snap to it.
+    const double t = core::snapTime(std::max(0.0, L.timeAt(p.x)), view_.fps);
+    std::string text = formatNumber(core::roundToPixel(t, 1e-3)) + " s";
     if (view_.fps > 0) text += " (frame " + std::to_string(static_cast<long>(std::lround(t * view_.fps))) + ")";
     if (const auto* s = L.staffAt(p.x, p.y)) text += "  " + s->parameter + " " + formatNumber(valueUnder(L, *s, p.y));
     if (knots_.size() == 1 && gesture_ == Gesture::MoveKnots) {
@@ -492,6 +493,9 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
                 l.start = std::clamp(l.start, lo, std::min(hi, l.end));
                 l.end = std::clamp(l.end, std::max(lo, l.start), hi);
             }
+            // Times as the user meant them: 0.3, not 0.30000000000000004 from 0.31 − 0.01.
+            l.start = core::roundToPixel(l.start, 1e-6);
+            l.end = core::roundToPixel(l.end, 1e-6);
             run([&] {
                 grabbedLabel_ = core::setLabel(doc_, grabbedLabel_, l, "score-label-" + std::to_string(dragSerial_));
                 labels_ = {grabbedLabel_};
