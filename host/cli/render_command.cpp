@@ -132,8 +132,11 @@ int runAnimated(const RenderOptions& o) {
     if (o.to && *o.to > length + 1e-9)
         std::cerr << "chartoon: warning: --to " << formatNumber(*o.to) << " s is past the end of " << o.animation << " ("
                   << formatNumber(std::round(source->duration() * 1000) / 1000) << " s): its last frame holds from there\n";
-    player::ExportSummary s = player::exportToFile(registry(), face, *source, e, o.output, showProgress, type);
-    std::cout << "wrote " << s.written << ": " << s.frames << (s.frames == 1 ? " frame, " : " frames, ") << e.width << "x" << e.height << " at "
+    const ExporterType& used = type ? *type : player::chooseExporter(registry(), o.output, !e.audio.empty());
+    player::ExportSummary s = player::exportToFile(registry(), face, *source, e, o.output, showProgress, &used);
+    // A size only for what is drawn: a movie script or a motion has values, not pixels.
+    const std::string size = used.needsPixels || used.needsPose ? ", " + std::to_string(e.width) + "x" + std::to_string(e.height) : std::string();
+    std::cout << "wrote " << s.written << ": " << s.frames << (s.frames == 1 ? " frame" : " frames") << size << " at "
               << formatNumber(e.fps) << " fps (" << formatNumber(std::round(static_cast<double>(s.frames) / e.fps * 100) / 100)
               << " s) in " << formatNumber(std::round(s.seconds * 100) / 100) << " s on " << s.threads << " thread"
               << (s.threads == 1 ? "" : "s") << " (" << formatNumber(std::round(static_cast<double>(s.frames) / std::max(s.seconds, 1e-9)))

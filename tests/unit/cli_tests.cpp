@@ -918,3 +918,13 @@ TEST_CASE("export-web writes a folder that holds the page, the player, the face 
     CHECK_FALSE(fs::exists(dir / "b"));
     CHECK_FALSE(fs::exists(dir / "c"));
 }
+
+TEST_CASE("render: a file of values reports frames and rate, not a picture size it does not have") {
+    const auto out = test::outputDir() / "values-summary.ctmovie";
+    const auto r = test::runChartoon("render " + q(face) + " -a " + q(fs::path(CHARTOON_SOURCE_DIR) / "repertoire/animations/default.ctanim") +
+                                     " --fps 5 -o " + q(out));
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains(": 31 frames at 5 fps"));
+    CHECK_THAT(r.out, !Catch::Contains("400x500"));
+}
