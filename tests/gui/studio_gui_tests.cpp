@@ -809,6 +809,15 @@ TEST_CASE("studio: a closed panel comes back from View, Panels; Reset layout; an
         CHECK(s.frame->paneShown(p));
     }
     CHECK_FALSE(s.frame->paneShown("score"));
+    // With an animation open, the score stays; in Test Mode, the Parameters panel says so.
+    s.frame->score()->newAnimation();
+    s.frame->showScore();
+    s.state.setTestMode(true);
+    settle(100);
+    choose(resetItem);
+    CHECK(s.frame->paneShown("score"));
+    CHECK_THAT(s.frame->paneCaption("parameters").utf8_string(), Catch::Contains("Test Mode"));
+    s.state.setTestMode(false);
 
     // A problem's info bar does not push the drawing down under the pointer, and a long one
     // is shown whole.

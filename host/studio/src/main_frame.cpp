@@ -209,6 +209,8 @@ void MainFrame::resetLayout() {
     aui_.LoadPerspective(defaultLayout_, false);
     // The first start's layout hides the score until it is wanted: an animation open wants it.
     if (score_ && score_->count() > 0) aui_.GetPane("score").Show();
+    // A layout keeps captions too: the Parameters panel's says the mode the studio is in now.
+    aui_.GetPane("parameters").Caption(state_.testMode ? "Parameters: Test Mode (the sliders pose the face)" : "Parameters: at neutral (a slider starts Test Mode)");
     aui_.Update();
 }
 
