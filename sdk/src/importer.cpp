@@ -179,8 +179,8 @@ ImportedData Registry::importFile(const std::filesystem::path& file, Diagnostics
         throw Error("importer '" + t->id + "' (plugin '" + t->pluginId + "') failed", file.string());
     }
     if (const std::string why = problemWith(read); !why.empty())
-        throw Error("importer '" + t->id + "' (plugin '" + (t->pluginId.empty() ? std::string("built in") : t->pluginId) + "') handed back " + why +
-                        ": refused (an importer refuses what it cannot read, or leaves it out; tell its author)",
+        throw Error("importer '" + t->id + "' (plugin '" + (t->pluginId.empty() ? std::string("built in") : t->pluginId) +
+                        "') read it as something nothing can play — " + why + ": refused",
                     file.string());
     return read;
 }

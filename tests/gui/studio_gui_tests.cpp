@@ -647,6 +647,8 @@ TEST_CASE("studio: Make master asks which way its max goes and how far, showing 
     REQUIRE(runMenu(canvas, "Make master (control point)…"));
     CHECK(writeXmlText(faceToXml(doc.face(), ".")) == before);
     CHECK(doc.history().undoCount() == steps);
+    // Nor can Redo bring back what was only tried.
+    CHECK_FALSE(doc.history().canRedo());
 }
 
 TEST_CASE("studio: a parameter's group is shown once, whichever component made it") {

@@ -392,10 +392,10 @@ TEST_CASE("the host refuses what an importer hands back unfit: NaN, infinities, 
     ImportedData badRate = knots({{0, 1}});
     badRate.rate = nan;
     const std::vector<std::pair<ImportedData, std::string>> cases = {
-        {frames(25, {{0, 1}, {nan, 1}}), "handed back frame 1 gives a the value NaN"},
+        {frames(25, {{0, 1}, {nan, 1}}), "nothing can play — frame 1 gives a the value NaN"},
         {frames(25, {{0, inf}}), "frame 0 gives b the value infinity"},
         {frames(25, {{0, 1}, {0}}), "frame 1 has 1 values for 2 columns"},
-        {frames(25, {}), "handed back no frames"},
+        {frames(25, {}), "— no frames: refused"},
         {frames(0, {{0, 1}}), "a frame rate of 0"},
         {frames(nan, {{0, 1}}), "a frame rate of NaN"},
         {knots({{0, 1}, {0.5, nan}}), "channel x has the value NaN at 0.5 s"},

@@ -290,3 +290,15 @@ TEST_CASE("broken mouth cues are refused with their line") {
             "3: mouth cue 1 needs a numeric start and end and a value (its shape)");
     refused("other.json", "{ \"mouthCues\": 3 }\n", "1: not Rhubarb's JSON: it has no \"mouthCues\" list");
 }
+
+TEST_CASE("gaps: a track of made-up frames gives back the same frames at camera rates, however many runs") {
+    for (double fps : {15.0, 24.0, 25.0, 30000.0 / 1001, 30.0, 60000.0 / 1001, 60.0}) {
+        INFO(fps);
+        // Every third frame made up, and a run of five at the end: 30,000 frames.
+        std::vector<bool> made(30000, false);
+        for (std::size_t f = 0; f < made.size(); f += 3) made[f] = true;
+        for (std::size_t f = made.size() - 5; f < made.size(); ++f) made[f] = true;
+        const LabelTrack t = gapsTrack(made, fps, "filled");
+        CHECK(filledFrames({t}, made.size(), fps) == made);
+    }
+}

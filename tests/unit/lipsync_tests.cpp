@@ -204,6 +204,21 @@ TEST_CASE("lipsync: a map says how the nine shapes drive a mouth of its own, a j
     }
 }
 
+TEST_CASE("lipsync: a map's parameters are the face's own ids, not a feature's found under a prefix") {
+    // "open" in the map is the face's "open", not also its eye's "eye.open".
+    Profile p;
+    p.add({"open", "", "", 0, 0, 1, 0});
+    p.add({"eye.open", "", "", 0, 1, 1, 0});
+    const VisemeSet v = visemesFromMap(mapping::readMapText(R"(<?xml version="1.0"?>
+<chartoon-map format="1" name="Open">
+  <parameter id="open" expr="0.9 * viseme.D"/>
+</chartoon-map>
+)", "open.ctmap"), p);
+    const Animation a = lipsync({{0.2, 0.5, "D"}}, v, p, {});
+    REQUIRE(a.channels.size() == 1);
+    CHECK(a.channels[0].parameter == "open");
+}
+
 TEST_CASE("lipsync: the shipped visemes maps are the repertoire's shapes, so a map and a lip-sync show the same mouth") {
     const VisemeSet shapes = loadVisemes(visemeDir);
     for (const char* face : {"default", "round"}) {

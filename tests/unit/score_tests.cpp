@@ -313,6 +313,15 @@ TEST_CASE("score: labels of one track never overlap: refused when edited, split 
     CHECK(labelRoom(track, 3) == std::pair{1.5, 1e300});
     CHECK(labelRoom(track, 0.1) == std::pair{0.0, 0.2});
 
+    // A track read with overlaps (an older file): its labels can still be renamed and moved,
+    // as long as no new overlap is made.
+    AnimationDocument old(sample());
+    old.replaceLabels({{"words", {{0, 1, "one"}, {0.5, 1.5, "two"}, {2, 3, "three"}}}}, "read");
+    setLabel(old, {0, 0}, {0, 1, "One"});
+    CHECK(old.labels()[0].labels[0].text == "One");
+    setLabel(old, {0, 1}, {0.4, 1.4, "two"}); // still over "One", as it was
+    CHECK_THROWS_WITH(setLabel(old, {0, 1}, {1.5, 2.5, "two"}), Catch::Contains("would overlap 'three'"));
+
     // Audacity allows overlapping labels: the ones that overlap go to a track of their own.
     const fs::path f = test::outputDir() / "overlapping.txt";
     test::writeFile(f, "0\t1\tone\n0.5\t1.5\ttwo\n1\t2\tthree\n1.2\t1.4\tfour\n");

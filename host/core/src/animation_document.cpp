@@ -177,6 +177,12 @@ bool AnimationDocument::undo() {
     return true;
 }
 
+bool AnimationDocument::withdraw() {
+    if (!undo()) return false;
+    redo_.pop_back();
+    return true;
+}
+
 bool AnimationDocument::redo() {
     if (redo_.empty()) return false;
     restore(redo_.back().after);

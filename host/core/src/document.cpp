@@ -19,6 +19,13 @@ bool Document::undo() {
     return true;
 }
 
+bool Document::withdraw() {
+    ChangeSet changes;
+    if (!history_.withdraw(face_, &changes)) return false;
+    notify(changes);
+    return true;
+}
+
 bool Document::redo() {
     ChangeSet changes;
     if (!history_.redo(face_, &changes)) return false;

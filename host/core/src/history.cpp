@@ -25,6 +25,12 @@ bool History::undo(Face& face, ChangeSet* changes) {
     return true;
 }
 
+bool History::withdraw(Face& face, ChangeSet* changes) {
+    if (!undo(face, changes)) return false;
+    redo_.pop_back();
+    return true;
+}
+
 bool History::redo(Face& face, ChangeSet* changes) {
     if (redo_.empty()) return false;
     restoreState(face, redo_.back().after);

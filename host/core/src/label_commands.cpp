@@ -46,9 +46,11 @@ std::string inQuotes(const std::string& s) { return "'" + s + "'"; }
 
 bool overlap(const Label& a, const Label& b) { return a.start < b.end && b.start < a.end; }
 
+// Refuses a label that would overlap another of the track; `except` is the label it replaces,
+// whose overlaps (a track read with them) are kept, not made.
 void checkNoOverlap(const LabelTrack& t, const Label& l, std::size_t except) {
     for (std::size_t i = 0; i < t.labels.size(); ++i)
-        if (i != except && overlap(t.labels[i], l))
+        if (i != except && overlap(t.labels[i], l) && !(except < t.labels.size() && overlap(t.labels[i], t.labels[except])))
             throw Error("label " + inQuotes(l.text) + " would overlap " + inQuotes(t.labels[i].text) + " (" + formatNumber(t.labels[i].start) + "–" +
                         formatNumber(t.labels[i].end) + " s): labels of one track follow one another; put it in another track");
 }

@@ -79,7 +79,7 @@ Animation lipsync(const std::vector<Label>& mouth, const VisemeSet& visemes, con
     // Speech ends at rest: a last shape that is not X goes back to it, as Rhubarb's files end.
     if (segs.back().shape != "X") segs.push_back({segs.back().end, segs.back().end + std::max(o.blend, 0.1), "X"});
 
-    std::vector<std::string> prefixes = fittingPrefixes(visemes.shapes.at("A"), profile);
+    std::vector<std::string> prefixes = visemes.exactIds ? std::vector<std::string>{""} : fittingPrefixes(visemes.shapes.at("A"), profile);
     if (!o.prefix.empty()) {
         if (std::find(prefixes.begin(), prefixes.end(), o.prefix) == prefixes.end()) {
             std::string fit;

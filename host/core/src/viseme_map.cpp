@@ -21,6 +21,7 @@ VisemeSet visemesFromMap(const mapping::MapFile& map, const Profile& profile, Di
     // Shapes are held, not calibrated: a rest would be learnt from whichever shape came first.
     mapper->zeroUncalibratedRests();
     VisemeSet out;
+    out.exactIds = true;
     for (std::size_t s = 0; s < channels.size(); ++s) {
         auto in = mapper->inputs();
         for (std::size_t i = 0; i < in.size(); ++i) in[i] = i == s ? 1.0 : 0.0;

@@ -268,6 +268,9 @@ private:
             return f();
         } catch (const std::bad_alloc&) {
             throw;
+        } catch (const Error& e) {
+            throw Error("exporter '" + t_.id + "' (plugin '" + (t_.pluginId.empty() ? std::string("built in") : t_.pluginId) + "') failed: " + e.message(),
+                        e.file().empty() ? f_.string() : e.file(), e.line());
         } catch (const std::exception& e) {
             throw Error("exporter '" + t_.id + "' (plugin '" + (t_.pluginId.empty() ? std::string("built in") : t_.pluginId) + "') failed: " + e.what(),
                         f_.string());

@@ -64,8 +64,11 @@ std::string timeText(double t, double step) {
     // As many decimals as the step needs: 0.12 s steps show 0.12, 0.24, …
     const bool tenths = std::abs(step * 10 - std::round(step * 10)) < 1e-6;
     if (t >= 60) {
-        const int m = static_cast<int>(t / 60);
-        std::snprintf(b, sizeof b, step < 1 ? (tenths ? "%d:%04.1f" : "%d:%05.2f") : "%d:%02.0f", m, t - 60 * m);
+        // Rounded to what is shown before the minutes are taken, so 119.96 s reads 2:00.0,
+        // not 1:60.0.
+        const double scale = step < 1 ? (tenths ? 10 : 100) : 1, shown = std::round(t * scale) / scale;
+        const int m = static_cast<int>(std::floor(shown / 60 + 1e-9));
+        std::snprintf(b, sizeof b, step < 1 ? (tenths ? "%d:%04.1f" : "%d:%05.2f") : "%d:%02.0f", m, std::max(0.0, shown - 60 * m));
     } else {
         std::snprintf(b, sizeof b, step < 0.1 || !tenths ? "%.2f" : step < 1 ? "%.1f" : "%.0f", t);
     }

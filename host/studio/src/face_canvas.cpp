@@ -249,7 +249,9 @@ void FaceCanvas::press(wxPoint at, bool shift, bool copy) {
     const Face& face = state_.document().face();
     const double grab = 7 / std::max(1e-9, view().a);
     ++gesture_;
-    lastDrawing_ = p;
+    // Moves are counted from where a pixel puts the pointer, as drags are, so a moved shape
+    // lands on the round numbers its drag shows.
+    lastDrawing_ = snapped(p);
     if (tool_ != Tool::Select) {
         contour_.push_back(snapped(p));
         Refresh();
@@ -419,7 +421,7 @@ void FaceCanvas::makeMaster(const PointRef& ref, char axis, std::optional<std::p
     bool tried = false;
     auto untry = [&] {
         if (!tried) return;
-        doc.undo();
+        doc.withdraw();
         tried = false;
     };
     auto preview = [&](const core::MasterSetup& s) {

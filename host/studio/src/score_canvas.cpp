@@ -482,20 +482,32 @@ void ScoreCanvas::mouse(wxMouseEvent& e) {
             if (labelEdge_ <= 0) l.start = std::max(0.0, labelFrom_.start + dt);
             if (labelEdge_ >= 0) l.end = labelEdge_ == 0 ? l.start + (labelFrom_.end - labelFrom_.start) : std::max(l.start, labelFrom_.end + dt);
             if (labelEdge_ < 0) l.start = std::min(l.start, l.end);
-            // Its neighbours stop it: labels of one track never overlap.
+            // Times as the user meant them: 0.3, not 0.30000000000000004 from 0.31 − 0.01 —
+            // rounded before its neighbours stop it, so that it stops exactly at their edges.
+            l.start = core::roundToPixel(l.start, 1e-6);
+            l.end = core::roundToPixel(l.end, 1e-6);
+            // Its neighbours stop it: labels of one track never overlap. (In a track read with
+            // overlaps already, the room may not hold the label: it is not held back then.)
             const auto& track = doc_.labels()[grabbedLabel_.track];
             const auto [lo, hi] = core::labelRoom(track, (labelFrom_.start + labelFrom_.end) / 2, grabbedLabel_.index);
             const double length = labelFrom_.end - labelFrom_.start;
-            if (labelEdge_ == 0) {
-                if (l.start < lo) l.start = lo, l.end = lo + length;
-                if (l.end > hi) l.end = hi, l.start = std::max(lo, hi - length);
-            } else {
-                l.start = std::clamp(l.start, lo, std::min(hi, l.end));
-                l.end = std::clamp(l.end, std::max(lo, l.start), hi);
+            if (lo <= labelFrom_.start && hi >= labelFrom_.end) {
+                if (labelEdge_ == 0) {
+                    if (l.start < lo) l.start = lo, l.end = lo + length;
+                    if (l.end > hi) l.end = hi, l.start = std::max(lo, hi - length);
+                } else {
+                    l.start = std::clamp(l.start, lo, std::min(hi, std::max(lo, l.end)));
+                    l.end = std::clamp(l.end, std::max(lo, l.start), hi);
+                }
+                // A time the neighbours set (0.31 − 0.22) rounded too, unless that would cross
+                // them (5/24 s rounded is a hair before a label ending there).
+                auto tidy = [lo = lo, hi = hi](double x) {
+                    const double r = core::roundToPixel(x, 1e-6);
+                    return r < lo || r > hi ? x : r;
+                };
+                l.start = tidy(l.start);
+                l.end = tidy(l.end);
             }
-            // Times as the user meant them: 0.3, not 0.30000000000000004 from 0.31 − 0.01.
-            l.start = core::roundToPixel(l.start, 1e-6);
-            l.end = core::roundToPixel(l.end, 1e-6);
             run([&] {
                 grabbedLabel_ = core::setLabel(doc_, grabbedLabel_, l, "score-label-" + std::to_string(dragSerial_));
                 labels_ = {grabbedLabel_};

@@ -551,7 +551,7 @@ std::pair<ScorePanel::MouthChoice, std::filesystem::path> ScorePanel::askMouthBy
 std::optional<core::VisemeSet> ScorePanel::mouthShapes(Diagnostics& warnings) {
     if (!state_.hasDocument()) throw Error("lip-sync moves a face's mouth: open the face in the Face Editor first");
     const Profile& profile = state_.document().face().profile;
-    if (!visemeMap_.empty() && visemeMapFace_ == state_.document().file()) return core::visemesFromMap(mapping::loadMap(visemeMap_, &warnings), profile, &warnings);
+    if (!visemeMap_.empty() && visemeMapFace_ == state_.document().file() && visemeMapDocument_ == &state_.document()) return core::visemesFromMap(mapping::loadMap(visemeMap_, &warnings), profile, &warnings);
     core::VisemeSet visemes = core::loadVisemes(core::PartLibrary::bundledRepertoire() / "expressions/mouths/visemes");
     if (!core::fittingPrefixes(visemes.shapes.at("A"), profile).empty()) return visemes;
     const std::string why = "The face has none of the parameters the mouth shapes drive (" + core::whyNoFit(visemes.shapes.at("A")) + ").";
@@ -565,6 +565,7 @@ std::optional<core::VisemeSet> ScorePanel::mouthShapes(Diagnostics& warnings) {
         core::VisemeSet mapped = core::visemesFromMap(mapping::loadMap(map, &warnings), state_.document().face().profile, &warnings);
         visemeMap_ = map;
         visemeMapFace_ = state_.document().file();
+        visemeMapDocument_ = &state_.document();
         return mapped;
     }
     return std::nullopt;
@@ -631,7 +632,7 @@ bool ScorePanel::lipsyncFromSound(const std::string& transcript, bool quiet) {
             try {
                 changed = core::lipsyncTrack(c->document(), state_.document().face().profile, *shapes, mouthTrack, {}, &warnings, key);
             } catch (...) {
-                c->document().undo(); // the tracks go with the motion that failed
+                c->document().withdraw(); // the tracks go with the motion that failed, for good
                 throw;
             }
         }))

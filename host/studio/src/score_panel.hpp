@@ -117,6 +117,7 @@ private:
     std::optional<FaceBefore> faceBefore_; // the editor's face before a score posed it
     // The map chosen for a face's mouth, once asked, and the face it was chosen for.
     std::filesystem::path visemeMap_, visemeMapFace_;
+    const void* visemeMapDocument_ = nullptr; // and which document: untitled faces share a path
     wxAuiNotebook* tabs_;
     wxButton* playButton_ = nullptr;
     wxCheckBox* loopBox_ = nullptr;

@@ -4,6 +4,7 @@
 
 #include <chartoon/export.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -45,13 +46,14 @@ inline LabelTrack gapsTrack(const std::vector<bool>& filled, double fps, const s
 // Per frame of `frames` at `fps`, whether a gaps track among `tracks` marks it made up.
 inline std::vector<bool> filledFrames(const std::vector<LabelTrack>& tracks, std::size_t frames, double fps) {
     std::vector<bool> out(frames, false);
+    if (!(fps > 0)) return out;
     for (const auto& t : tracks)
         if (t.name == gapsTrackName)
-            for (const auto& l : t.labels)
-                for (std::size_t f = 0; f < frames; ++f) {
-                    const double at = static_cast<double>(f) / fps;
-                    if (at >= l.start - 1e-9 && at < l.end - 1e-9) out[f] = true;
-                }
+            for (const auto& l : t.labels) {
+                // Frames f with start ≤ f / fps < end, found from the times, not by walking.
+                const double first = std::ceil(l.start * fps - 1e-6), last = std::ceil(l.end * fps - 1e-6);
+                for (double f = std::max(0.0, first); f < last && f < static_cast<double>(frames); ++f) out[static_cast<std::size_t>(f)] = true;
+            }
     return out;
 }
 

@@ -48,6 +48,8 @@ public:
     std::string redoDescription() const { return redo_.empty() ? std::string() : redo_.back().description; }
     bool undo();
     bool redo();
+    // Undoes the last step and forgets it: Redo does not bring it back.
+    bool withdraw();
     // Identifies the state the document is in (0 before any step): what autosave compares.
     std::uint64_t serial() const { return serial_; }
     bool modified() const { return serial_ != savedSerial_; }

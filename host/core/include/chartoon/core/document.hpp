@@ -42,6 +42,8 @@ public:
 
     bool undo();
     bool redo();
+    // Undoes the last step and forgets it (History::withdraw).
+    bool withdraw();
 
     // Views listen for what each step, undo and redo changed (the document's own view of
     // itself: listeners move with it).

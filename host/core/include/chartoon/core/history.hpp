@@ -29,6 +29,9 @@ public:
     // What changed goes to `changes` when given.
     bool undo(Face& face, ChangeSet* changes = nullptr);
     bool redo(Face& face, ChangeSet* changes = nullptr);
+    // Undoes the last step and forgets it: a step only tried (a dialog's preview) that Redo
+    // must not bring back.
+    bool withdraw(Face& face, ChangeSet* changes = nullptr);
     // Ends the current gesture: the next step will not merge into this one.
     void breakMerge() { mergeOpen_ = false; }
     void clear();

@@ -23,6 +23,8 @@ namespace chartoon::core {
 // The nine shapes, each an expression of the mouth's parameters.
 struct VisemeSet {
     std::map<std::string, Expression> shapes; // "A" … "H", "X"
+    // The targets are the face's own ids (a map's), not a feature's to be found under a prefix.
+    bool exactIds = false;
 };
 
 // The shapes' names, in Rhubarb's order.
