@@ -165,20 +165,29 @@ void FaceCanvas::render(wxImage& out, int w, int h, const Affine& v) {
         r.restore();
         cairo_restore(cr);
         // What lies beyond the canvas is drawn faintly: it is not rendered, but it is there to
-        // be found and brought back (View ▸ Fit shows it).
-        cairo_save(cr);
-        cairo_rectangle(cr, 0, 0, w, h);
-        cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
-        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-        cairo_clip(cr);
-        for (auto& pc : shown.components)
-            for (auto& d : pc.drawables) d.style.opacity *= 0.35;
-        CairoRenderer outside(cr);
-        outside.save();
-        outside.transform(v);
-        drawPose(outside, shown);
-        outside.restore();
-        cairo_restore(cr);
+        // be found and brought back (View ▸ Fit shows it). Only what reaches past the canvas
+        // is drawn again: most faces lie within it, and this is every paint of a drag.
+        std::erase_if(shown.components, [&](const PosedComponent& pc) {
+            double stroke = 0; // an outline reaches half its width past the points
+            for (const auto& d : pc.drawables) stroke = std::max(stroke, d.style.strokeWidth);
+            const Bounds bb = pc.bounds().inflated(stroke / 2 + 1);
+            return pc.bounds().empty() || (bb.minX >= 0 && bb.minY >= 0 && bb.maxX <= face.width && bb.maxY <= face.height);
+        });
+        if (!shown.components.empty()) {
+            cairo_save(cr);
+            cairo_rectangle(cr, 0, 0, w, h);
+            cairo_rectangle(cr, a.x, a.y, b.x - a.x, b.y - a.y);
+            cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+            cairo_clip(cr);
+            for (auto& pc : shown.components)
+                for (auto& d : pc.drawables) d.style.opacity *= 0.35;
+            CairoRenderer outside(cr);
+            outside.save();
+            outside.transform(v);
+            drawPose(outside, shown);
+            outside.restore();
+            cairo_restore(cr);
+        }
     }
     drawOverlay(cr, state_, v, overlay_);
     // A faint cross being dragged out of an undriven master.

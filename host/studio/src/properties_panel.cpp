@@ -84,11 +84,7 @@ void PropertiesPanel::showReason(const std::string& why) {
 
 bool PropertiesPanel::attempt(const std::string& label, const std::function<void()>& edit) {
     std::string why;
-    auto report = state_.onError;
-    state_.onError = [&](const std::string& m) { why = m; };
-    const bool ok = state_.run(edit);
-    state_.onError = report;
-    if (ok) {
+    if (state_.run(edit, why)) {
         showReason("");
         return true;
     }

@@ -29,17 +29,24 @@ const Pose& StudioState::pose() {
 }
 
 bool StudioState::run(const std::function<void()>& command) {
+    std::string problem;
+    if (run(command, problem)) return true;
+    if (onError) onError(problem);
+    return false;
+}
+
+bool StudioState::run(const std::function<void()>& command, std::string& problem) {
     try {
         command();
         changed(Change::Document | Change::Selection);
         return true;
     } catch (const Error& e) {
-        if (onError) onError(e.what());
+        problem = e.what();
         return false;
     } catch (const std::exception& e) {
         // Calls into plugins are guarded and come back as chartoon::Error; anything else
         // is a bug, reported instead of escaping through a wx handler.
-        if (onError) onError(std::string("unexpected failure (please report it): ") + e.what());
+        problem = std::string("unexpected failure (please report it): ") + e.what();
         return false;
     }
 }

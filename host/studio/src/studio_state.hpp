@@ -61,6 +61,9 @@ public:
     // Runs an editing command; an Error is shown through the error handler and changes
     // nothing. Returns whether it succeeded.
     bool run(const std::function<void()>& command);
+    // The same, a problem given back in `problem` instead of reported (a panel that says it
+    // beside its own field).
+    bool run(const std::function<void()>& command, std::string& problem);
 
     // What the document changes being signalled (Change::Document) did, gathered from the
     // document's change sets since the last signal; nullptr when anything may have changed
